@@ -1,0 +1,26 @@
+# Everything but cli/ is one library the tests link directly.
+file(GLOB_RECURSE LITBENCH_LIB_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/program/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/target/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)
+
+add_library(litbench_lib STATIC ${LITBENCH_LIB_SOURCES})
+target_include_directories(litbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(litbench_lib PUBLIC
+  LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}"
+  LITBENCH_VERSION="${PROJECT_VERSION}"
+  GLM_FORCE_CXX17)
+target_link_libraries(litbench_lib PUBLIC
+  PkgConfig::EGL PkgConfig::EPOXY glm::glm OpenImageIO::OpenImageIO
+  tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
+  tinyobjloader::tinyobjloader)
+
+file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(litbench ${LITBENCH_CLI_SOURCES})
+target_link_libraries(litbench PRIVATE litbench_lib CLI11::CLI11 benchmark::benchmark glfw)
+set_target_properties(litbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

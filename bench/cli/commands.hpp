@@ -1,0 +1,30 @@
+#pragma once
+// Subcommands: each adds itself to the CLI11 app and returns the action to
+// run once parsing succeeded. The actions throw; main() catches once.
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace litbench::cli {
+
+struct CommonOptions {
+    std::string data_root;  // --data
+    std::string device;     // --device
+};
+
+struct Command {
+    CLI::App* parsed;          // the subcommand, to see whether it was given
+    std::function<int()> run;  // returns the exit code
+};
+
+Command add_info(CLI::App& app, const CommonOptions& common);
+Command add_render(CLI::App& app, const CommonOptions& common);
+Command add_list(CLI::App& app, const CommonOptions& common);
+
+// "800x600" -> {800, 600}; InputError otherwise.
+std::pair<int, int> parse_size(const std::string& text);
+// "lights=8" -> {"lights", "8"}.
+std::pair<std::string, std::string> parse_assignment(const std::string& text);
+
+}  // namespace litbench::cli

@@ -1,0 +1,72 @@
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "spec/catalogue.hpp"
+
+namespace litbench::cli {
+namespace {
+
+std::string axes_text(const VariantSpec& v) {
+    std::vector<std::string> parts;
+    for (const auto& [name, values] : v.axes) parts.push_back(fmt::format("{}={}", name, fmt::join(values, ",")));
+    return parts.empty() ? "-" : fmt::format("{}", fmt::join(parts, " "));
+}
+
+std::string relations_text(const VariantSpec& v) {
+    std::vector<std::string> parts;
+    for (const auto& r : v.relations) parts.push_back(fmt::format("{} {}", to_string(r.kind), r.other));
+    return parts.empty() ? "-" : fmt::format("{}", fmt::join(parts, "; "));
+}
+
+nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
+    nlohmann::json j = {{"id", v.id},           {"family", v.family},          {"description", v.description},
+                        {"file", v.file.string()}, {"scenes", v.scenes},          {"vertex", v.vertex},
+                        {"fragment", v.fragment}, {"slots", v.slots},            {"storage", to_string(v.storage)},
+                        {"params", v.params},    {"axes", v.axes},              {"light_kinds", v.light_kinds}};
+    j["relations"] = nlohmann::json::array();
+    for (const auto& r : v.relations)
+        j["relations"].push_back({{"kind", to_string(r.kind)},
+                                  {"with", r.other},
+                                  {"max_abs", r.tolerance.max_abs},
+                                  {"mean_abs", r.tolerance.mean_abs},
+                                  {"edge_fraction", r.tolerance.edge_fraction}});
+    j["skipped"] = nlohmann::json::object();
+    for (const SceneSpec& s : catalogue.scenes())
+        if (const auto why = why_not_applicable(v, s)) j["skipped"][s.name] = *why;
+    return j;
+}
+
+}  // namespace
+
+Command add_list(CLI::App& app, const CommonOptions& common) {
+    auto* sub = app.add_subcommand("list", "show the variant catalogue");
+    auto family = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    sub->add_option("--family", *family, "only this family");
+    sub->add_flag("--json", *json, "print JSON");
+    return {sub, [&common, family, json] {
+                const Catalogue catalogue = load_catalogue(data_paths(common.data_root));
+                const auto families = catalogue.families();
+                if (!family->empty() && std::ranges::find(families, *family) == families.end())
+                    throw InputError(fmt::format("unknown family '{}'; families: {}", *family, fmt::join(families, ", ")));
+                std::vector<const VariantSpec*> shown;
+                for (const auto& v : catalogue.variants())
+                    if (family->empty() || v.family == *family) shown.push_back(&v);
+                if (*json) {
+                    nlohmann::json j = {{"families", families}, {"variants", nlohmann::json::array()}};
+                    for (const auto* v : shown) j["variants"].push_back(variant_json(*v, catalogue));
+                    fmt::print("{}\n", j.dump(2));
+                    return 0;
+                }
+                fmt::print("{:<34} {:<14} {:<22} {:<28} {}\n", "variant", "family", "scenes", "axes", "relations");
+                for (const auto* v : shown)
+                    fmt::print("{:<34} {:<14} {:<22} {:<28} {}\n", v->id, v->family, fmt::join(v->scenes, ","),
+                               axes_text(*v), relations_text(*v));
+                fmt::print("{} variants in {} families\n", shown.size(), families.size());
+                return 0;
+            }};
+}
+
+}  // namespace litbench::cli

@@ -1,0 +1,31 @@
+#include <charconv>
+
+#include <fmt/core.h>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+namespace litbench::cli {
+
+std::pair<int, int> parse_size(const std::string& text) {
+    const auto x = text.find('x');
+    int w = 0, h = 0;
+    const auto parse = [](std::string_view s, int& out) {
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+        return ec == std::errc() && end == s.data() + s.size();
+    };
+    if (x == std::string::npos || !parse(std::string_view(text).substr(0, x), w) ||
+        !parse(std::string_view(text).substr(x + 1), h))
+        throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
+    if (w <= 0 || h <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
+    return {w, h};
+}
+
+std::pair<std::string, std::string> parse_assignment(const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw InputError(fmt::format("--set '{}': expected key=value, e.g. lights=8", text));
+    return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+}  // namespace litbench::cli

@@ -1,0 +1,21 @@
+#pragma once
+// A mesh in GPU memory: interleaved position (location 0) and normal
+// (location 1), as the lecture's vertex shaders declare them.
+#include "gl/objects.hpp"
+#include "scene/mesh.hpp"
+
+namespace litbench {
+
+class GpuMesh {
+public:
+    explicit GpuMesh(const Mesh& mesh);
+    void draw() const;
+
+private:
+    GlVertexArray vao_;
+    GlBuffer vertices_;
+    GlBuffer indices_;
+    GLsizei index_count_ = 0;
+};
+
+}  // namespace litbench

@@ -1,0 +1,34 @@
+#pragma once
+// Light values into whichever storage the variant declares: the lecture's
+// struct uniforms (`Light.Position`, `lights[i].La`), a std140 UBO or a std430
+// SSBO of PackedLight (shaders/lights/packed_light.glsl).
+#include <string>
+#include <vector>
+
+#include "gl/context.hpp"
+#include "gl/objects.hpp"
+#include "program/program.hpp"
+#include "scene/scene.hpp"
+#include "spec/variant_spec.hpp"
+
+namespace litbench {
+
+// How many lights `variant` can hold on this device, from the GL limits.
+int light_capacity(const VariantSpec& variant, const GlLimits& limits);
+
+class LightUpload {
+public:
+    // Throws InputError when the lights exceed light_capacity: never a GL error.
+    LightUpload(const ShaderProgram& program, const VariantSpec& variant, const std::vector<EyeLight>& lights,
+                const GlLimits& limits);
+    void bind() const;  // buffer storages: attach to binding 0
+
+private:
+    LightStorage storage_;
+    GlBuffer buffer_;
+};
+
+// Seven vec4s, identical under std140 and std430.
+std::vector<float> pack_lights(const std::vector<EyeLight>& lights);
+
+}  // namespace litbench

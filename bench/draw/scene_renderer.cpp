@@ -1,0 +1,41 @@
+#include "draw/scene_renderer.hpp"
+
+#include "draw/uniforms.hpp"
+
+namespace litbench {
+
+SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
+                             const GlLimits& limits)
+    : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, scene.lights, limits) {
+    for (const PlacedMesh& m : scene.meshes) meshes_.emplace_back(m.mesh);
+    const FogSpec& fog = scene.spec.fog;
+    set_uniform(*program_, "Fog.MinDist", glm::vec4(fog.min_dist));
+    set_uniform(*program_, "Fog.MaxDist", glm::vec4(fog.max_dist));
+    set_uniform(*program_, "Fog.Density", glm::vec4(fog.density));
+    set_uniform(*program_, "Fog.Color", glm::vec4(fog.color, 1));
+    set_uniform(*program_, "ProjectionMatrix", scene.projection);
+}
+
+void SceneRenderer::set_mesh_uniforms(const PlacedMesh& mesh) const {
+    set_uniform(*program_, "ModelViewMatrix", mesh.model_view);
+    set_uniform(*program_, "NormalMatrix", mesh.normal_matrix);
+    set_uniform(*program_, "MVP", mesh.mvp);
+    set_uniform(*program_, "Material.Ka", glm::vec4(mesh.material.ka, 0));
+    set_uniform(*program_, "Material.Kd", glm::vec4(mesh.material.kd, 0));
+    set_uniform(*program_, "Material.Ks", glm::vec4(mesh.material.ks, 0));
+    set_uniform(*program_, "Material.Shininess", glm::vec4(mesh.material.shininess));
+}
+
+void SceneRenderer::draw_frame() const {
+    const glm::vec3 c = scene_->spec.clear_color;
+    glClearColor(c.r, c.g, c.b, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glUseProgram(program_->id());
+    lights_.bind();
+    for (std::size_t i = 0; i < meshes_.size(); ++i) {
+        set_mesh_uniforms(scene_->meshes[i]);
+        meshes_[i].draw();
+    }
+}
+
+}  // namespace litbench

@@ -1,0 +1,32 @@
+#pragma once
+// Draws one scene with one variant's program into a bound render target.
+// Everything constant across frames (meshes, lights, fog) is uploaded once.
+#include <memory>
+#include <vector>
+
+#include "draw/gpu_mesh.hpp"
+#include "draw/light_upload.hpp"
+#include "program/program.hpp"
+#include "scene/scene.hpp"
+
+namespace litbench {
+
+class SceneRenderer {
+public:
+    SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
+                  const GlLimits& limits);
+
+    // Clears and draws every mesh; no synchronisation (the caller times it).
+    void draw_frame() const;
+    const ShaderProgram& program() const { return *program_; }
+
+private:
+    void set_mesh_uniforms(const PlacedMesh& mesh) const;
+
+    const Scene* scene_;
+    std::shared_ptr<const ShaderProgram> program_;
+    std::vector<GpuMesh> meshes_;
+    LightUpload lights_;
+};
+
+}  // namespace litbench

@@ -1,0 +1,263 @@
+#include "gl/context.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <optional>
+
+#include <epoxy/egl.h>
+#include <epoxy/gl.h>
+#include <fmt/core.h>
+
+#include "core/error.hpp"
+
+#ifndef EGL_RENDERER_EXT
+#define EGL_RENDERER_EXT 0x335F  // EGL_EXT_device_query_name; absent from older headers
+#endif
+
+namespace litbench {
+namespace {
+
+struct Version {
+    int major, minor;
+};
+// 4.5 is what the lecture's shaders target; 4.3 is the floor for SSBOs and
+// KHR_debug in core.
+constexpr Version wanted_versions[] = {{4, 5}, {4, 4}, {4, 3}};
+
+bool has_word(const char* list, std::string_view word) {
+    if (list == nullptr) return false;
+    std::string_view all(list);
+    for (std::size_t at = all.find(word); at != std::string_view::npos; at = all.find(word, at + 1)) {
+        const bool starts = at == 0 || all[at - 1] == ' ';
+        const bool ends = at + word.size() == all.size() || all[at + word.size()] == ' ';
+        if (starts && ends) return true;
+    }
+    return false;
+}
+
+bool has_client_extension(std::string_view name) {
+    return has_word(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), name);
+}
+
+std::vector<EGLDeviceEXT> query_devices() {
+    if (!has_client_extension("EGL_EXT_device_enumeration") && !has_client_extension("EGL_EXT_device_base"))
+        return {};
+    EGLint count = 0;
+    if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return {};
+    std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+    eglQueryDevicesEXT(count, devices.data(), &count);
+    devices.resize(static_cast<std::size_t>(count));
+    return devices;
+}
+
+std::string device_name(EGLDeviceEXT device) {
+    const char* extensions = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
+    if (has_word(extensions, "EGL_EXT_device_query_name"))
+        if (const char* name = eglQueryDeviceStringEXT(device, EGL_RENDERER_EXT)) return name;
+    if (has_word(extensions, "EGL_EXT_device_drm"))
+        if (const char* file = eglQueryDeviceStringEXT(device, EGL_DRM_DEVICE_FILE_EXT)) return file;
+    if (has_word(extensions, "EGL_MESA_device_software")) return "software";
+    return "unnamed";
+}
+
+std::string lower(std::string text) {
+    std::ranges::transform(text, text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return text;
+}
+
+std::string gl_string(GLenum name) {
+    const auto* text = reinterpret_cast<const char*>(glGetString(name));
+    return text ? text : "";
+}
+
+void GLAPIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
+                                 const void* user) {
+    if (type != GL_DEBUG_TYPE_ERROR) return;
+    // Mesa and NVIDIA both name the offending entry point in the message.
+    fmt::print(stderr, "GL error: {}\n", message);
+    auto* pending = static_cast<std::vector<std::string>*>(const_cast<void*>(user));
+    pending->emplace_back(message);
+}
+
+}  // namespace
+
+struct GlContext::Impl {
+    EGLDisplay display = EGL_NO_DISPLAY;
+    EGLContext context = EGL_NO_CONTEXT;
+    std::vector<std::string> pending_errors;
+
+    ~Impl() {
+        if (context != EGL_NO_CONTEXT) {
+            eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            eglDestroyContext(display, context);
+        }
+        if (display != EGL_NO_DISPLAY) eglTerminate(display);
+    }
+
+    bool open(EGLDisplay candidate) {
+        display = candidate;
+        EGLint major = 0, minor = 0;
+        if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
+            display = EGL_NO_DISPLAY;
+            return false;
+        }
+        return eglBindAPI(EGL_OPENGL_API) == EGL_TRUE;
+    }
+
+    std::optional<EGLConfig> config() const {
+        if (has_word(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context"))
+            return EGLConfig(EGL_NO_CONFIG_KHR);
+        const EGLint wanted[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_NONE};
+        EGLConfig found = nullptr;
+        EGLint count = 0;
+        if (!eglChooseConfig(display, wanted, &found, 1, &count) || count == 0) return std::nullopt;
+        return found;
+    }
+
+    // Any context at all, to say what the device offers when 4.3 core is refused.
+    std::string version_offered(EGLConfig cfg) {
+        EGLContext any = eglCreateContext(display, cfg, EGL_NO_CONTEXT, nullptr);
+        if (any == EGL_NO_CONTEXT) return "no OpenGL context at all";
+        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, any);
+        std::string offered = "OpenGL " + gl_string(GL_VERSION) + " (" + gl_string(GL_RENDERER) + ")";
+        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display, any);
+        return offered;
+    }
+
+    void create_context(bool debug) {
+        const auto cfg = config();
+        if (!cfg) throw DeviceError("EGL offers no config with OpenGL rendering");
+        for (const Version v : wanted_versions) {
+            const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION_KHR, v.major,
+                                         EGL_CONTEXT_MINOR_VERSION_KHR, v.minor,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK_KHR, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT_KHR,
+                                         EGL_CONTEXT_FLAGS_KHR, debug ? EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR : 0,
+                                         EGL_NONE};
+            context = eglCreateContext(display, *cfg, EGL_NO_CONTEXT, attributes);
+            if (context != EGL_NO_CONTEXT) break;
+        }
+        if (context == EGL_NO_CONTEXT)
+            throw InputError("litbench needs an OpenGL 4.3+ core context; this device offers " +
+                             version_offered(*cfg));
+        if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+            throw DeviceError(fmt::format("eglMakeCurrent without a surface failed (EGL error 0x{:x})", eglGetError()));
+    }
+
+    void enable_debug_output() {
+        glEnable(GL_DEBUG_OUTPUT);
+        // Synchronous, so the message is printed while the offending call is on the stack.
+        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_FALSE);
+        glDebugMessageControl(GL_DONT_CARE, GL_DEBUG_TYPE_ERROR, GL_DONT_CARE, 0, nullptr, GL_TRUE);
+        glDebugMessageCallback(on_debug_message, &pending_errors);
+    }
+};
+
+namespace {
+
+std::optional<int> parse_index(const std::string& text) {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+    return value;
+}
+
+int pick_device(const std::string& wanted) {
+    const auto devices = GlContext::list_devices();
+    const std::string needle = lower(wanted);
+    for (const EglDevice& d : devices)
+        if (lower(d.name).find(needle) != std::string::npos || lower(d.renderer).find(needle) != std::string::npos)
+            return d.index;
+    std::string known;
+    for (const EglDevice& d : devices) known += fmt::format("\n  {}: {} ({})", d.index, d.name, d.renderer);
+    throw InputError(fmt::format("--device '{}' matches no EGL device; devices:{}", wanted,
+                                 known.empty() ? " none" : known));
+}
+
+void read_limits(GlLimits& limits) {
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &limits.max_uniform_components_fragment);
+    glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &limits.max_uniform_components_vertex);
+    glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &limits.max_uniform_block_size);
+    GLint64 ssbo = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &ssbo);
+    limits.max_shader_storage_block_size = ssbo;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limits.max_texture_size);
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_BLOCKS, &limits.max_fragment_uniform_blocks);
+    glGetIntegerv(GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS, &limits.max_fragment_storage_blocks);
+}
+
+}  // namespace
+
+GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Impl>()) {
+    const auto devices = query_devices();
+    std::optional<int> chosen;
+    if (!options.device.empty()) chosen = parse_index(options.device).value_or(-1);
+    if (chosen && *chosen < 0) chosen = pick_device(options.device);
+    if (chosen && *chosen >= static_cast<int>(devices.size()))
+        throw InputError(fmt::format("--device {}: there are {} EGL devices", *chosen, devices.size()));
+
+    // An explicit device must work; the default walks the devices, then surfaceless.
+    for (int i = chosen.value_or(0); i < static_cast<int>(devices.size()); ++i) {
+        const auto device = devices[static_cast<std::size_t>(i)];
+        if (impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr))) {
+            info_.platform = "device";
+            info_.device_index = i;
+            info_.device_name = device_name(device);
+            break;
+        }
+        if (chosen) throw DeviceError(fmt::format("EGL device {} ({}) cannot be initialised", i, device_name(device)));
+    }
+    if (impl_->display == EGL_NO_DISPLAY) {
+        if (!impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)))
+            throw DeviceError("no EGL device and no surfaceless platform could be initialised");
+        info_.platform = "surfaceless";
+        info_.device_name = "surfaceless";
+    }
+    impl_->create_context(options.debug_output);
+    if (options.debug_output) impl_->enable_debug_output();
+
+    info_.vendor = gl_string(GL_VENDOR);
+    info_.renderer = gl_string(GL_RENDERER);
+    info_.version = gl_string(GL_VERSION);
+    info_.glsl_version = gl_string(GL_SHADING_LANGUAGE_VERSION);
+    glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
+    glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+    read_limits(info_.limits);
+    glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &info_.timer_query_bits);
+    info_.has_extension_arb_gl_spirv = epoxy_has_gl_extension("GL_ARB_gl_spirv");
+    info_.has_extension_arb_get_program_binary = epoxy_has_gl_extension("GL_ARB_get_program_binary");
+    throw_pending_errors("context creation");
+}
+
+GlContext::~GlContext() = default;
+
+void GlContext::throw_pending_errors(const std::string& stage) {
+    if (impl_->pending_errors.empty()) return;
+    std::string all;
+    for (const auto& e : impl_->pending_errors) all += "\n  " + e;
+    impl_->pending_errors.clear();
+    throw DeviceError(fmt::format("GL errors during {}:{}", stage, all));
+}
+
+std::vector<EglDevice> GlContext::list_devices() {
+    std::vector<EglDevice> listed;
+    const auto devices = query_devices();
+    for (std::size_t i = 0; i < devices.size(); ++i) {
+        EglDevice d;
+        d.index = static_cast<int>(i);
+        d.name = device_name(devices[i]);
+        if (const char* ext = eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS)) d.extensions = ext;
+        try {
+            GlContext probe({.device = std::to_string(i), .debug_output = false});
+            d.renderer = probe.info().renderer;
+        } catch (const std::exception&) {
+            // Listed all the same: a device that gives no context is worth seeing in `info`.
+        }
+        listed.push_back(std::move(d));
+    }
+    return listed;
+}
+
+}  // namespace litbench

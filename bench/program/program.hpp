@@ -1,0 +1,35 @@
+#pragma once
+// A linked GL program built from assembled sources, with uniform locations
+// looked up once. Compile and link failures are InputErrors whose text points
+// at the original GLSL files.
+#include <string>
+#include <unordered_map>
+
+#include "gl/objects.hpp"
+#include "program/source.hpp"
+
+namespace litbench {
+
+struct ProgramSources {
+    AssembledSource vertex;
+    AssembledSource fragment;
+};
+
+struct UniformSlot {
+    GLint location = -1;  // -1: absent or optimised away, setting it is a no-op
+    GLenum type = 0;
+};
+
+class ShaderProgram {
+public:
+    explicit ShaderProgram(const ProgramSources& sources);
+
+    GLuint id() const { return program_.id(); }
+    const UniformSlot& uniform(const std::string& name) const;
+
+private:
+    GlProgram program_;
+    mutable std::unordered_map<std::string, UniformSlot> uniforms_;
+};
+
+}  // namespace litbench

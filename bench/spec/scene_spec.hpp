@@ -1,0 +1,103 @@
+#pragma once
+// A scene as its TOML file describes it, validated, in world space. No GL here.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace litbench {
+
+struct CameraSpec {
+    glm::vec3 eye{0, 0, 5};
+    glm::vec3 center{0, 0, 0};
+    glm::vec3 up{0, 1, 0};
+    float fovy_deg = 60;
+    float near = 0.3f;
+    float far = 100;
+};
+
+struct Transform {
+    glm::vec3 translate{0};
+    // Degrees, applied to the mesh about X first, then Y, then Z.
+    glm::vec3 rotate_deg{0};
+    glm::vec3 scale{1};
+};
+
+struct Material {
+    glm::vec3 ka{0.1f};
+    glm::vec3 kd{0.8f};
+    glm::vec3 ks{0};
+    float shininess = 1;
+};
+
+struct ShapeSpec {
+    std::string kind;                      // torus | sphere | plane | teapot | obj
+    std::map<std::string, double> params;  // the generator's parameters, validated per kind
+    std::filesystem::path obj_file;        // kind == obj, resolved against the scene file
+};
+
+struct MeshSpec {
+    ShapeSpec shape;
+    Transform transform;
+    Material material;
+};
+
+enum class LightKind { directional, point, spot };
+
+struct LightSpec {
+    LightKind kind = LightKind::point;
+    glm::vec3 position{0};   // point and spot; directional: the direction *towards* the light
+    glm::vec3 la{0};         // ambient intensity
+    glm::vec3 ld{1};         // diffuse intensity (the lecture's L when ld == ls)
+    glm::vec3 ls{1};         // specular intensity
+    glm::vec3 attenuation{1, 0, 0};  // Kc, Kl, Kq; (1, 0, 0) means none
+    glm::vec3 spot_target{0};        // spot: the point the cone axis passes through
+    float spot_exponent = 0;
+    float spot_cutoff_deg = 90;
+    float spot_inner_deg = 0;        // soft edge: full intensity inside, fading to the cutoff
+
+    bool attenuated() const { return attenuation != glm::vec3(1, 0, 0); }
+};
+
+// Lights generated for the light-count axis: placed deterministically.
+struct LightRingSpec {
+    std::string layout = "ring";  // ring | fibonacci (sphere)
+    int count = 1;                // default; the `lights` axis overrides it
+    glm::vec3 center{0};
+    float radius = 1;
+    float height = 1;            // ring: y offset above center
+    std::vector<glm::vec3> colors{glm::vec3(1)};  // cycled over the lights
+    float ambient_scale = 0.25f;                  // La = ambient_scale * L
+    glm::vec3 attenuation{1, 0, 0};
+};
+
+struct FogSpec {
+    bool enabled = false;
+    float min_dist = 1, max_dist = 30;
+    float density = 0.05f;  // the exponential forms
+    glm::vec3 color{0.5f};
+};
+
+struct SceneSpec {
+    std::string name;  // the file stem
+    std::filesystem::path file;
+    std::string description;
+    std::string variant;  // the variant `render` draws it with when none is given
+    CameraSpec camera;
+    glm::vec3 clear_color{0};
+    std::vector<MeshSpec> meshes;
+    std::vector<LightSpec> lights;
+    std::optional<LightRingSpec> light_ring;
+    FogSpec fog;
+};
+
+SceneSpec load_scene(const std::filesystem::path& file);
+
+// The scene's fixed lights followed by its light_ring, with `light_count`
+// ring lights when given (the ring's own count otherwise).
+std::vector<LightSpec> scene_lights(const SceneSpec& scene, std::optional<int> light_count);
+
+}  // namespace litbench

@@ -1,0 +1,60 @@
+#pragma once
+// Typed, validated reads from a TOML table. Every key must be read or it is
+// reported as unknown (finish()); every error names file:line and the dotted key.
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <toml++/toml.h>
+
+namespace litbench {
+
+class TableReader {
+public:
+    TableReader(const toml::table& table, std::filesystem::path file, std::string prefix = {});
+
+    static toml::table parse_file(const std::filesystem::path& file);
+
+    bool has(std::string_view key) const { return table_->contains(key); }
+    double number(std::string_view key) const;
+    double number(std::string_view key, double fallback) const;
+    int integer(std::string_view key) const;
+    int integer(std::string_view key, int fallback) const;
+    bool boolean(std::string_view key, bool fallback) const;
+    std::string string(std::string_view key) const;
+    std::string string(std::string_view key, std::string fallback) const;
+    std::vector<std::string> strings(std::string_view key) const;  // absent: empty
+    // A 3-array, or one number meaning all three components.
+    glm::vec3 vec3(std::string_view key) const;
+    glm::vec3 vec3(std::string_view key, glm::vec3 fallback) const;
+    std::vector<glm::vec3> vec3s(std::string_view key) const;
+    std::optional<TableReader> table(std::string_view key) const;
+    std::vector<TableReader> tables(std::string_view key) const;  // array of tables; absent: empty
+    // Keys of a free-form table (e.g. defines), marking them used.
+    std::vector<std::string> keys() const;
+    const toml::node& node(std::string_view key) const;
+
+    // Unknown keys are errors: a typo must never silently fall back to a default.
+    void finish() const;
+
+    [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+    [[noreturn]] void fail_at(const toml::node& node, std::string_view key, const std::string& message) const;
+    std::string where(std::string_view key) const;  // "file:line: key 'a.b'"
+
+    const std::filesystem::path& file() const { return file_; }
+    std::string dotted(std::string_view key) const;
+
+private:
+    const toml::node* find(std::string_view key) const;
+    std::string line_of(const toml::node& node) const;
+
+    const toml::table* table_;
+    std::filesystem::path file_;
+    std::string prefix_;
+    mutable std::set<std::string, std::less<>> used_;
+};
+
+}  // namespace litbench

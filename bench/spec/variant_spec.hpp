@@ -1,0 +1,62 @@
+#pragma once
+// A variant as its TOML file declares it: which GLSL to assemble, how lights
+// are stored, which scenes it applies to, and how it relates to other variants.
+// Its id is its path under variants/ without ".toml" (e.g. "directional/wmul").
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "program/source.hpp"
+
+namespace litbench {
+
+// How light values reach the shader; each kind is a different upload path.
+enum class LightStorage { uniform, uniform_array, ubo, ssbo };
+
+enum class RelationKind { identical, approximates, must_differ };
+
+struct Tolerance {
+    // REFERENCE.md section 6: identical-by-math variants on float targets.
+    double max_abs = 1e-4;
+    double mean_abs = 1e-6;
+    // Discontinuities (band and cone edges): a pixel over max_abs passes when
+    // its 3x3 neighbourhood in the other image holds its value, up to this
+    // fraction of all pixels. 0: no such allowance.
+    double edge_fraction = 0;
+};
+
+struct Relation {
+    RelationKind kind;
+    std::string other;  // variant id
+    Tolerance tolerance;
+    std::string file_line;  // where it was declared, for error messages
+};
+
+struct VariantSpec {
+    std::string id;
+    std::filesystem::path file;
+    std::string family;
+    std::string description;
+    std::vector<std::string> scenes;  // scene names it runs on by default
+    std::string vertex, fragment;     // stage files under shaders/
+    SlotFiles slots;
+    Defines defines;
+    LightStorage storage = LightStorage::uniform;
+    std::string lights_name = "Light";  // GLSL struct instance or array name
+    int vec4s_per_light = 4;            // default-block cost, for the light-count limit
+    std::vector<std::string> light_kinds{"directional", "point"};  // what it can shade
+    std::vector<std::string> requires_features;                    // fog, light_ring, spot
+    std::map<std::string, double> params;                           // injected as UPPERCASE defines
+    std::map<std::string, std::vector<std::string>> axes;          // sweep axes and their values
+    std::vector<Relation> relations;
+    bool may_be_blank = false;
+};
+
+VariantSpec load_variant(const std::filesystem::path& file, const std::filesystem::path& variants_root,
+                         const std::filesystem::path& shader_root);
+
+const char* to_string(LightStorage storage);
+const char* to_string(RelationKind kind);
+
+}  // namespace litbench

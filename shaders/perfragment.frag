@@ -1,0 +1,17 @@
+#version 430 core
+// Per-fragment (Phong interpolation): the reflection model evaluated at each
+// fragment from the interpolated position and renormalised normal.
+in vec3 Position;
+in vec3 Normal;
+layout(location = 0) out vec4 FragColor;
+#include "common/material.glsl"
+#include "@lights=lights/single.glsl"
+#include "@light_vector=light_vector/wmul.glsl"
+#include "@attenuation=attenuation/none.glsl"
+#include "@specular=specular/blinn.glsl"
+#include "@model=model/phong_sum.glsl"
+#include "@fog=fog/none.glsl"
+
+void main() {
+    FragColor = vec4(apply_fog(shade(Position, normalize(Normal)), Position), 1.0);
+}

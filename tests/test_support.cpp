@@ -1,0 +1,51 @@
+#include "test_support.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace litbench::testing {
+
+const DataPaths& data() {
+    static const DataPaths paths = data_paths(LITBENCH_DATA_DIR);
+    return paths;
+}
+
+const Catalogue& catalogue() {
+    static const Catalogue loaded = load_catalogue(data());
+    return loaded;
+}
+
+GlContext& context() {
+    static GlContext shared;
+    return shared;
+}
+
+CommandResult run_litbench(const std::string& arguments) {
+    const std::string command = std::string(LITBENCH_EXE) + " " + arguments + " 2>&1";
+    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+    std::string output;
+    std::array<char, 4096> buffer{};
+    while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe.get())) output.append(buffer.data(), n);
+    const int status = pclose(pipe.release());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+std::filesystem::path temporary_folder(const std::string& name) {
+    const auto folder = std::filesystem::temp_directory_path() / ("litbench-test-" + name + "-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(folder);
+    std::filesystem::create_directories(folder);
+    return folder;
+}
+
+bool all_finite(const Image& image) {
+    for (float v : image.pixels)
+        if (!std::isfinite(v)) return false;
+    return true;
+}
+
+}  // namespace litbench::testing

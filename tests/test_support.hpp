@@ -1,0 +1,28 @@
+#pragma once
+// Shared by the tests: the real data tree, one GL context per test process,
+// and running the real `litbench` executable.
+#include <filesystem>
+#include <string>
+
+#include "gl/context.hpp"
+#include "image/image.hpp"
+#include "spec/catalogue.hpp"
+
+namespace litbench::testing {
+
+const DataPaths& data();
+const Catalogue& catalogue();
+GlContext& context();
+
+struct CommandResult {
+    int exit_code;
+    std::string output;  // stdout and stderr together
+};
+CommandResult run_litbench(const std::string& arguments);
+
+// A fresh, empty folder under the system temp folder, removed at exit.
+std::filesystem::path temporary_folder(const std::string& name);
+
+bool all_finite(const Image& image);
+
+}  // namespace litbench::testing
