@@ -37,7 +37,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)
 
-add_compile_options(-Wall -Wextra)
+# Designated initialisers leave members at their defaults on purpose; GCC 12's
+# -Wextra would flag every one of them.
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
 # Shaders and variant files are read at run time from the source tree unless
 # --data or LITBENCH_DATA points elsewhere.

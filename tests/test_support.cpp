@@ -35,10 +35,24 @@ CommandResult run_litbench(const std::string& arguments) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
+namespace {
+
+struct FolderCleanup {
+    std::vector<std::filesystem::path> folders;
+    ~FolderCleanup() {
+        std::error_code ec;
+        for (const auto& f : folders) std::filesystem::remove_all(f, ec);
+    }
+};
+
+}  // namespace
+
 std::filesystem::path temporary_folder(const std::string& name) {
+    static FolderCleanup cleanup;
     const auto folder = std::filesystem::temp_directory_path() / ("litbench-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(folder);
     std::filesystem::create_directories(folder);
+    cleanup.folders.push_back(folder);
     return folder;
 }
 

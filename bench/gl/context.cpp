@@ -71,9 +71,10 @@ std::string gl_string(GLenum name) {
     return text ? text : "";
 }
 
-void GLAPIENTRY on_debug_message(GLenum, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
+void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
                                  const void* user) {
-    if (type != GL_DEBUG_TYPE_ERROR) return;
+    // Compile errors are reported by ShaderProgram against the original files.
+    if (type != GL_DEBUG_TYPE_ERROR || source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     // Mesa and NVIDIA both name the offending entry point in the message.
     fmt::print(stderr, "GL error: {}\n", message);
     auto* pending = static_cast<std::vector<std::string>*>(const_cast<void*>(user));

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "test_support.hpp"
+
+namespace lt = litbench::testing;
+
+TEST(Context, OffersAtLeastGl43Core) {
+    const auto& info = lt::context().info();
+    EXPECT_GE(info.major * 10 + info.minor, 43);
+    EXPECT_FALSE(info.renderer.empty());
+    EXPECT_FALSE(info.glsl_version.empty());
+    EXPECT_GT(info.limits.max_uniform_block_size, 0);
+    EXPECT_GT(info.limits.max_shader_storage_block_size, 0);
+    EXPECT_GT(info.timer_query_bits, 0) << "core GL 3.3+ has GL_TIME_ELAPSED";
+}
+
+TEST(Context, DevicesAreEnumerated) {
+    const auto devices = litbench::GlContext::list_devices();
+    ASSERT_FALSE(devices.empty());
+    EXPECT_FALSE(devices.front().renderer.empty()) << "device 0 should give a 4.3 context";
+}
+
+TEST(Context, UnknownDeviceNameIsAnInputError) {
+    EXPECT_THROW(litbench::GlContext({.device = "no-such-gpu-xyz"}), litbench::InputError);
+    EXPECT_THROW(litbench::GlContext({.device = "99"}), litbench::InputError);
+}
+
+TEST(InfoCommand, NamesTheRendererInTextAndJson) {
+    const std::string renderer = lt::context().info().renderer;
+    const auto text = lt::run_litbench("info");
+    ASSERT_EQ(text.exit_code, 0) << text.output;
+    EXPECT_NE(text.output.find(renderer), std::string::npos) << text.output;
+    EXPECT_NE(text.output.find("GL_TIME_ELAPSED"), std::string::npos);
+
+    const auto json = lt::run_litbench("info --json");
+    ASSERT_EQ(json.exit_code, 0) << json.output;
+    const auto parsed = nlohmann::json::parse(json.output);
+    EXPECT_EQ(parsed["chosen"]["renderer"], renderer);
+    EXPECT_GT(parsed["chosen"]["limits"]["max_uniform_block_size"].get<int>(), 0);
+    EXPECT_TRUE(parsed["chosen"]["timer_query"].get<bool>());
+    EXPECT_FALSE(parsed["devices"].empty());
+}
+
+TEST(InfoCommand, MissingDeviceExitsWithTwo) {
+    const auto result = lt::run_litbench("--device no-such-gpu-xyz info");
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_NE(result.output.find("no-such-gpu-xyz"), std::string::npos) << result.output;
+}
