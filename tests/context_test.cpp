@@ -1,3 +1,6 @@
+#include <algorithm>
+
+#include <epoxy/gl.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -47,4 +50,27 @@ TEST(InfoCommand, MissingDeviceExitsWithTwo) {
     const auto result = lt::run_litbench("--device no-such-gpu-xyz info");
     EXPECT_EQ(result.exit_code, 2);
     EXPECT_NE(result.output.find("no-such-gpu-xyz"), std::string::npos) << result.output;
+}
+
+TEST(Context, GlErrorsNameTheCallAndTheStage) {
+    auto& context = lt::context();
+    glBindBuffer(GL_ARRAY_BUFFER, 987654321);  // never generated: GL_INVALID_OPERATION
+    try {
+        context.throw_pending_errors("a deliberate bad bind");
+        FAIL() << "the bad bind was not reported";
+    } catch (const litbench::DeviceError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("a deliberate bad bind"), std::string::npos) << what;
+        EXPECT_NE(what.find("glBindBuffer"), std::string::npos) << what;
+    }
+}
+
+TEST(InfoCommand, ContextBelowGl43IsAOneLineErrorWithExitTwo) {
+    // Mesa caps what it offers when told to; any other driver ignores the variable.
+    if (lt::context().info().vendor.find("Mesa") == std::string::npos) GTEST_SKIP() << "needs Mesa";
+    const auto result = lt::run_litbench("info", "MESA_GL_VERSION_OVERRIDE=3.3 MESA_GLSL_VERSION_OVERRIDE=330");
+    EXPECT_EQ(result.exit_code, 2) << result.output;
+    EXPECT_NE(result.output.find("no OpenGL 4.3+ core context on this device; it offers OpenGL 3.3"), std::string::npos)
+        << result.output;
+    EXPECT_EQ(std::count(result.output.begin(), result.output.end(), '\n'), 1) << result.output;
 }

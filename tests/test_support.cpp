@@ -25,8 +25,8 @@ GlContext& context() {
     return shared;
 }
 
-CommandResult run_litbench(const std::string& arguments) {
-    const std::string command = std::string(LITBENCH_EXE) + " " + arguments + " 2>&1";
+CommandResult run_litbench(const std::string& arguments, const std::string& environment) {
+    const std::string command = environment + " " + std::string(LITBENCH_EXE) + " " + arguments + " 2>&1";
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
     std::string output;
     std::array<char, 4096> buffer{};

@@ -18,7 +18,8 @@ struct CommandResult {
     int exit_code;
     std::string output;  // stdout and stderr together
 };
-CommandResult run_litbench(const std::string& arguments);
+// `environment` is prefixed to the command line ("NAME=value ...").
+CommandResult run_litbench(const std::string& arguments, const std::string& environment = {});
 
 // A fresh, empty folder under the system temp folder, removed at exit.
 std::filesystem::path temporary_folder(const std::string& name);

@@ -1,3 +1,5 @@
+#include <array>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -38,6 +40,18 @@ nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
     return j;
 }
 
+void print_table(const std::vector<const VariantSpec*>& shown) {
+    std::vector<std::array<std::string, 5>> rows = {{"variant", "family", "scenes", "axes", "relations"}};
+    for (const auto* v : shown)
+        rows.push_back({v->id, v->family, fmt::format("{}", fmt::join(v->scenes, ",")), axes_text(*v), relations_text(*v)});
+    std::array<std::size_t, 5> widths{};
+    for (const auto& row : rows)
+        for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+    for (const auto& row : rows)
+        fmt::print("{:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", row[0], widths[0], row[1], widths[1], row[2], widths[2], row[3],
+                   widths[3], row[4]);
+}
+
 }  // namespace
 
 Command add_list(CLI::App& app, const CommonOptions& common) {
@@ -60,10 +74,7 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
                     fmt::print("{}\n", j.dump(2));
                     return 0;
                 }
-                fmt::print("{:<34} {:<14} {:<22} {:<28} {}\n", "variant", "family", "scenes", "axes", "relations");
-                for (const auto* v : shown)
-                    fmt::print("{:<34} {:<14} {:<22} {:<28} {}\n", v->id, v->family, fmt::join(v->scenes, ","),
-                               axes_text(*v), relations_text(*v));
+                print_table(shown);
                 fmt::print("{} variants in {} families\n", shown.size(), families.size());
                 return 0;
             }};

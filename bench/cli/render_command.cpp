@@ -47,8 +47,9 @@ int render_all(GlContext& context, const Catalogue& catalogue, const DataPaths& 
         RenderOptions one = o;
         one.scene = scene.name;
         const Image image = render_case(context, catalogue, paths, to_case(one));
-        for (const char* ext : {".png", ".exr"}) write_image(std::filesystem::path(o.all_into) / (scene.name + ext), image);
-        fmt::print("{:<14} {} -> {}/{}.png, .exr\n", scene.name, scene.variant, o.all_into, scene.name);
+        const auto stem = std::filesystem::path(o.all_into) / scene.name;
+        for (const char* ext : {".png", ".exr"}) write_image(stem.string() + ext, image);
+        fmt::print("{:<14} {:<28} -> {}.png, .exr\n", scene.name, scene.variant, stem.string());
     }
     return 0;
 }

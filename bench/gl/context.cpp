@@ -140,7 +140,7 @@ struct GlContext::Impl {
             if (context != EGL_NO_CONTEXT) break;
         }
         if (context == EGL_NO_CONTEXT)
-            throw InputError("litbench needs an OpenGL 4.3+ core context; this device offers " +
+            throw InputError("no OpenGL 4.3+ core context on this device; it offers " +
                              version_offered(*cfg));
         if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
             throw DeviceError(fmt::format("eglMakeCurrent without a surface failed (EGL error 0x{:x})", eglGetError()));
