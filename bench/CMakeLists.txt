@@ -7,7 +7,12 @@ file(GLOB_RECURSE LITBENCH_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/target/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/measure/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp)
 
 add_library(litbench_lib STATIC ${LITBENCH_LIB_SOURCES})
 target_include_directories(litbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
