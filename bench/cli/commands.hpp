@@ -6,11 +6,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include "spec/catalogue.hpp"
+
 namespace litbench::cli {
 
 struct CommonOptions {
-    std::string data_root;  // --data
-    std::string device;     // --device
+    std::string data_root;                  // --data
+    std::string device;                     // --device
+    std::vector<std::string> variant_dirs;  // --variants: extra folders of variant files
 };
 
 struct Command {
@@ -21,6 +24,9 @@ struct Command {
 Command add_info(CLI::App& app, const CommonOptions& common);
 Command add_render(CLI::App& app, const CommonOptions& common);
 Command add_list(CLI::App& app, const CommonOptions& common);
+
+// The catalogue as the common options ask for it: the data root plus --variants folders.
+Catalogue load_catalogue(const CommonOptions& common);
 
 // "800x600" -> {800, 600}; InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

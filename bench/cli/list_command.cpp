@@ -22,11 +22,17 @@ std::string relations_text(const VariantSpec& v) {
     return parts.empty() ? "-" : fmt::format("{}", fmt::join(parts, "; "));
 }
 
+nlohmann::json params_json(const VariantSpec& v) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [name, p] : v.params) j[name] = {{"value", p.value}, {"min", p.min}, {"max", p.max}};
+    return j;
+}
+
 nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
     nlohmann::json j = {{"id", v.id},           {"family", v.family},          {"description", v.description},
                         {"file", v.file.string()}, {"scenes", v.scenes},          {"vertex", v.vertex},
                         {"fragment", v.fragment}, {"slots", v.slots},            {"storage", to_string(v.storage)},
-                        {"params", v.params},    {"axes", v.axes},              {"light_kinds", v.light_kinds}};
+                        {"params", params_json(v)},    {"axes", v.axes},              {"light_kinds", v.light_kinds}};
     j["relations"] = nlohmann::json::array();
     for (const auto& r : v.relations)
         j["relations"].push_back({{"kind", to_string(r.kind)},
@@ -61,7 +67,7 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--family", *family, "only this family");
     sub->add_flag("--json", *json, "print JSON");
     return {sub, [&common, family, json] {
-                const Catalogue catalogue = load_catalogue(data_paths(common.data_root));
+                const Catalogue catalogue = load_catalogue(common);
                 const auto families = catalogue.families();
                 if (!family->empty() && std::ranges::find(families, *family) == families.end())
                     throw InputError(fmt::format("unknown family '{}'; families: {}", *family, fmt::join(families, ", ")));

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
     cli::CommonOptions common;
     app.add_option("--data", common.data_root, "folder holding shaders/ and variants/ (default: the source tree)")
         ->envname("LITBENCH_DATA");
+    app.add_option("--variants", common.variant_dirs, "extra folder of variant .toml files (ids relative to it)");
     app.add_option("--device", common.device, "EGL device: index or name substring (see `litbench info`)");
 
     const std::vector<cli::Command> commands = {cli::add_info(app, common), cli::add_render(app, common),

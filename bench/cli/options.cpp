@@ -7,6 +7,11 @@
 
 namespace litbench::cli {
 
+Catalogue load_catalogue(const CommonOptions& common) {
+    std::vector<std::filesystem::path> extra(common.variant_dirs.begin(), common.variant_dirs.end());
+    return litbench::load_catalogue(data_paths(common.data_root), extra);
+}
+
 std::pair<int, int> parse_size(const std::string& text) {
     const auto x = text.find('x');
     int w = 0, h = 0;

@@ -69,7 +69,7 @@ Command add_render(CLI::App& app, const CommonOptions& common) {
     return {sub, [&common, o] {
                 if (o->output.empty() && o->all_into.empty()) throw InputError("render needs -o FILE (or --all FOLDER)");
                 const DataPaths paths = data_paths(common.data_root);
-                const Catalogue catalogue = load_catalogue(paths);
+                const Catalogue catalogue = load_catalogue(common);
                 if (!o->all_into.empty() && (!o->scene.empty() || !o->variant.empty()))
                     throw InputError("--all renders every scene with its own variant: drop --scene and --variant");
                 RenderCase request = to_case(*o);

@@ -57,6 +57,13 @@ int light_capacity(const VariantSpec& variant, const GlLimits& limits) {
     return 0;
 }
 
+void require_light_capacity(const VariantSpec& variant, int count, const GlLimits& limits) {
+    const int capacity = light_capacity(variant, limits);
+    if (count > capacity)
+        throw InputError(fmt::format("variant '{}' ({} storage) holds at most {} lights on this device; asked for {}",
+                                     variant.id, to_string(variant.storage), capacity, count));
+}
+
 std::vector<float> pack_lights(const std::vector<EyeLight>& lights) {
     std::vector<float> packed;
     packed.reserve(lights.size() * packed_vec4s * 4);
@@ -79,10 +86,7 @@ LightUpload::LightUpload(const ShaderProgram& program, const VariantSpec& varian
                          const GlLimits& limits)
     : storage_(variant.storage) {
     const int count = static_cast<int>(lights.size());
-    const int capacity = light_capacity(variant, limits);
-    if (count > capacity)
-        throw InputError(fmt::format("variant '{}' ({} storage) holds at most {} lights on this device; asked for {}",
-                                     variant.id, to_string(variant.storage), capacity, count));
+    require_light_capacity(variant, count, limits);
     set_uniform(program, "LightCount", glm::vec4(static_cast<float>(count)));
     switch (storage_) {
         case LightStorage::uniform:

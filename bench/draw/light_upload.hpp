@@ -15,10 +15,12 @@ namespace litbench {
 
 // How many lights `variant` can hold on this device, from the GL limits.
 int light_capacity(const VariantSpec& variant, const GlLimits& limits);
+// InputError naming the storage and its limit when `count` does not fit:
+// checked before compiling, so an oversized array is never a GL error.
+void require_light_capacity(const VariantSpec& variant, int count, const GlLimits& limits);
 
 class LightUpload {
 public:
-    // Throws InputError when the lights exceed light_capacity: never a GL error.
     LightUpload(const ShaderProgram& program, const VariantSpec& variant, const std::vector<EyeLight>& lights,
                 const GlLimits& limits);
     void bind() const;  // buffer storages: attach to binding 0

@@ -29,6 +29,7 @@ Image render_case(GlContext& context, const Catalogue& catalogue, const DataPath
     const VariantSpec& variant = catalogue.variant(c.variant);
     const Scene scene = build_scene(catalogue.scene(c.scene),
                                     {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
+    require_light_capacity(variant, static_cast<int>(scene.lights.size()), context.info().limits);
     const ProgramCase program_case{.light_count = static_cast<int>(scene.lights.size()),
                                    .max_lights = light_capacity(variant, context.info().limits),
                                    .params = c.params};

@@ -26,10 +26,15 @@ std::string glsl_number(double value) {
 
 Defines variant_defines(const VariantSpec& variant, const ProgramCase& program_case) {
     Defines defines = variant.defines;
-    std::map<std::string, double> params = variant.params;
+    std::map<std::string, double> params;
+    for (const auto& [name, p] : variant.params) params[name] = p.value;
     for (const auto& [name, value] : program_case.params) {
-        if (!params.contains(name))
+        const auto it = variant.params.find(name);
+        if (it == variant.params.end())
             throw InputError(fmt::format("{}: variant '{}' has no parameter '{}' to set", variant.file.string(), variant.id, name));
+        if (value < it->second.min || value > it->second.max)
+            throw InputError(fmt::format("{}: parameter '{}' must be within [{}, {}], got {}", variant.file.string(), name,
+                                         it->second.min, it->second.max, value));
         params[name] = value;
     }
     for (const auto& [name, value] : params) defines.emplace_back(upper(name), glsl_number(value));

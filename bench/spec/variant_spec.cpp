@@ -84,6 +84,42 @@ void read_relations(const TableReader& root, VariantSpec& v) {
     }
 }
 
+// Axis values are kept as text (they become --set values); each axis checks its range here.
+std::string axis_value(const TableReader& t, const std::map<std::string, VariantParam>& params, const std::string& axis,
+                       const toml::node& value) {
+    if (axis == "size") {
+        const auto text = value.value<std::string>();
+        const auto x = text ? text->find('x') : std::string::npos;
+        if (!value.is_string() || x == std::string::npos || std::atoi(text->c_str()) <= 0 || std::atoi(text->c_str() + x + 1) <= 0)
+            t.fail_at(value, axis, "size values are strings like \"800x600\" with positive sides");
+        return *text;
+    }
+    if (!(value.is_integer() || value.is_floating_point())) t.fail_at(value, axis, "axis values must be numbers");
+    const double number = *value.value<double>();
+    const bool integral = axis == "lights" || axis == "tessellation";
+    if (integral && (!value.is_integer() || number < (axis == "lights" ? 0 : 1)))
+        t.fail_at(value, axis, fmt::format("{} values must be integers of at least {}", axis, axis == "lights" ? 0 : 1));
+    if (const auto param = params.find(axis); param != params.end() && (number < param->second.min || number > param->second.max))
+        t.fail_at(value, axis, fmt::format("{} must be within [{}, {}], got {}", axis, param->second.min, param->second.max, number));
+    return value.is_integer() ? std::to_string(*value.value<std::int64_t>()) : fmt::format("{}", number);
+}
+
+// `name = 4`, or `name = { value = 4, min = 1, max = 256 }`.
+VariantParam read_param(const TableReader& t, const std::string& name) {
+    VariantParam p;
+    const auto bounded = t.node(name).is_table() ? t.table(name) : std::nullopt;
+    if (!bounded) {
+        p.value = t.number(name);
+        return p;
+    }
+    p.value = bounded->number("value");
+    p.min = bounded->number("min", p.min);
+    p.max = bounded->number("max", p.max);
+    if (p.value < p.min || p.value > p.max) bounded->fail("value", fmt::format("must be within [{}, {}]", p.min, p.max));
+    bounded->finish();
+    return p;
+}
+
 void read_axes(const TableReader& t, VariantSpec& v) {
     for (const std::string& name : t.keys()) {
         const bool is_param = v.params.contains(name);
@@ -92,12 +128,7 @@ void read_axes(const TableReader& t, VariantSpec& v) {
         const toml::array* values = t.node(name).as_array();
         if (values == nullptr || values->empty()) t.fail(name, "expected a non-empty array of values");
         auto& out = v.axes[name];
-        for (const toml::node& value : *values) {
-            if (auto s = value.value<std::string>(); s && value.is_string()) out.push_back(*s);
-            else if (auto i = value.value<std::int64_t>(); i && value.is_integer()) out.push_back(std::to_string(*i));
-            else if (auto d = value.value<double>()) out.push_back(fmt::format("{}", *d));
-            else t.fail_at(value, name, "axis values must be numbers or strings");
-        }
+        for (const toml::node& value : *values) out.push_back(axis_value(t, v.params, name, value));
     }
 }
 
@@ -146,7 +177,7 @@ VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, co
         if (std::ranges::find(known_features, f) == known_features.end())
             t.fail("requires", fmt::format("unknown feature '{}'; known: fog, light_ring, spot", f));
     if (const auto params = t.table("params"))
-        for (const std::string& name : params->keys()) v.params[name] = params->number(name);
+        for (const std::string& name : params->keys()) v.params[name] = read_param(*params, name);
     if (const auto axes = t.table("axes")) read_axes(*axes, v);
     read_relations(t, v);
     v.may_be_blank = t.boolean("may_be_blank", false);

@@ -33,6 +33,12 @@ struct Relation {
     std::string file_line;  // where it was declared, for error messages
 };
 
+// A knob injected as an UPPERCASE #define, with the range it is valid in.
+struct VariantParam {
+    double value = 0;
+    double min = -1e300, max = 1e300;
+};
+
 struct VariantSpec {
     std::string id;
     std::filesystem::path file;
@@ -47,7 +53,7 @@ struct VariantSpec {
     int vec4s_per_light = 4;            // default-block cost, for the light-count limit
     std::vector<std::string> light_kinds{"directional", "point"};  // what it can shade
     std::vector<std::string> requires_features;                    // fog, light_ring, spot
-    std::map<std::string, double> params;                           // injected as UPPERCASE defines
+    std::map<std::string, VariantParam> params;                     // injected as UPPERCASE defines
     std::map<std::string, std::vector<std::string>> axes;          // sweep axes and their values
     std::vector<Relation> relations;
     bool may_be_blank = false;
