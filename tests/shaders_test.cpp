@@ -4,6 +4,7 @@
 
 #include "draw/light_upload.hpp"
 #include "program/variant_program.hpp"
+#include "reference/gbuffer.hpp"
 #include "test_support.hpp"
 
 using namespace litbench;
@@ -20,6 +21,10 @@ TEST(Shaders, EveryFileCompilesInSomeVariant) {
         for (const auto* s : {&sources.vertex, &sources.fragment})
             for (const auto& f : s->files) compiled.insert(std::filesystem::weakly_canonical(f));
     }
+    // The G-buffer pass of the float64 reference is the one program outside the catalogue.
+    const Scene scene = build_scene(lt::catalogue().scene("perfragment"), {.width = 8, .height = 8});
+    ASSERT_NO_THROW(render_gbuffer(lt::context(), scene, lt::data()));
+    compiled.insert(std::filesystem::weakly_canonical(lt::data().shaders() / "gbuffer.frag"));
     for (const auto& entry : std::filesystem::recursive_directory_iterator(lt::data().shaders())) {
         const auto ext = entry.path().extension();
         if (ext != ".glsl" && ext != ".vert" && ext != ".frag") continue;

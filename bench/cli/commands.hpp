@@ -24,6 +24,8 @@ struct Command {
 Command add_info(CLI::App& app, const CommonOptions& common);
 Command add_render(CLI::App& app, const CommonOptions& common);
 Command add_list(CLI::App& app, const CommonOptions& common);
+Command add_check(CLI::App& app, const CommonOptions& common);
+Command add_diff(CLI::App& app, const CommonOptions& common);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);

@@ -1,9 +1,8 @@
-#include <array>
-
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/table.hpp"
 #include "core/error.hpp"
 #include "spec/catalogue.hpp"
 
@@ -47,15 +46,9 @@ nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
 }
 
 void print_table(const std::vector<const VariantSpec*>& shown) {
-    std::vector<std::array<std::string, 5>> rows = {{"variant", "family", "scenes", "axes", "relations"}};
-    for (const auto* v : shown)
-        rows.push_back({v->id, v->family, fmt::format("{}", fmt::join(v->scenes, ",")), axes_text(*v), relations_text(*v)});
-    std::array<std::size_t, 5> widths{};
-    for (const auto& row : rows)
-        for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
-    for (const auto& row : rows)
-        fmt::print("{:<{}}  {:<{}}  {:<{}}  {:<{}}  {}\n", row[0], widths[0], row[1], widths[1], row[2], widths[2], row[3],
-                   widths[3], row[4]);
+    Table table({"variant", "family", "scenes", "axes", "relations"});
+    for (const auto* v : shown) table.add({v->id, v->family, fmt::format("{}", fmt::join(v->scenes, ",")), axes_text(*v), relations_text(*v)});
+    table.print();
 }
 
 }  // namespace

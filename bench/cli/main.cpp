@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
     app.add_option("--device", common.device, "EGL device: index or name substring (see `litbench info`)");
 
     const std::vector<cli::Command> commands = {cli::add_info(app, common), cli::add_render(app, common),
-                                                cli::add_list(app, common)};
+                                                cli::add_list(app, common),  cli::add_check(app, common),
+                                                cli::add_diff(app, common)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -3,9 +3,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
-#include "draw/scene_renderer.hpp"
 #include "program/variant_program.hpp"
-#include "target/render_target.hpp"
 
 namespace litbench {
 
@@ -24,23 +22,40 @@ RenderCase resolve_case(const Catalogue& catalogue, RenderCase request) {
     return request;
 }
 
-Image render_case(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, const RenderCase& request) {
-    const RenderCase c = resolve_case(catalogue, request);
-    const VariantSpec& variant = catalogue.variant(c.variant);
-    const Scene scene = build_scene(catalogue.scene(c.scene),
-                                    {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
-    require_light_capacity(variant, static_cast<int>(scene.lights.size()), context.info().limits);
-    const ProgramCase program_case{.light_count = static_cast<int>(scene.lights.size()),
-                                   .max_lights = light_capacity(variant, context.info().limits),
-                                   .params = c.params};
-    auto program = std::make_shared<const ShaderProgram>(variant_sources(variant, paths, program_case));
-    const RenderTarget target(c.width, c.height);
-    target.bind();
-    const SceneRenderer renderer(scene, variant, program, context.info().limits);
-    renderer.draw_frame();
-    Image image = target.read();
-    context.throw_pending_errors(fmt::format("drawing scene '{}' with variant '{}'", c.scene, c.variant));
+PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, const GlLimits& limits, RenderCase request) {
+    PreparedCase p;
+    p.request = resolve_case(catalogue, std::move(request));
+    const RenderCase& c = p.request;
+    p.variant = &catalogue.variant(c.variant);
+    p.scene = build_scene(catalogue.scene(c.scene),
+                          {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
+    const int light_count = static_cast<int>(p.scene.lights.size());
+    require_light_capacity(*p.variant, light_count, limits);
+    const ProgramCase program_case{.light_count = light_count, .max_lights = light_capacity(*p.variant, limits), .params = c.params};
+    p.defines = variant_defines(*p.variant, program_case);
+    p.sources = variant_sources(*p.variant, paths, program_case);
+    return p;
+}
+
+CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared)
+    : context_(&context), prepared_(&prepared), target_(prepared.request.width, prepared.request.height) {
+    target_.bind();
+    auto program = std::make_shared<const ShaderProgram>(prepared.sources);
+    renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits);
+}
+
+Image CaseRenderer::read() const {
+    Image image = target_.read();
+    context_->throw_pending_errors(
+        fmt::format("drawing scene '{}' with variant '{}'", prepared_->request.scene, prepared_->request.variant));
     return image;
+}
+
+Image render_case(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, const RenderCase& request) {
+    const PreparedCase prepared = prepare_case(catalogue, paths, context.info().limits, request);
+    const CaseRenderer renderer(context, prepared);
+    renderer.draw_frame();
+    return renderer.read();
 }
 
 }  // namespace litbench

@@ -1,13 +1,18 @@
 #pragma once
-// The one way through for a single image: scene file + variant file ->
-// program -> render target -> float image.
+// The one way through: scene file + variant file -> program -> render target
+// -> float image. prepare_case does everything that needs no GL (and so
+// reports input errors before any GL work); CaseRenderer owns the GL side and
+// can draw the same case many times (the harness does).
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "draw/scene_renderer.hpp"
 #include "gl/context.hpp"
 #include "image/image.hpp"
 #include "spec/catalogue.hpp"
+#include "target/render_target.hpp"
 
 namespace litbench {
 
@@ -21,9 +26,32 @@ struct RenderCase {
     std::map<std::string, double> params;
 };
 
+struct PreparedCase {
+    RenderCase request;  // blanks filled
+    const VariantSpec* variant = nullptr;
+    Scene scene;
+    Defines defines;
+    ProgramSources sources;
+};
+
 // Fills the blanks of `request` from the catalogue and checks the variant
 // applies to the scene (InputError naming why not).
 RenderCase resolve_case(const Catalogue& catalogue, RenderCase request);
+
+PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, const GlLimits& limits, RenderCase request);
+
+class CaseRenderer {
+public:
+    CaseRenderer(GlContext& context, const PreparedCase& prepared);
+    void draw_frame() const { renderer_->draw_frame(); }
+    Image read() const;  // also turns pending GL errors into a DeviceError
+
+private:
+    GlContext* context_;
+    const PreparedCase* prepared_;
+    RenderTarget target_;
+    std::unique_ptr<SceneRenderer> renderer_;
+};
 
 Image render_case(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, const RenderCase& request);
 

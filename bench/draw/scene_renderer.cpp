@@ -16,16 +16,6 @@ SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std
     set_uniform(*program_, "ProjectionMatrix", scene.projection);
 }
 
-void SceneRenderer::set_mesh_uniforms(const PlacedMesh& mesh) const {
-    set_uniform(*program_, "ModelViewMatrix", mesh.model_view);
-    set_uniform(*program_, "NormalMatrix", mesh.normal_matrix);
-    set_uniform(*program_, "MVP", mesh.mvp);
-    set_uniform(*program_, "Material.Ka", glm::vec4(mesh.material.ka, 0));
-    set_uniform(*program_, "Material.Kd", glm::vec4(mesh.material.kd, 0));
-    set_uniform(*program_, "Material.Ks", glm::vec4(mesh.material.ks, 0));
-    set_uniform(*program_, "Material.Shininess", glm::vec4(mesh.material.shininess));
-}
-
 void SceneRenderer::draw_frame() const {
     const glm::vec3 c = scene_->spec.clear_color;
     glClearColor(c.r, c.g, c.b, 1);
@@ -33,7 +23,7 @@ void SceneRenderer::draw_frame() const {
     glUseProgram(program_->id());
     lights_.bind();
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
-        set_mesh_uniforms(scene_->meshes[i]);
+        set_mesh_uniforms(*program_, scene_->meshes[i]);
         meshes_[i].draw();
     }
 }

@@ -21,8 +21,6 @@ public:
     const ShaderProgram& program() const { return *program_; }
 
 private:
-    void set_mesh_uniforms(const PlacedMesh& mesh) const;
-
     const Scene* scene_;
     std::shared_ptr<const ShaderProgram> program_;
     std::vector<GpuMesh> meshes_;

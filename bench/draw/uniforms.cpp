@@ -32,4 +32,14 @@ void set_uniform(const ShaderProgram& program, const std::string& name, const gl
     if (slot.location >= 0) glProgramUniformMatrix3fv(program.id(), slot.location, 1, GL_FALSE, glm::value_ptr(value));
 }
 
+void set_mesh_uniforms(const ShaderProgram& program, const PlacedMesh& mesh) {
+    set_uniform(program, "ModelViewMatrix", mesh.model_view);
+    set_uniform(program, "NormalMatrix", mesh.normal_matrix);
+    set_uniform(program, "MVP", mesh.mvp);
+    set_uniform(program, "Material.Ka", glm::vec4(mesh.material.ka, 0));
+    set_uniform(program, "Material.Kd", glm::vec4(mesh.material.kd, 0));
+    set_uniform(program, "Material.Ks", glm::vec4(mesh.material.ks, 0));
+    set_uniform(program, "Material.Shininess", glm::vec4(mesh.material.shininess));
+}
+
 }  // namespace litbench

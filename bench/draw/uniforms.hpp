@@ -8,11 +8,15 @@
 #include <glm/vec4.hpp>
 
 #include "program/program.hpp"
+#include "scene/scene.hpp"
 
 namespace litbench {
 
 void set_uniform(const ShaderProgram& program, const std::string& name, glm::vec4 value);
 void set_uniform(const ShaderProgram& program, const std::string& name, const glm::mat4& value);
 void set_uniform(const ShaderProgram& program, const std::string& name, const glm::mat3& value);
+
+// The cookbook's per-draw uniforms: ModelViewMatrix, NormalMatrix, MVP and Material.
+void set_mesh_uniforms(const ShaderProgram& program, const PlacedMesh& mesh);
 
 }  // namespace litbench

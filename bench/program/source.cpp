@@ -58,13 +58,29 @@ struct Assembler {
         stack.pop_back();
     }
 
+    void add_reference_terms(const fs::path& path, int line, const std::string& terms) {
+        std::istringstream in(terms);
+        for (std::string term; in >> term;) {
+            const auto eq = term.find('=');
+            if (eq == std::string::npos)
+                throw InputError(fmt::format("{}:{}: litbench-reference terms are key=value, got '{}'", path.string(), line, term));
+            const std::string key = term.substr(0, eq), value = term.substr(eq + 1);
+            const auto [it, inserted] = out.reference_terms.emplace(key, value);
+            if (!inserted && it->second != value)
+                throw InputError(fmt::format("{}:{}: reference term {}={} contradicts {}={} from another piece", path.string(),
+                                             line, key, value, key, it->second));
+        }
+    }
+
     void emit(const fs::path& path, const std::vector<std::string>& lines) {
         static const std::regex include_line(R"(^\s*#\s*include\s+"([^"]+)\"\s*$)");
+        static const std::regex reference_line(R"(^\s*//\s*litbench-reference:\s*(.*)$)");
         const int index = file_index(path);
         out.text += fmt::format("#line 1 {}\n", index);
         for (std::size_t i = 0; i < lines.size(); ++i) {
             std::smatch match;
             const int line_number = static_cast<int>(i) + 1;
+            if (std::regex_match(lines[i], match, reference_line)) add_reference_terms(path, line_number, match[1]);
             if (std::regex_match(lines[i], match, include_line)) {
                 include(resolve(match[1], path, line_number), path, line_number);
                 out.text += fmt::format("#line {} {}\n", line_number + 1, index);

@@ -16,6 +16,9 @@ using SlotFiles = std::map<std::string, std::string>;             // slot name -
 struct AssembledSource {
     std::string text;
     std::vector<std::filesystem::path> files;  // GLSL source-string number -> file
+    // `// litbench-reference: key=value ...` lines of the included pieces: the
+    // formulas the float64 reference must evaluate for this program.
+    std::map<std::string, std::string> reference_terms;
 
     // "shaders/x.glsl:12: <message>" for a driver log line "0:12(5): <message>"
     // (Mesa) or "0(12) : <message>" (NVIDIA); other lines pass through.

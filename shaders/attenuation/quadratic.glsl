@@ -1,3 +1,4 @@
+// litbench-reference: attenuation=quadratic
 // Point-light falloff 1 / (Kc + Kl d + Kq d^2) (REFERENCE.md section 2);
 // directional lights (w = 0) are never attenuated.
 float attenuation(int i, vec3 p_eye) {

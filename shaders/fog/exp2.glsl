@@ -1,3 +1,4 @@
+// litbench-reference: fog=exp2
 // Exponential-squared fog: f = e^(-(density * d)^2), a clearer near field.
 #include "common/fog_uniforms.glsl"
 vec3 apply_fog(vec3 color, vec3 p_eye) {

@@ -1,3 +1,4 @@
+// litbench-reference: fog=linear_radial
 // Linear fog on the true distance to the eye, length(P), instead of |z|:
 // no fog shift towards the screen edges when the camera turns.
 #include "common/fog_uniforms.glsl"

@@ -1,3 +1,4 @@
+// litbench-reference: fog=linear_z
 // Lecture: f = (dmax - |z|) / (dmax - dmin), clamped; color = mix(Fog.Color, shade, f).
 #include "common/fog_uniforms.glsl"
 vec3 apply_fog(vec3 color, vec3 p_eye) {

@@ -1,3 +1,4 @@
+// litbench-reference: model=phong_sum
 // Lecture: ambient + L * (diffuse + spec), specular only where s.n > 0,
 // summed over the lights ("P_F = P_L1 + P_L2 + P_L3"), ambient per light.
 vec3 shade(vec3 p_eye, vec3 n) {

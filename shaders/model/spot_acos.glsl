@@ -1,3 +1,4 @@
+// litbench-reference: model=spot_hard
 // Lecture, blinnPhongSpot: angle = acos(cosAng); lit when angle < Cutoff,
 // scaled by cosAng^Exponent. acos of a dot rounded above 1 is NaN, which makes
 // both comparisons false: a dark pixel can appear on the cone's axis.

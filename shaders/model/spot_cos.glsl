@@ -1,3 +1,4 @@
+// litbench-reference: model=spot_hard
 // Spot test without acos: cosAng > cos(Cutoff), the cosine computed once on
 // the host (REFERENCE.md section 2). Same cone, no transcendental per fragment.
 vec3 shade(vec3 p_eye, vec3 n) {

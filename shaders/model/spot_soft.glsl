@@ -1,3 +1,4 @@
+// litbench-reference: model=spot_soft
 // Soft-edged spot: full strength inside the inner cone, a linear ramp in
 // cosine to the cutoff: clamp((cosAng - cosOuter) / (cosInner - cosOuter), 0, 1).
 // Approximates the hard cone by design.

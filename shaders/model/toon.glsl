@@ -1,3 +1,4 @@
+// litbench-reference: model=toon
 // Lecture, "Toon shading implementation": ambient plus banded diffuse,
 // floor(sDotN * levels) / levels; no specular. sDotN = 1 exactly reaches a
 // (levels+1)-th band.

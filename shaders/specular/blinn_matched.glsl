@@ -1,3 +1,4 @@
+// litbench-reference: specular=blinn4
 // Blinn-Phong with the exponent scaled by 4: a highlight about the size of
 // Phong's with exponent f (REFERENCE.md section 2).
 float specular_term(vec3 s, vec3 n, vec3 v, float shininess) {

@@ -1,0 +1,24 @@
+#pragma once
+// Aligned plain-text tables and progress lines for the terminal.
+#include <string>
+#include <vector>
+
+#include "compare/catalogue_check.hpp"
+
+namespace litbench::cli {
+
+class Table {
+public:
+    explicit Table(std::vector<std::string> header) : rows_{std::move(header)} {}
+    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+    void print() const;
+
+private:
+    std::vector<std::vector<std::string>> rows_;
+};
+
+// On a terminal: one line rewritten in place; otherwise nothing (tables follow).
+Progress progress_printer();
+void end_progress();  // clears the progress line, if any
+
+}  // namespace litbench::cli

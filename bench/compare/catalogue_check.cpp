@@ -1,0 +1,81 @@
+#include "compare/catalogue_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <regex>
+
+#include <fmt/core.h>
+
+#include "compare/heatmap.hpp"
+#include "draw/render_case.hpp"
+#include "reference/reference_cache.hpp"
+
+namespace litbench {
+namespace {
+
+std::string file_stem(const std::string& variant, const std::string& scene) {
+    std::string stem = variant + "@" + scene;
+    std::ranges::replace(stem, '/', '_');
+    return stem;
+}
+
+void write_images(const std::filesystem::path& dir, const std::string& stem, const Image& image) {
+    write_image(dir / (stem + ".png"), image);
+    write_image(dir / (stem + ".exr"), image);
+}
+
+}  // namespace
+
+bool CheckReport::pass() const {
+    for (const auto& v : variants)
+        if (!v.gates.pass) return false;
+    for (const auto& p : pairs)
+        if (p.gated() && !p.verdict.pass) return false;
+    return true;
+}
+
+CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
+                            const CheckOptions& options, const Progress& progress) {
+    const std::regex filter(options.filter.empty() ? ".*" : options.filter);
+    CheckReport report;
+    ReferenceCache references(context, paths);
+    std::map<std::pair<std::string, std::string>, Image> images;  // (variant, scene)
+
+    for (const VariantSpec& v : catalogue.variants()) {
+        if (!std::regex_search(v.id, filter)) continue;
+        for (const std::string& scene : v.scenes) {
+            const PreparedCase prepared = prepare_case(catalogue, paths, context.info().limits,
+                                                       {.scene = scene, .variant = v.id, .width = options.width, .height = options.height});
+            const CaseRenderer renderer(context, prepared);
+            renderer.draw_frame();
+            Image image = renderer.read();
+            VariantCheck check{v.id, scene, gate_image(image, v.may_be_blank), reference_error(image, references.reference(prepared))};
+            if (options.images_dir) write_images(*options.images_dir, file_stem(v.id, scene), image);
+            if (progress) progress(fmt::format("rendered {} on {}", v.id, scene));
+            report.variants.push_back(std::move(check));
+            images.emplace(std::pair{v.id, scene}, std::move(image));
+        }
+    }
+    for (const VariantSpec& v : catalogue.variants())
+        for (const Relation& r : v.relations)
+            for (const std::string& scene : v.scenes) {
+                const auto a = images.find({v.id, scene});
+                const auto b = images.find({r.other, scene});
+                if (a == images.end() || b == images.end()) continue;  // filtered out, or no shared scene
+                PairCheck pair{v.id, r.other, scene, r.kind, {}};
+                pair.verdict = r.kind == RelationKind::must_differ ? check_must_differ(a->second, b->second)
+                                                                   : check_identical(a->second, b->second, r.tolerance);
+                if (options.images_dir) {
+                    // The scale (the difference drawn brightest) is in the name: heatmaps are only comparable with it.
+                    const double max = pair.verdict.diff.max_abs;
+                    const double scale = std::isfinite(max) ? std::max(max, 1e-7) : 1.0;
+                    const std::string name = fmt::format("{}--vs--{}.heat-{:.1e}.png", file_stem(v.id, scene), file_stem(r.other, scene), scale);
+                    write_heatmap(*options.images_dir / name, a->second, b->second, scale);
+                }
+                report.pairs.push_back(std::move(pair));
+            }
+    return report;
+}
+
+}  // namespace litbench

@@ -1,0 +1,166 @@
+#include "reference/reference_shading.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/core.h>
+#include <glm/glm.hpp>
+
+#include "core/error.hpp"
+
+namespace litbench {
+namespace {
+
+using glm::dvec3;
+
+struct Term {
+    const char* key;
+    std::string ReferenceModel::*field;
+    std::vector<std::string> values;
+};
+
+const Term terms[] = {
+    {"model", &ReferenceModel::model, {"phong_sum", "spot_hard", "spot_soft", "toon"}},
+    {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
+    {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic"}},
+    {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2"}},
+};
+
+void apply_terms(const AssembledSource& source, ReferenceModel& model) {
+    for (const auto& [key, value] : source.reference_terms) {
+        const auto term = std::ranges::find_if(terms, [&](const Term& t) { return key == t.key; });
+        if (term == std::end(terms))
+            throw InputError(fmt::format("{}: unknown litbench-reference term '{}'", source.files.front().string(), key));
+        if (std::ranges::find(term->values, value) == term->values.end())
+            throw InputError(fmt::format("{}: the reference has no {} formula '{}'", source.files.front().string(), key, value));
+        model.*(term->field) = value;
+    }
+}
+
+dvec3 d3(const glm::vec3& v) { return dvec3(v); }
+
+double specular_term(const ReferenceModel& m, const dvec3& s, const dvec3& n, const dvec3& v, double shininess) {
+    if (m.specular == "phong") {
+        const dvec3 r = -s + 2.0 * glm::dot(s, n) * n;
+        return std::pow(std::max(glm::dot(r, v), 0.0), shininess);
+    }
+    const dvec3 h = glm::normalize(v + s);
+    return std::pow(std::max(glm::dot(h, n), 0.0), m.specular == "blinn4" ? 4.0 * shininess : shininess);
+}
+
+double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& p) {
+    if (m.attenuation == "none" || light.position.w == 0) return 1;
+    const double d = glm::length(dvec3(light.position) - p);
+    const dvec3 k = d3(light.attenuation);
+    return 1.0 / (k.x + k.y * d + k.z * d * d);
+}
+
+// Angular scale of a spot, and whether the fragment is inside the hard cone.
+double spot_scale(const ReferenceModel& m, const EyeLight& light, const dvec3& s, bool& lit) {
+    const double cos_angle = glm::dot(-s, glm::normalize(d3(light.spot_direction)));
+    if (m.model == "spot_hard") {
+        lit = std::acos(std::clamp(cos_angle, -1.0, 1.0)) < static_cast<double>(light.spot_cutoff_rad);
+        return lit ? std::pow(cos_angle, static_cast<double>(light.spot_exponent)) : 0.0;
+    }
+    lit = true;
+    const double outer = light.spot_cos_cutoff, inner = light.spot_cos_inner;
+    const double edge = std::clamp((cos_angle - outer) / (inner - outer), 0.0, 1.0);
+    return edge * std::pow(std::max(cos_angle, 0.0), static_cast<double>(light.spot_exponent));
+}
+
+dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, const dvec3& p, const dvec3& n) {
+    const dvec3 v = glm::normalize(-p);
+    dvec3 color(0);
+    for (const EyeLight& light : scene.lights) {
+        const dvec3 s = glm::normalize(dvec3(light.position) - p * static_cast<double>(light.position.w));
+        const double s_dot_n = std::max(glm::dot(s, n), 0.0);
+        const dvec3 ambient = d3(light.la) * d3(mat.ka);
+        const double falloff = attenuation(m, light, p);
+        if (m.model == "toon") {
+            const double bands = std::floor(s_dot_n * m.toon_levels) / m.toon_levels;
+            color += ambient + falloff * d3(light.ld) * (d3(mat.kd) * bands);
+            continue;
+        }
+        bool lit = true;
+        const double scale = m.model == "phong_sum" ? 1.0 : spot_scale(m, light, s, lit);
+        const dvec3 diffuse = lit ? d3(mat.kd) * s_dot_n : dvec3(0);
+        const dvec3 spec = lit && s_dot_n > 0 ? d3(mat.ks) * specular_term(m, s, n, v, mat.shininess) : dvec3(0);
+        color += ambient + scale * falloff * (d3(light.ld) * diffuse + d3(light.ls) * spec);
+    }
+    return color;
+}
+
+dvec3 apply_fog(const ReferenceModel& m, const FogSpec& fog, const dvec3& color, const dvec3& p) {
+    if (m.fog == "none") return color;
+    double f = 0;
+    if (m.fog == "linear_z" || m.fog == "linear_radial") {
+        const double dist = m.fog == "linear_z" ? std::abs(p.z) : glm::length(p);
+        f = std::clamp((double(fog.max_dist) - dist) / (double(fog.max_dist) - double(fog.min_dist)), 0.0, 1.0);
+    } else {
+        const double dd = double(fog.density) * glm::length(p);
+        f = m.fog == "exp" ? std::exp(-dd) : std::exp(-dd * dd);
+    }
+    return d3(fog.color) * (1 - f) + color * f;
+}
+
+}  // namespace
+
+std::string ReferenceModel::key() const { return fmt::format("{}/{}/{}/{}/{}", model, specular, attenuation, fog, toon_levels); }
+
+ReferenceModel reference_model(const ProgramSources& sources, const Defines& defines) {
+    ReferenceModel model;
+    apply_terms(sources.vertex, model);
+    apply_terms(sources.fragment, model);
+    for (const auto& [name, value] : defines)
+        if (name == "TOON_LEVELS") model.toon_levels = std::stoi(value);
+    return model;
+}
+
+ReferenceImage reference_image(const GBuffer& g, const Scene& scene, const ReferenceModel& model) {
+    ReferenceImage out{g.width, g.height, std::vector<double>(static_cast<std::size_t>(g.width) * g.height * 3)};
+    const dvec3 clear = d3(scene.spec.clear_color);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(g.width) * g.height; ++i) {
+        dvec3 c = clear;
+        if (g.covered(i)) {
+            const dvec3 p(g.position[i * 4], g.position[i * 4 + 1], g.position[i * 4 + 2]);
+            const dvec3 n = glm::normalize(dvec3(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]));
+            const auto& mesh = scene.meshes[static_cast<std::size_t>(g.position[i * 4 + 3])];
+            c = apply_fog(model, scene.spec.fog, shade(model, scene, mesh.material, p, n), p);
+        }
+        for (int k = 0; k < 3; ++k) out.rgb[i * 3 + static_cast<std::size_t>(k)] = c[k];
+    }
+    return out;
+}
+
+ReferenceError reference_error(const Image& image, const ReferenceImage& reference) {
+    if (image.width != reference.width || image.height != reference.height)
+        throw InputError(fmt::format("image {}x{} against a {}x{} reference", image.width, image.height, reference.width,
+                                     reference.height));
+    ReferenceError e;
+    std::vector<double> errors;
+    errors.reserve(reference.rgb.size());
+    double sum = 0, sum_sq = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double value = image.at(x, y, c);
+                const std::size_t i = (static_cast<std::size_t>(y) * image.width + x) * 3 + static_cast<std::size_t>(c);
+                double err = std::abs(value - reference.rgb[i]);
+                if (!std::isfinite(value)) ++e.nonfinite, err = std::numeric_limits<double>::infinity();
+                if (err > e.max_abs || e.max_x < 0) e.max_abs = err, e.max_x = x, e.max_y = y;
+                sum += err;
+                sum_sq += err * err;
+                errors.push_back(err);
+            }
+    const double n = static_cast<double>(errors.size());
+    e.mean_abs = sum / n;
+    e.rms = std::sqrt(sum_sq / n);
+    e.psnr_db = e.rms > 0 ? -20 * std::log10(e.rms) : std::numeric_limits<double>::infinity();
+    const auto p99 = errors.begin() + static_cast<std::ptrdiff_t>(0.99 * (n - 1));
+    std::nth_element(errors.begin(), p99, errors.end());
+    e.p99_abs = *p99;
+    return e;
+}
+
+}  // namespace litbench
