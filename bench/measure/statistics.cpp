@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -212,6 +211,7 @@ Ratio median_ratio(std::span<const double> a, std::span<const double> b, double 
     std::vector<double> a_scratch(a.size()), b_scratch(b.size()), ratios;
     ratios.reserve(resamples);
     for (int i = 0; i < resamples; ++i) {
+        // Two statements: within one expression the order of the draws would be the compiler's.
         const double numerator = resampled_median(a, a_scratch);
         ratios.push_back(numerator / resampled_median(b, b_scratch));
     }

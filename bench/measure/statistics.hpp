@@ -2,7 +2,8 @@
 // Robust statistics for timing samples. Frame timings are skewed and
 // heavy-tailed (preemption, clock changes), so everything here is built on
 // medians and ranks rather than on means and normality. Every function throws
-// InputError on an empty or non-finite sample set.
+// InputError on an empty or non-finite sample set, except the _of_sorted forms,
+// whose callers keep checked samples and which only assert.
 #include <cstddef>
 #include <span>
 #include <vector>

@@ -14,6 +14,8 @@ namespace {
 constexpr double noise_confidence = 0.95;
 constexpr double settled_band = 0.05;
 constexpr double settled_window_fraction = 0.2;
+// Noise now over noise at a quarter of the samples; 0.5 for a stable distribution.
+constexpr double settled_quarter_ratio = 0.8;
 
 }  // namespace
 
@@ -61,7 +63,10 @@ StopDecision StoppingRule::add(double sample, double elapsed_s) {
 bool StoppingRule::settled() const {
     const std::size_t n = samples_.size();
     const double current = noise_history_.back().second;
-    if (n < 2 * settings_.min_samples || !std::isfinite(current) || current <= settings_.max_noise) {
+    if (n < 4 * settings_.min_samples || !std::isfinite(current) || current <= settings_.max_noise) {
+        return false;
+    }
+    if (current < settled_quarter_ratio * noise_history_[n / 4 - 1].second) {
         return false;
     }
     const auto window = std::max(settings_.min_samples,

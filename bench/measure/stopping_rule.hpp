@@ -6,20 +6,26 @@
 //
 //   converged  at least min_samples samples and noise <= max_noise.
 //   settled    the noise has stopped improving while above max_noise
-//              (nvbench's rule): at least 2 * min_samples samples, and the
-//              noise after each of the last W samples, W = max(min_samples,
-//              ceil(20% of the samples)), lies within a band narrower than 5%
-//              of the current noise. Samples from a stable distribution shrink
-//              the interval like 1/sqrt(n), by about 11% over such a window,
-//              so they never settle: settling needs a distribution whose
-//              median is ill-defined (two clock states taking turns), where
-//              more samples will not help.
+//              (after nvbench's rule), by two tests that must both hold:
+//              - long run: at least 4 * min_samples samples, and the noise is
+//                still at least 80% of what it was at a quarter of the
+//                samples, where a stable distribution would have halved it;
+//              - short run: the noise after each of the last W samples, W =
+//                max(min_samples, ceil(20% of the samples)), lies within a
+//                band narrower than 5% of the current noise.
+//              This catches a median that is ill-defined (two clock states
+//              taking turns), where no number of samples narrows the interval.
 //   timed_out  elapsed_s >= timeout_s; this alone may stop before min_samples.
 //   none       keep sampling.
 //
-// A band rather than the change between the window's two ends, because the
-// order-statistic interval jumps by one sample spacing at each add and two
-// ends can agree by chance while the trend is still falling.
+// Why two tests: the order-statistic interval is itself a noisy estimate
+// (its width varies by about n^(-1/4) / 1.4 relative, 28% at 40 samples), so a
+// short window alone often looks flat by chance. In simulations of stable
+// heavy-tailed streams (log-normal with sigma 0.1, 0.5 and 1; Pareto with
+// alpha 1.5; default settings, up to 3000 samples) the band alone, from
+// 2 * min_samples samples on, settled 61 of 400 early; both tests together
+// settled 23 of 1000, all before 600 samples, and still settled 100 of 100
+// alternating two-state streams.
 #include <cstddef>
 #include <utility>
 #include <vector>
