@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
 
     const std::vector<cli::Command> commands = {cli::add_info(app, common), cli::add_render(app, common),
                                                 cli::add_list(app, common),  cli::add_check(app, common),
-                                                cli::add_diff(app, common)};
+                                                cli::add_diff(app, common),  cli::add_view(app, common)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
