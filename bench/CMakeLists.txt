@@ -23,9 +23,10 @@ target_compile_definitions(litbench_lib PUBLIC
 target_link_libraries(litbench_lib PUBLIC
   PkgConfig::EGL PkgConfig::EPOXY glm::glm OpenImageIO::OpenImageIO
   tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
-  tinyobjloader::tinyobjloader)
+  tinyobjloader::tinyobjloader benchmark::benchmark)
 
-file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# view/ needs a display and GLFW, so it lives in the executable, not the library the tests link.
+file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
 add_executable(litbench ${LITBENCH_CLI_SOURCES})
-target_link_libraries(litbench PRIVATE litbench_lib CLI11::CLI11 benchmark::benchmark glfw)
+target_link_libraries(litbench PRIVATE litbench_lib CLI11::CLI11 glfw)
 set_target_properties(litbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

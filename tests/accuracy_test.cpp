@@ -183,11 +183,7 @@ TEST(Accuracy, DiffOfTwoFilesMatchesIdiff) {
     const double our_max = std::stod(m[1]);
     EXPECT_TRUE(std::filesystem::exists(folder / "heat.png"));
 
-    const std::string command = "idiff -a " + (folder / "a.exr").string() + " " + (folder / "b.exr").string() + " 2>&1";
-    std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-    std::string idiff;
-    char buffer[4096];
-    while (std::size_t n = std::fread(buffer, 1, sizeof buffer, pipe.get())) idiff.append(buffer, n);
+    const std::string idiff = lt::run_shell("idiff -a " + (folder / "a.exr").string() + " " + (folder / "b.exr").string()).output;
     ASSERT_TRUE(std::regex_search(idiff, m, std::regex("Max error\\s*=\\s*([0-9.e+-]+) @ \\((\\d+), (\\d+)"))) << idiff;
     EXPECT_NEAR(our_max, std::stod(m[1]), 1e-5 * std::max(1.0, our_max)) << idiff;
 }

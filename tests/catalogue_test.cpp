@@ -58,8 +58,9 @@ TEST(Catalogue, ListJsonHasEveryFamilyAndItsVariants) {
     std::set<std::string> ids;
     for (const auto& v : j["variants"]) ids.insert(v["id"].get<std::string>());
     const std::map<std::string, std::vector<std::string>> required = {
-        {"directional", {"directional/branch", "directional/wmul", "directional/separate-directional",
-                         "directional/separate-point", "directional/gouraud-branch", "directional/gouraud-wmul"}},
+        {"directional", {"directional/branch", "directional/wmul", "directional/separate-directional", "directional/separate-point"}},
+        {"directional-gouraud", {"directional/gouraud-branch", "directional/gouraud-wmul", "directional/gouraud-separate-directional",
+                                 "directional/gouraud-separate-point"}},
         {"point", {"point/plain", "point/attenuated"}},
         {"multilight", {"multilight/array", "multilight/array-max", "multilight/ubo", "multilight/ssbo", "multilight/separate-ld-ls"}},
         {"interpolation", {"interpolation/gouraud", "interpolation/perfragment"}},
@@ -84,29 +85,30 @@ TEST(Catalogue, EveryVariantRendersOnEachOfItsScenes) {
         }
 }
 
-// The light-count axis at both ends; counts over the storage's capacity on
-// this device are refused before any GL call.
+// The light-count axis at its smallest value and at the largest count the
+// storage allows on this device (capped for SSBOs, whose limit is in the
+// millions); one more than a storage's capacity is refused before any GL call.
 TEST(Catalogue, LightCountAxisRendersAtSmallestAndLargestCount) {
     const GlLimits& limits = lt::context().info().limits;
+    int checked = 0;
     for (const VariantSpec& v : lt::catalogue().variants()) {
         const auto axis = v.axes.find("lights");
         if (axis == v.axes.end()) continue;
         const int capacity = light_capacity(v, limits);
-        std::vector<int> counts;
-        for (const auto& text : axis->second) counts.push_back(std::stoi(text));
-        const int smallest = *std::ranges::min_element(counts);
-        int largest = smallest;
-        for (int c : counts)
-            if (c <= capacity) largest = std::max(largest, c);
+        int smallest = capacity;
+        for (const auto& text : axis->second) smallest = std::min(smallest, std::stoi(text));
+        const int largest = std::min(capacity, 4096);
         for (int count : {smallest, largest}) {
-            const Image image = render(v.id, v.scenes.front(), count, 64, 48);
+            const Image image = render(v.id, v.scenes.front(), count, 32, 24);
             EXPECT_TRUE(lt::all_finite(image)) << v.id << " with " << count << " lights";
             EXPECT_FALSE(is_blank(image)) << v.id << " with " << count << " lights";
         }
-        if (*std::ranges::max_element(counts) > capacity) {
-            EXPECT_THROW(render(v.id, v.scenes.front(), *std::ranges::max_element(counts), 64, 48), InputError) << v.id;
+        if (capacity < 4096) {
+            EXPECT_THROW(render(v.id, v.scenes.front(), capacity + 1, 32, 24), InputError) << v.id;
         }
+        ++checked;
     }
+    EXPECT_GE(checked, 5);
 }
 
 TEST(Catalogue, IdenticalVariantsAgreeOnFloatOutput) {

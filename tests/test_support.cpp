@@ -26,7 +26,11 @@ GlContext& context() {
 }
 
 CommandResult run_litbench(const std::string& arguments, const std::string& environment) {
-    const std::string command = environment + " " + std::string(LITBENCH_EXE) + " " + arguments + " 2>&1";
+    return run_shell(environment + " " + std::string(LITBENCH_EXE) + " " + arguments);
+}
+
+CommandResult run_shell(const std::string& shell_command) {
+    const std::string command = shell_command + " 2>&1";
     std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
     std::string output;
     std::array<char, 4096> buffer{};

@@ -20,6 +20,8 @@ struct CommandResult {
 };
 // `environment` is prefixed to the command line ("NAME=value ...").
 CommandResult run_litbench(const std::string& arguments, const std::string& environment = {});
+// Any shell command line, stderr folded into stdout.
+CommandResult run_shell(const std::string& command);
 
 // A fresh, empty folder under the system temp folder, removed at exit.
 std::filesystem::path temporary_folder(const std::string& name);

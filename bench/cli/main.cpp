@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
 
     const std::vector<cli::Command> commands = {cli::add_info(app, common), cli::add_render(app, common),
                                                 cli::add_list(app, common),  cli::add_check(app, common),
-                                                cli::add_diff(app, common),  cli::add_view(app, common)};
+                                                cli::add_diff(app, common),  cli::add_view(app, common),
+                                                cli::add_run(app, common),   cli::add_compare(app, common),
+                                                cli::add_merge(app, common)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

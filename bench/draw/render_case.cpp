@@ -44,6 +44,11 @@ CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared)
     renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits);
 }
 
+void CaseRenderer::draw_batch(int frames) const {
+    target_.bind();
+    for (int i = 0; i < frames; ++i) renderer_->draw_frame();
+}
+
 Image CaseRenderer::read() const {
     Image image = target_.read();
     context_->throw_pending_errors(

@@ -44,6 +44,9 @@ class CaseRenderer {
 public:
     CaseRenderer(GlContext& context, const PreparedCase& prepared);
     void draw_frame() const { renderer_->draw_frame(); }
+    // Binds this case's target and draws `frames` frames back to back.
+    void draw_batch(int frames) const;
+    const PreparedCase& prepared() const { return *prepared_; }
     Image read() const;  // also turns pending GL errors into a DeviceError
 
 private:

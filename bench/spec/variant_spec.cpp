@@ -181,6 +181,7 @@ VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, co
     if (const auto axes = t.table("axes")) read_axes(*axes, v);
     read_relations(t, v);
     v.may_be_blank = t.boolean("may_be_blank", false);
+    v.baseline = t.boolean("baseline", false);
     t.finish();
     return v;
 }

@@ -57,6 +57,7 @@ struct VariantSpec {
     std::map<std::string, std::vector<std::string>> axes;          // sweep axes and their values
     std::vector<Relation> relations;
     bool may_be_blank = false;
+    bool baseline = false;  // the member other variants of its comparison group are measured against
 };
 
 VariantSpec load_variant(const std::filesystem::path& file, const std::filesystem::path& variants_root,

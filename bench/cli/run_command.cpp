@@ -1,0 +1,184 @@
+#include <unistd.h>
+
+#include <chrono>
+#include <ctime>
+
+#include <fmt/chrono.h>
+#include <fmt/core.h>
+
+#include "cli/commands.hpp"
+#include "cli/table.hpp"
+#include "core/error.hpp"
+#include "measure/sweep_runner.hpp"
+
+namespace litbench::cli {
+namespace {
+
+struct RunOptions {
+    std::string filter, size = "800x600", out, shard = "1/1";
+    std::vector<std::string> axes, sets;
+    double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
+    std::size_t min_samples = 10;
+    std::uint32_t seed = 1;
+    bool resume = false, no_reference = false;
+};
+
+std::string slug(std::string text) {
+    for (char& c : text)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '-';
+    return text.substr(0, 32);
+}
+
+std::filesystem::path default_out(const GlInfo& info) {
+    const std::time_t t = std::time(nullptr);
+    return std::filesystem::path("results") / fmt::format("{:%Y%m%d-%H%M%S}-{}", fmt::localtime(t), slug(info.renderer.substr(0, info.renderer.find(' '))));
+}
+
+SweepOptions sweep_options(const RunOptions& o) {
+    SweepOptions s{.filter = o.filter};
+    std::tie(s.width, s.height) = parse_size(o.size);
+    for (const auto& a : o.axes) {
+        const auto [name, values] = parse_assignment(a);
+        auto& list = s.axes[name];
+        for (std::size_t at = 0; at <= values.size();) {
+            const auto comma = std::min(values.find(',', at), values.size());
+            if (comma > at) list.push_back(values.substr(at, comma - at));
+            at = comma + 1;
+        }
+    }
+    for (const auto& set : o.sets) s.sets.insert(parse_assignment(set));
+    s.shard = parse_shard(o.shard);
+    return s;
+}
+
+nlohmann::json run_context(const GlInfo& info, const RunOptions& o) {
+    char host[256] = {};
+    ::gethostname(host, sizeof host - 1);
+    const std::time_t t = std::time(nullptr);
+    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(t))},
+            {"host_name", host},
+            {"executable", "litbench"},
+            {"num_cpus", ::sysconf(_SC_NPROCESSORS_ONLN)},
+            {"library_build_type", "release"},
+            {"litbench_version", LITBENCH_VERSION},
+            {"gl_vendor", info.vendor},
+            {"gl_renderer", info.renderer},
+            {"gl_version", info.version},
+            {"glsl_version", info.glsl_version},
+            {"driver", info.version},
+            {"egl_platform", info.platform},
+            {"egl_device", info.device_name},
+            {"size", o.size},
+            {"settings",
+             {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s}, {"sample_ms", o.sample_ms},
+              {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter}, {"axes", o.axes}, {"sets", o.sets},
+              {"shard", o.shard}, {"reference", !o.no_reference}}}};
+}
+
+class ProgressLine {
+public:
+    ProgressLine() : tty_(::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
+    void operator()(std::size_t done, std::size_t total, const std::string& current) const {
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+        const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
+        if (!tty_) {
+            if (!current.empty()) fmt::print(stderr, "[{}/{}] {} ({:.0f} s elapsed)\n", done, total, current, elapsed);
+            return;
+        }
+        const int width = 24;
+        const int filled = total ? static_cast<int>(width * done / total) : width;
+        fmt::print(stderr, "\r\033[K[{:=<{}}{: <{}}] {}/{} cases  {:.0f}s  ETA {:.0f}s  {}", "", filled, "", width - filled, done,
+                   total, elapsed, eta, current);
+        if (current.empty()) fmt::print(stderr, "\r\033[K");
+    }
+
+private:
+    bool tty_;
+    std::chrono::steady_clock::time_point start_;
+};
+
+void print_accounting(const RunAccounting& a) {
+    const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
+    fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
+               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), other {:.2f} s ({:.1f}%)\n",
+               a.total_s, a.measured_s, pct(a.measured_s), a.warmup_s, pct(a.warmup_s), a.compile_s, pct(a.compile_s), a.timer_check_s,
+               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
+}
+
+int run(const CommonOptions& common, const RunOptions& o) {
+    if (o.max_noise <= 0 || o.timeout_s <= 0 || o.sample_ms <= 0) throw InputError("--max-noise, --timeout and --sample-ms must be positive");
+    const DataPaths paths = data_paths(common.data_root);
+    const Catalogue catalogue = load_catalogue(common);
+    const SweepOptions sweep_opts = sweep_options(o);
+    GlContext context({.device = common.device});
+    const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
+    for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
+    if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --axis and --shard");
+
+    const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
+    RunResults results;
+    if (o.resume && std::filesystem::exists(out / "results.json")) {
+        results = read_results(out);
+        if (results.context.value("gl_renderer", "") != context.info().renderer)
+            throw InputError(fmt::format("{}: was measured on '{}', this is '{}'; --resume needs the same device", out.string(),
+                                         results.context.value("gl_renderer", ""), context.info().renderer));
+        fmt::print(stderr, "resuming {}: {} cases already measured\n", out.string(), results.cases.size());
+        for (auto& c : results.cases) c.reused = true;
+    }
+    results.context = run_context(context.info(), o);
+    nlohmann::json skipped = nlohmann::json::array();
+    for (const auto& s : sweep.skipped) skipped.push_back({{"id", s.id}, {"reason", s.reason}});
+    results.context["skipped"] = skipped;
+
+    RunSettings settings;
+    settings.sampling.stopping = {.max_noise = o.max_noise, .min_samples = o.min_samples, .timeout_s = o.timeout_s};
+    settings.sampling.sample_target_s = o.sample_ms * 1e-3;
+    settings.sampling.seed = o.seed;
+    settings.cpu_min_time_s = o.cpu_min_time_s;
+    settings.reference = !o.no_reference;
+    SweepRunner runner(context, catalogue, paths, settings);
+    const ProgressLine progress;
+    runner.run(sweep, results,
+               {.progress = progress,
+                .group_finished = [&](const RunResults& so_far) {
+                    RunResults snapshot = so_far;
+                    snapshot.context["timer"] = {{"mode", to_string(runner.timer().mode)},
+                                                 {"agreement", runner.timer().agreement},
+                                                 {"reason", runner.timer().reason}};
+                    write_results(out, snapshot);
+                }});
+    const RunAccounting& a = runner.accounting();
+    results.context["timer"] = {{"mode", to_string(runner.timer().mode)}, {"agreement", runner.timer().agreement}, {"reason", runner.timer().reason}};
+    results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
+                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
+    write_results(out, results);
+    fmt::print("{}", summary_markdown(results));
+    fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);
+    print_accounting(a);
+    fmt::print("results: {}\n", (out / "results.json").string());
+    return 0;
+}
+
+}  // namespace
+
+Command add_run(CLI::App& app, const CommonOptions& common) {
+    auto* sub = app.add_subcommand("run", "measure a sweep of variants: GPU timer queries and Google Benchmark, to a precision target");
+    auto o = std::make_shared<RunOptions>();
+    sub->add_option("--filter", o->filter, "regex on case ids (variant@scene/axis=value...)");
+    sub->add_option("--axis", o->axes, "override an axis: name=v1,v2 (lights, size, tessellation, or a parameter)");
+    sub->add_option("--set", o->sets, "fix an axis to one value: name=value");
+    sub->add_option("--size", o->size, "WIDTHxHEIGHT unless a size axis says otherwise")->capture_default_str();
+    sub->add_option("--max-noise", o->max_noise, "stop when the median's 95% CI half-width is this fraction")->capture_default_str();
+    sub->add_option("--min-samples", o->min_samples, "samples before stopping")->capture_default_str()->check(CLI::Range(6, 1000000));
+    sub->add_option("--timeout", o->timeout_s, "seconds of measuring per variant before it is flagged noisy")->capture_default_str();
+    sub->add_option("--sample-ms", o->sample_ms, "target duration of one sample (a batch of frames)")->capture_default_str();
+    sub->add_option("--cpu-min-time", o->cpu_min_time_s, "Google Benchmark's minimum time per case, seconds")->capture_default_str();
+    sub->add_option("--seed", o->seed, "seed of the interleaving shuffle")->capture_default_str();
+    sub->add_option("--shard", o->shard, "run share i of n (1-based), e.g. 2/4")->capture_default_str();
+    sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
+    sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
+    sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
+    return {sub, [&common, o] { return run(common, *o); }};
+}
+
+}  // namespace litbench::cli

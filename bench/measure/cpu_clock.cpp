@@ -1,0 +1,72 @@
+#include "measure/cpu_clock.hpp"
+
+#include <chrono>
+#include <mutex>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "core/error.hpp"
+#include "draw/render_case.hpp"
+
+namespace litbench {
+namespace {
+
+class CaptureReporter : public benchmark::BenchmarkReporter {
+public:
+    bool ReportContext(const Context&) override { return true; }
+    void ReportRuns(const std::vector<Run>& runs) override { runs_.insert(runs_.end(), runs.begin(), runs.end()); }
+    const std::vector<Run>& runs() const { return runs_; }
+
+private:
+    std::vector<Run> runs_;
+};
+
+// Initialize parses (and consumes) Google Benchmark's own flags; litbench
+// parses its CLI with CLI11 and hands it an empty argument list, once.
+void initialise_google_benchmark() {
+    static std::once_flag once;
+    std::call_once(once, [] {
+        int argc = 1;
+        char name[] = "litbench";
+        char* argv[] = {name, nullptr};
+        benchmark::Initialize(&argc, argv);
+    });
+}
+
+}  // namespace
+
+CpuClock::CpuClock(double min_time_s) : min_time_s_(min_time_s) { initialise_google_benchmark(); }
+
+CpuTiming CpuClock::measure(const std::string& name, const CaseRenderer& renderer) const {
+    using steady = std::chrono::steady_clock;
+    double submit_ns = 0;
+    std::int64_t frames = 0;
+    benchmark::ClearRegisteredBenchmarks();
+    benchmark::RegisterBenchmark(name.c_str(),
+                                 [&](benchmark::State& state) {
+                                     submit_ns = 0;
+                                     frames = 0;
+                                     for (auto _ : state) {
+                                         const auto start = steady::now();
+                                         renderer.draw_batch(1);
+                                         submit_ns += std::chrono::duration<double, std::nano>(steady::now() - start).count();
+                                         glFinish();
+                                         ++frames;
+                                     }
+                                 })
+        ->UseRealTime()
+        ->MinTime(min_time_s_)
+        ->Unit(benchmark::kNanosecond);
+    CaptureReporter reporter;
+    const auto start = steady::now();
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    benchmark::ClearRegisteredBenchmarks();
+    if (reporter.runs().empty() || reporter.runs().back().error_occurred)
+        throw DeviceError("Google Benchmark produced no run for " + name);
+    const auto& run = reporter.runs().back();
+    return {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime(), frames > 0 ? submit_ns / static_cast<double>(frames) : 0,
+            static_cast<std::int64_t>(run.iterations), std::chrono::duration<double>(steady::now() - start).count()};
+}
+
+}  // namespace litbench

@@ -1,0 +1,95 @@
+#include "measure/timer_mode.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include <fmt/core.h>
+
+#include "draw/render_case.hpp"
+#include "gl/objects.hpp"
+#include "measure/statistics.hpp"
+
+namespace litbench {
+namespace {
+
+constexpr double agree_low = 0.85, agree_high = 1.10;
+constexpr TimerMode timed_modes[] = {TimerMode::plain, TimerMode::flush, TimerMode::flush_each_frame};
+
+double median_ratio_of(const std::vector<TimerTrial>& trials, TimerMode mode) {
+    std::vector<double> ratios;
+    for (const auto& t : trials)
+        if (t.mode == mode && t.wall_ns > 0) ratios.push_back(t.gpu_ns / t.wall_ns);
+    return ratios.empty() ? 0 : median(ratios);
+}
+
+}  // namespace
+
+const char* to_string(TimerMode mode) {
+    switch (mode) {
+        case TimerMode::plain: return "gl-timer";
+        case TimerMode::flush: return "gl-timer+flush";
+        case TimerMode::flush_each_frame: return "gl-timer+flush-per-frame";
+        case TimerMode::wall: return "wall-clock";
+    }
+    return "?";
+}
+
+TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
+    TimerDecision d;
+    d.trials = trials;
+    std::string seen;
+    for (TimerMode mode : timed_modes) {
+        const double ratio = median_ratio_of(trials, mode);
+        seen += fmt::format(" {} {:.3f};", to_string(mode), ratio);
+        if (ratio >= agree_low && ratio <= agree_high) {
+            d.mode = mode;
+            d.agreement = ratio;
+            d.reason = fmt::format("gpu/wall {:.3f} within [{}, {}]", ratio, agree_low, agree_high);
+            return d;
+        }
+    }
+    d.mode = TimerMode::wall;
+    d.agreement = 1;
+    d.reason = fmt::format("no timer bracketing agrees with the wall clock (gpu/wall:{}); CPU wall time is primary", seen);
+    return d;
+}
+
+void draw_timed_batch(const CaseRenderer& renderer, int frames, TimerMode mode) {
+    if (mode != TimerMode::flush_each_frame) {
+        renderer.draw_batch(frames);
+        if (mode == TimerMode::flush) glFlush();
+        return;
+    }
+    for (int i = 0; i < frames; ++i) {
+        renderer.draw_batch(1);
+        glFlush();
+    }
+}
+
+std::vector<TimerTrial> run_timer_trials(const CaseRenderer& renderer, int frames, int repeats) {
+    using clock = std::chrono::steady_clock;
+    std::vector<TimerTrial> trials;
+    const GlQuery query = generate<GlQuery>(glGenQueries);
+    // llvmpipe's first query on a fresh context reports garbage: spend it untimed.
+    glBeginQuery(GL_TIME_ELAPSED, query.id());
+    renderer.draw_batch(1);
+    glEndQuery(GL_TIME_ELAPSED);
+    GLuint64 discarded = 0;
+    glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &discarded);
+    for (int r = 0; r < repeats; ++r)
+        for (TimerMode mode : timed_modes) {
+            glFinish();
+            const auto start = clock::now();
+            glBeginQuery(GL_TIME_ELAPSED, query.id());
+            draw_timed_batch(renderer, frames, mode);
+            glEndQuery(GL_TIME_ELAPSED);
+            glFinish();
+            const double wall = std::chrono::duration<double, std::nano>(clock::now() - start).count();
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &ns);
+            trials.push_back({mode, static_cast<double>(ns), wall});
+        }
+    return trials;
+}
+
+}  // namespace litbench

@@ -1,0 +1,48 @@
+#pragma once
+// Which bracketing makes GL_TIME_ELAPSED agree with the wall clock on this
+// device. llvmpipe defers rasterisation to glFlush, so a plain query around
+// the draws reports about 1/250 of the real time (REFERENCE.md section 1);
+// tiled GPUs defer the same way. A timer is only trusted after it agreed.
+#include <string>
+#include <vector>
+
+namespace litbench {
+
+class CaseRenderer;
+
+enum class TimerMode {
+    plain,            // begin; draws; end
+    flush,            // begin; draws; glFlush; end
+    flush_each_frame,  // begin; (draw; glFlush) per frame; end
+    wall,   // no usable timer: glFinish per batch, steady_clock
+};
+
+const char* to_string(TimerMode mode);
+
+struct TimerTrial {
+    TimerMode mode;
+    double gpu_ns;
+    double wall_ns;  // the same batch, glFinish before and after
+};
+
+struct TimerDecision {
+    TimerMode mode = TimerMode::wall;
+    double agreement = 0;  // median gpu/wall of the chosen mode; 1 for wall
+    std::string reason;
+    std::vector<TimerTrial> trials;
+};
+
+// gpu/wall within [0.85, 1.10]: the query covers the batch (the wall clock
+// also holds submission and the final glFinish round trip, so a little
+// under 1 is expected; a timer that misses more than 15% of the frame is not
+// timing the frame). The first agreeing mode in order plain, flush,
+// flush_each_frame wins.
+TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials);
+
+// Draws a batch the way `mode` brackets it (the caller begins and ends the query).
+void draw_timed_batch(const CaseRenderer& renderer, int frames, TimerMode mode);
+
+// `repeats` batches of `frames` frames per mode, each fenced by glFinish.
+std::vector<TimerTrial> run_timer_trials(const CaseRenderer& renderer, int frames, int repeats);
+
+}  // namespace litbench

@@ -1,0 +1,186 @@
+#include "results/run_results.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/core.h>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace litbench {
+namespace {
+
+using nlohmann::json;
+
+// One table drives both directions, so a field cannot be written and forgotten on reading.
+template <class T>
+struct Field {
+    const char* key;
+    T CaseResult::*member;
+};
+
+const Field<std::string> string_fields[] = {
+    {"variant", &CaseResult::variant},   {"family", &CaseResult::family},       {"scene", &CaseResult::scene},
+    {"group", &CaseResult::group},       {"baseline", &CaseResult::baseline},   {"clock", &CaseResult::clock},
+    {"stop_reason", &CaseResult::stop_reason}, {"measured_at", &CaseResult::measured_at},
+};
+const Field<double> number_fields[] = {
+    {"mean", &CaseResult::mean_ns},          {"min", &CaseResult::min_ns},
+    {"ci_low", &CaseResult::ci_low_ns},      {"ci_high", &CaseResult::ci_high_ns},
+    {"noise", &CaseResult::noise},           {"drift", &CaseResult::drift},
+    {"measuring_s", &CaseResult::measuring_s}, {"warmup_s", &CaseResult::warmup_s},
+    {"compile_s", &CaseResult::compile_s},   {"cpu_wall_time", &CaseResult::cpu_wall_ns},
+    {"submit_time", &CaseResult::submit_ns}, {"ratio", &CaseResult::ratio},
+    {"ratio_low", &CaseResult::ratio_low},   {"ratio_high", &CaseResult::ratio_high},
+    {"ref_max_abs", &CaseResult::ref_max_abs}, {"ref_p99_abs", &CaseResult::ref_p99_abs},
+    {"ref_mean_abs", &CaseResult::ref_mean_abs}, {"ref_psnr_db", &CaseResult::ref_psnr_db},
+};
+const Field<int> int_fields[] = {
+    {"width", &CaseResult::width}, {"height", &CaseResult::height},
+    {"frames_per_sample", &CaseResult::frames_per_sample}, {"warmup_batches", &CaseResult::warmup_batches},
+};
+const Field<bool> bool_fields[] = {{"noisy", &CaseResult::noisy}, {"pareto", &CaseResult::pareto}, {"reused", &CaseResult::reused}};
+
+// JSON has no infinity: a perfect PSNR is written as null and read back as inf.
+json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+json aggregate_entry(const CaseResult& c) {
+    json e = {{"name", c.id + "_median"}, {"run_name", c.id},     {"run_type", "aggregate"}, {"aggregate_name", "median"},
+              {"repetitions", c.samples_ns.size()}, {"threads", 1}, {"iterations", c.frames_per_sample},
+              {"real_time", c.median_ns}, {"cpu_time", c.cpu_time_ns}, {"time_unit", "ns"}};
+    e["gpu_time"] = c.clock == "wall-clock" ? json(nullptr) : json(c.median_ns);
+    e["samples"] = c.samples_ns.size();
+    e["outliers"] = c.outliers;
+    e["cpu_iterations"] = c.cpu_iterations;
+    e["axes"] = c.axes;
+    e["noise_history"] = c.noise_history;
+    for (const auto& f : string_fields) e[f.key] = c.*f.member;
+    for (const auto& f : number_fields) e[f.key] = finite_or_null(c.*f.member);
+    for (const auto& f : int_fields) e[f.key] = c.*f.member;
+    for (const auto& f : bool_fields) e[f.key] = c.*f.member;
+    return e;
+}
+
+template <class T>
+T field(const json& e, const char* key, const std::string& where) {
+    if (!e.contains(key)) throw InputError(fmt::format("{}: missing key '{}'", where, key));
+    try {
+        return e.at(key).get<T>();
+    } catch (const json::exception&) {
+        throw InputError(fmt::format("{}: key '{}' has the wrong type ({})", where, key, e.at(key).type_name()));
+    }
+}
+
+double number_or_inf(const json& e, const char* key, const std::string& where) {
+    if (e.contains(key) && e.at(key).is_null()) return INFINITY;
+    return field<double>(e, key, where);
+}
+
+CaseResult case_from(const json& e, const std::string& where) {
+    CaseResult c;
+    c.id = field<std::string>(e, "run_name", where);
+    c.median_ns = field<double>(e, "real_time", where);
+    c.cpu_time_ns = field<double>(e, "cpu_time", where);
+    c.outliers = field<std::size_t>(e, "outliers", where);
+    c.cpu_iterations = field<std::int64_t>(e, "cpu_iterations", where);
+    c.axes = field<std::map<std::string, std::string>>(e, "axes", where);
+    c.noise_history = field<std::vector<std::pair<double, double>>>(e, "noise_history", where);
+    for (const auto& f : string_fields) c.*f.member = field<std::string>(e, f.key, where);
+    for (const auto& f : number_fields) c.*f.member = number_or_inf(e, f.key, where);
+    for (const auto& f : int_fields) c.*f.member = field<int>(e, f.key, where);
+    for (const auto& f : bool_fields) c.*f.member = field<bool>(e, f.key, where);
+    return c;
+}
+
+}  // namespace
+
+json to_json(const RunResults& results) {
+    json j = {{"context", results.context}, {"benchmarks", json::array()}};
+    for (const CaseResult& c : results.cases) {
+        for (std::size_t i = 0; i < c.samples_ns.size(); ++i)
+            j["benchmarks"].push_back({{"name", c.id}, {"run_name", c.id}, {"run_type", "iteration"},
+                                       {"repetitions", c.samples_ns.size()}, {"repetition_index", i}, {"threads", 1},
+                                       {"iterations", c.frames_per_sample}, {"real_time", c.samples_ns[i]},
+                                       {"cpu_time", c.samples_ns[i]}, {"time_unit", "ns"}});
+        j["benchmarks"].push_back(aggregate_entry(c));
+    }
+    return j;
+}
+
+RunResults from_json(const json& j, const std::string& source) {
+    if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
+        throw InputError(fmt::format("{}: not a litbench results file (no benchmarks[] array)", source));
+    RunResults r;
+    r.context = j.value("context", json::object());
+    std::map<std::string, std::vector<double>> samples;
+    for (std::size_t i = 0; i < j["benchmarks"].size(); ++i) {
+        const json& e = j["benchmarks"][i];
+        const std::string where = fmt::format("{}: benchmarks[{}]", source, i);
+        if (!e.is_object()) throw InputError(where + ": expected an object");
+        const std::string type = field<std::string>(e, "run_type", where);
+        if (type == "iteration") samples[field<std::string>(e, "run_name", where)].push_back(field<double>(e, "real_time", where));
+        else if (type == "aggregate" && e.value("aggregate_name", "") == "median") r.cases.push_back(case_from(e, where));
+    }
+    for (CaseResult& c : r.cases) c.samples_ns = samples[c.id];
+    return r;
+}
+
+RunResults read_results(const std::filesystem::path& file_or_folder) {
+    const auto file = std::filesystem::is_directory(file_or_folder) ? file_or_folder / "results.json" : file_or_folder;
+    std::ifstream in(file);
+    if (!in) throw InputError(fmt::format("{}: cannot read results", file.string()));
+    json j;
+    try {
+        j = json::parse(in);
+    } catch (const json::parse_error& e) {
+        throw InputError(fmt::format("{}: malformed JSON at byte {}: {}", file.string(), e.byte, e.what()));
+    }
+    return from_json(j, file.string());
+}
+
+namespace {
+
+void write_text(const std::filesystem::path& file, const std::string& text) {
+    write_atomically(file, [&](const std::filesystem::path& temporary) {
+        std::ofstream out(temporary);
+        out << text;
+        if (!out.flush()) throw InputError(fmt::format("{}: cannot write", file.string()));
+    });
+}
+
+std::string samples_csv(const RunResults& results) {
+    std::ostringstream csv;
+    csv << "case,index,ns_per_frame\n";
+    for (const CaseResult& c : results.cases)
+        for (std::size_t i = 0; i < c.samples_ns.size(); ++i) csv << '"' << c.id << "\"," << i << ',' << c.samples_ns[i] << '\n';
+    return csv.str();
+}
+
+}  // namespace
+
+void write_results(const std::filesystem::path& folder, const RunResults& results) {
+    write_text(folder / "results.json", to_json(results).dump(1));
+    write_text(folder / "samples.csv", samples_csv(results));
+    write_text(folder / "summary.md", summary_markdown(results));
+}
+
+std::string summary_markdown(const RunResults& results) {
+    std::string md;
+    std::string group;
+    for (const CaseResult& c : results.cases) {
+        if (c.group != group) {
+            group = c.group;
+            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | samples | stop | ref max | ref p99 | front |\n"
+                              "|---|---:|---:|---:|---:|---|---:|---:|:-:|\n",
+                              group, c.baseline.substr(0, c.baseline.find('@')));
+        }
+        const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
+        md += fmt::format("| {} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {}{} | {:.2e} | {:.2e} | {} |\n", c.variant,
+                          c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low, c.ratio_high, c.samples_ns.size(),
+                          c.stop_reason, c.reused ? " (reused)" : "", c.ref_max_abs, c.ref_p99_abs, c.pareto ? "*" : "");
+    }
+    return md;
+}
+
+}  // namespace litbench

@@ -1,0 +1,63 @@
+#pragma once
+// What a run produced, as litbench reads and writes it. On disk it is Google
+// Benchmark's JSON schema (a `context` and `benchmarks[]`), so its own
+// compare.py loads it: every sample is an "iteration" entry named by the case
+// id, and one "aggregate" entry `<id>_median` carries litbench's fields.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace litbench {
+
+struct CaseResult {
+    std::string id, variant, family, scene, group, baseline;
+    std::map<std::string, std::string> axes;
+    int width = 0, height = 0;
+
+    // The primary clock and its precision.
+    std::string clock;       // gl-timer, gl-timer+flush or wall-clock
+    std::vector<double> samples_ns;  // per frame, in sampling order
+    std::vector<std::pair<double, double>> noise_history;  // (measuring s, noise)
+    double median_ns = 0, mean_ns = 0, min_ns = 0, ci_low_ns = 0, ci_high_ns = 0;
+    double noise = 0;  // relative half-width of the median's 95% CI
+    std::string stop_reason;
+    bool noisy = false;
+    std::size_t outliers = 0;
+    double drift = 0;
+    int frames_per_sample = 1, warmup_batches = 0;
+    double measuring_s = 0, warmup_s = 0, compile_s = 0;
+
+    // Google Benchmark, the second clock.
+    double cpu_wall_ns = 0, cpu_time_ns = 0, submit_ns = 0;
+    std::int64_t cpu_iterations = 0;
+
+    // Against the group's baseline (1 for the baseline itself).
+    double ratio = 1, ratio_low = 1, ratio_high = 1;
+
+    // Against the float64 reference.
+    double ref_max_abs = 0, ref_p99_abs = 0, ref_mean_abs = 0, ref_psnr_db = 0;
+    bool pareto = false;  // no other variant of the family on this scene is both faster and more accurate
+
+    bool reused = false;  // taken from an earlier run (--resume or the results cache)
+    std::string measured_at;
+};
+
+struct RunResults {
+    nlohmann::json context;  // host, GL, EGL device, size, litbench version, settings, timer decision
+    std::vector<CaseResult> cases;
+};
+
+nlohmann::json to_json(const RunResults& results);
+// InputError naming the file and the entry for anything malformed.
+RunResults from_json(const nlohmann::json& j, const std::string& source);
+RunResults read_results(const std::filesystem::path& file_or_folder);
+
+// results.json, samples.csv and summary.md, each written atomically.
+void write_results(const std::filesystem::path& folder, const RunResults& results);
+
+std::string summary_markdown(const RunResults& results);
+
+}  // namespace litbench

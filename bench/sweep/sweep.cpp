@@ -1,0 +1,145 @@
+#include "sweep/sweep.hpp"
+
+#include <algorithm>
+#include <regex>
+
+#include <fmt/core.h>
+
+#include "core/error.hpp"
+#include "draw/light_upload.hpp"
+
+namespace litbench {
+namespace {
+
+using AxisValues = std::map<std::string, std::vector<std::string>>;
+
+bool axis_applies(const std::string& axis, const VariantSpec& v, const SceneSpec& scene) {
+    if (axis == "lights") return scene.light_ring.has_value();
+    if (axis == "size" || axis == "tessellation") return true;
+    return v.params.contains(axis);
+}
+
+// The variant's own axes, replaced by --axis and --set where they apply.
+AxisValues axes_for(const VariantSpec& v, const SceneSpec& scene, const SweepOptions& o) {
+    AxisValues axes;
+    for (const auto& [name, values] : v.axes)
+        if (axis_applies(name, v, scene)) axes[name] = values;
+    for (const auto& [name, values] : o.axes)
+        if (axis_applies(name, v, scene)) axes[name] = values;
+    for (const auto& [name, value] : o.sets)
+        if (axis_applies(name, v, scene)) axes[name] = {value};
+    return axes;
+}
+
+std::vector<std::map<std::string, std::string>> cartesian(const AxisValues& axes) {
+    std::vector<std::map<std::string, std::string>> points{{}};
+    for (const auto& [name, values] : axes) {
+        std::vector<std::map<std::string, std::string>> next;
+        for (const auto& point : points)
+            for (const auto& value : values) {
+                auto p = point;
+                p[name] = value;
+                next.push_back(std::move(p));
+            }
+        points = std::move(next);
+    }
+    return points;
+}
+
+std::string axes_suffix(const std::map<std::string, std::string>& point) {
+    std::string s;
+    for (const auto& [name, value] : point) s += "/" + name + "=" + value;
+    return s;
+}
+
+int to_int(const std::string& axis, const std::string& value) {
+    std::size_t used = 0;
+    int n = 0;
+    try {
+        n = std::stoi(value, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != value.size()) throw InputError(fmt::format("axis {}: '{}' is not an integer", axis, value));
+    return n;
+}
+
+double to_number(const std::string& axis, const std::string& value) {
+    std::size_t used = 0;
+    double x = 0;
+    try {
+        x = std::stod(value, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != value.size()) throw InputError(fmt::format("axis {}: '{}' is not a number", axis, value));
+    return x;
+}
+
+RenderCase request_for(const VariantSpec& v, const std::string& scene, const std::map<std::string, std::string>& point,
+                       const SweepOptions& o) {
+    RenderCase c{.scene = scene, .variant = v.id, .width = o.width, .height = o.height};
+    for (const auto& [name, value] : point) {
+        if (name == "lights") c.light_count = to_int(name, value);
+        else if (name == "tessellation") c.tessellation = to_int(name, value);
+        else if (name == "size") {
+            const auto x = value.find('x');
+            if (x == std::string::npos) throw InputError(fmt::format("axis size: '{}' is not WIDTHxHEIGHT", value));
+            c.width = to_int(name, value.substr(0, x));
+            c.height = to_int(name, value.substr(x + 1));
+        } else c.params[name] = to_number(name, value);
+    }
+    return c;
+}
+
+void check_known_axes(const Catalogue& catalogue, const SweepOptions& o) {
+    const auto known = [&](const std::string& name) {
+        if (name == "lights" || name == "size" || name == "tessellation") return true;
+        return std::ranges::any_of(catalogue.variants(), [&](const VariantSpec& v) { return v.params.contains(name); });
+    };
+    for (const auto& [name, values] : o.axes)
+        if (!known(name)) throw InputError(fmt::format("--axis {}: unknown axis; known: lights, size, tessellation, or a variant parameter", name));
+    for (const auto& [name, value] : o.sets)
+        if (!known(name)) throw InputError(fmt::format("--set {}: unknown axis; known: lights, size, tessellation, or a variant parameter", name));
+}
+
+}  // namespace
+
+Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& o) {
+    check_known_axes(catalogue, o);
+    const std::regex filter(o.filter.empty() ? ".*" : o.filter);
+    Sweep sweep;
+    for (const VariantSpec& v : catalogue.variants())
+        for (const std::string& scene_name : v.scenes) {
+            const SceneSpec scene = catalogue.scene(scene_name);
+            for (const auto& point : cartesian(axes_for(v, scene, o))) {
+                SweepCase c;
+                c.variant = &v;
+                c.axes = point;
+                c.id = v.id + "@" + scene_name + axes_suffix(point);
+                c.group = v.family + "@" + scene_name + axes_suffix(point);
+                // Shards split by group, so a comparison group is always sampled interleaved on one machine.
+                if (!std::regex_search(c.id, filter) || !in_shard(o.shard, c.group)) continue;
+                c.request = request_for(v, scene_name, point, o);
+                if (c.request.light_count) {
+                    const int capacity = light_capacity(v, limits);
+                    if (*c.request.light_count > capacity) {
+                        sweep.skipped.push_back({c.id, fmt::format("{} lights exceed the {} storage's capacity of {} on this device",
+                                                                   *c.request.light_count, to_string(v.storage), capacity)});
+                        continue;
+                    }
+                }
+                sweep.cases.push_back(std::move(c));
+            }
+        }
+    std::ranges::sort(sweep.cases, [](const SweepCase& a, const SweepCase& b) { return std::tie(a.group, a.id) < std::tie(b.group, b.id); });
+    return sweep;
+}
+
+std::string baseline_of(const std::vector<const SweepCase*>& group) {
+    for (const SweepCase* c : group)
+        if (c->variant->baseline) return c->id;
+    return group.empty() ? std::string() : group.front()->id;
+}
+
+}  // namespace litbench

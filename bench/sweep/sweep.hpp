@@ -1,0 +1,47 @@
+#pragma once
+// From the catalogue and the command line to concrete cases: each variant on
+// each of its scenes times the cartesian product of its axes, narrowed by
+// --filter, overridden by --axis / --set, split by --shard. Ids are stable
+// and say everything that defines a case.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "draw/render_case.hpp"
+#include "gl/context.hpp"
+#include "sweep/shard.hpp"
+
+namespace litbench {
+
+struct SweepOptions {
+    std::string filter;                                       // regex on case ids
+    std::map<std::string, std::vector<std::string>> axes;     // --axis name=v1,v2: replaces the variants' values
+    std::map<std::string, std::string> sets;                  // --set name=value: one value for every case
+    int width = 800, height = 600;                            // unless a size axis says otherwise
+    Shard shard;
+};
+
+struct SweepCase {
+    std::string id;     // "multilight/ubo@multilight/lights=8"
+    std::string group;  // cases compared with each other: family, scene and axis values
+    const VariantSpec* variant = nullptr;
+    std::map<std::string, std::string> axes;
+    RenderCase request;
+};
+
+struct SkippedCase {
+    std::string id;
+    std::string reason;
+};
+
+struct Sweep {
+    std::vector<SweepCase> cases;  // sorted by group, then id
+    std::vector<SkippedCase> skipped;
+};
+
+Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& options);
+
+// The group's baseline: the member whose variant says `baseline = true`, else the first id.
+std::string baseline_of(const std::vector<const SweepCase*>& group);
+
+}  // namespace litbench

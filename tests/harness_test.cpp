@@ -1,0 +1,178 @@
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "measure/timer_mode.hpp"
+#include "results/compare_runs.hpp"
+#include "results/run_results.hpp"
+#include "sweep/sweep.hpp"
+#include "test_support.hpp"
+
+using namespace litbench;
+namespace lt = litbench::testing;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<TimerTrial> trials(double plain, double flush, double per_frame) {
+    std::vector<TimerTrial> t;
+    for (int i = 0; i < 3; ++i) {
+        t.push_back({TimerMode::plain, plain * 10e6, 10e6});
+        t.push_back({TimerMode::flush, flush * 10e6, 10e6});
+        t.push_back({TimerMode::flush_each_frame, per_frame * 10e6, 10e6});
+    }
+    return t;
+}
+
+}  // namespace
+
+TEST(TimerMode, PlainTimerThatAgreesIsChosen) {
+    const TimerDecision d = decide_timer_mode(trials(0.97, 0.98, 0.98));
+    EXPECT_EQ(d.mode, TimerMode::plain);
+    EXPECT_NEAR(d.agreement, 0.97, 1e-9);
+}
+
+TEST(TimerMode, DeferredRasterisationNeedsTheFlush) {
+    // llvmpipe as REFERENCE.md section 1 measured it: 1/250 without the flush.
+    const TimerDecision d = decide_timer_mode(trials(1.0 / 250, 0.99, 0.99));
+    EXPECT_EQ(d.mode, TimerMode::flush);
+}
+
+TEST(TimerMode, NoAgreeingModeFallsBackToTheWallClockAndSaysWhy) {
+    const TimerDecision d = decide_timer_mode(trials(0.004, 0.03, 0.7));
+    EXPECT_EQ(d.mode, TimerMode::wall);
+    EXPECT_NE(d.reason.find("no timer bracketing agrees"), std::string::npos) << d.reason;
+    EXPECT_NE(d.reason.find("0.700"), std::string::npos) << d.reason;
+    EXPECT_EQ(decide_timer_mode(trials(1.3, 1.4, 1.5)).mode, TimerMode::wall) << "over-reporting is no agreement either";
+}
+
+TEST(CompareRuns, VerdictsNeedSignificanceAndAnEffect) {
+    const CompareSettings s;
+    EXPECT_EQ(judge({1.10, {1.07, 1.13}}, {0, 1e-6}, s), Verdict::slower);
+    EXPECT_EQ(judge({0.90, {0.87, 0.93}}, {0, 1e-6}, s), Verdict::faster);
+    EXPECT_EQ(judge({1.01, {1.005, 1.015}}, {0, 1e-6}, s), Verdict::same) << "significant but under the 2% floor";
+    EXPECT_EQ(judge({1.00, {0.98, 1.02}}, {0, 0.9}, s), Verdict::same);
+    EXPECT_EQ(judge({1.10, {0.95, 1.30}}, {0, 0.2}, s), Verdict::unsure);
+}
+
+TEST(Sweep, ShardsPartitionTheProductExactlyOnce) {
+    SweepOptions all;
+    all.width = 64, all.height = 48;
+    const Sweep full = expand_sweep(lt::catalogue(), lt::context().info().limits, all);
+    ASSERT_GT(full.cases.size(), 40u);
+    std::multiset<std::string> seen;
+    for (int i = 0; i < 3; ++i) {
+        SweepOptions part = all;
+        part.shard = {i, 3};
+        for (const auto& c : expand_sweep(lt::catalogue(), lt::context().info().limits, part).cases) seen.insert(c.id);
+    }
+    ASSERT_EQ(seen.size(), full.cases.size());
+    for (const auto& c : full.cases) EXPECT_EQ(seen.count(c.id), 1u) << c.id;
+}
+
+TEST(Sweep, AxesOverridesAndCapacitySkips) {
+    SweepOptions o;
+    o.filter = "^multilight/ubo@";
+    o.axes["lights"] = {"1", "3", "100000"};
+    const Sweep s = expand_sweep(lt::catalogue(), lt::context().info().limits, o);
+    ASSERT_EQ(s.cases.size(), 2u);
+    EXPECT_EQ(s.cases[0].id, "multilight/ubo@multilight/lights=1");
+    EXPECT_EQ(*s.cases[1].request.light_count, 3);
+    ASSERT_EQ(s.skipped.size(), 1u);
+    EXPECT_NE(s.skipped[0].reason.find("capacity"), std::string::npos) << s.skipped[0].reason;
+    o.axes = {{"lightz", {"1"}}};
+    EXPECT_THROW(expand_sweep(lt::catalogue(), lt::context().info().limits, o), InputError);
+}
+
+TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
+    RunResults r;
+    r.context = {{"gl_renderer", "test"}};
+    CaseResult c;
+    c.id = "a/b@s/lights=2";
+    c.variant = "a/b";
+    c.axes = {{"lights", "2"}};
+    c.samples_ns = {1, 2, 3};
+    c.median_ns = 2;
+    c.ref_psnr_db = INFINITY;
+    r.cases.push_back(c);
+    const RunResults back = from_json(to_json(r), "memory");
+    ASSERT_EQ(back.cases.size(), 1u);
+    EXPECT_EQ(back.cases[0].id, c.id);
+    EXPECT_EQ(back.cases[0].samples_ns, c.samples_ns);
+    EXPECT_EQ(back.cases[0].axes, c.axes);
+    EXPECT_TRUE(std::isinf(back.cases[0].ref_psnr_db));
+
+    auto broken = to_json(r);
+    broken["benchmarks"].back().erase("noise");
+    try {
+        from_json(broken, "broken.json");
+        FAIL();
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.json: benchmarks[3]: missing key 'noise'"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(from_json(nlohmann::json::array(), "x"), InputError);
+}
+
+// The issue's acceptance run: files written, summary printed, Google Benchmark's compare.py loads it.
+TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
+    const auto out = lt::temporary_folder("run-directional");
+    const auto result = lt::run_litbench("run --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
+                                         "--cpu-min-time 0.01 --out " + out.string());
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    for (const char* f : {"results.json", "samples.csv", "summary.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+    EXPECT_NE(result.output.find("| directional/branch |"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("measured frames"), std::string::npos);
+    const RunResults r = read_results(out);
+    ASSERT_EQ(r.cases.size(), 2u);
+    for (const auto& c : r.cases) {
+        EXPECT_GE(c.samples_ns.size(), 10u);
+        EXPECT_LE(c.ci_low_ns, c.median_ns);
+        EXPECT_GE(c.ci_high_ns, c.median_ns);
+        EXPECT_GT(c.cpu_wall_ns, 0);
+        EXPECT_LT(c.ref_max_abs, 1e-3);
+    }
+    if (!fs::exists("/usr/share/benchmark/compare.py")) GTEST_SKIP() << "libbenchmark-tools not installed";
+    const auto cmp = lt::run_shell("/usr/bin/python3 /usr/share/benchmark/compare.py benchmarks " + (out / "results.json").string() + " " +
+                                   (out / "results.json").string());
+    EXPECT_EQ(cmp.exit_code, 0) << cmp.output;
+    EXPECT_NE(cmp.output.find("directional/wmul@directional"), std::string::npos) << cmp.output;
+    const auto ours = lt::run_litbench("compare " + out.string() + " " + out.string());
+    EXPECT_EQ(ours.exit_code, 0) << ours.output;
+    EXPECT_EQ(ours.output.find("SLOWER"), std::string::npos) << ours.output;
+}
+
+// Kill a run after its first group is written, then resume it.
+TEST(Run, KilledRunKeepsFinishedGroupsAndResumes) {
+    const auto out = lt::temporary_folder("run-resume");
+    const std::string args = "run --filter '^toon/lecture@' --axis toon_levels=1,2,3,5 --size 96x72 --cpu-min-time 0.01 --out " + out.string();
+    const pid_t child = fork();
+    if (child == 0) {
+        const std::string command = std::string(LITBENCH_EXE) + " " + args + " > /dev/null 2>&1";
+        execl("/bin/sh", "sh", "-c", ("exec " + command).c_str(), nullptr);
+        _exit(127);
+    }
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(out / "results.json") && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    kill(child, SIGKILL);
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(fs::exists(out / "results.json")) << "the first group never finished";
+    const std::size_t kept = read_results(out).cases.size();  // parses: the write was atomic
+    EXPECT_GE(kept, 1u);
+
+    const auto resumed = lt::run_litbench(args + " --resume");
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    const RunResults r = read_results(out);
+    EXPECT_EQ(r.cases.size(), 4u);
+    std::size_t reused = 0;
+    for (const auto& c : r.cases) reused += c.reused;
+    EXPECT_EQ(reused, kept);
+}
