@@ -20,7 +20,7 @@ struct RunOptions {
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false;
+    bool resume = false, no_reference = false, images = false;
 };
 
 std::string slug(std::string text) {
@@ -136,6 +136,7 @@ int run(const CommonOptions& common, const RunOptions& o) {
     settings.sampling.seed = o.seed;
     settings.cpu_min_time_s = o.cpu_min_time_s;
     settings.reference = !o.no_reference;
+    if (o.images) settings.images = out / "images";
     SweepRunner runner(context, catalogue, paths, settings);
     const ProgressLine progress;
     runner.run(sweep, results,
@@ -178,6 +179,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
+    sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");
     return {sub, [&common, o] { return run(common, *o); }};
 }
 

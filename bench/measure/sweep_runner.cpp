@@ -1,6 +1,8 @@
 #include "measure/sweep_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <map>
 #include <memory>
@@ -8,6 +10,7 @@
 #include <fmt/chrono.h>
 #include <fmt/core.h>
 
+#include "compare/heatmap.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
 #include "measure/statistics.hpp"
@@ -76,7 +79,24 @@ CaseResult describe(const GroupMember& m, const std::string& group, const std::s
     return r;
 }
 
+// The reference is double; the heatmap compares in float, which is far finer
+// than the 8-bit colour map can show.
+void write_reference_heatmap(const std::filesystem::path& folder, const std::string& id, const Image& image,
+                             const ReferenceImage& reference, double max_abs) {
+    Image as_float = image;
+    for (std::size_t p = 0; p < reference.rgb.size() / 3; ++p)
+        for (std::size_t c = 0; c < 3; ++c) as_float.pixels[p * 4 + c] = static_cast<float>(reference.rgb[p * 3 + c]);
+    const double scale = std::isfinite(max_abs) && max_abs > 0 ? max_abs : 1.0;
+    write_heatmap(folder / fmt::format("{}.heat-{:.1e}.png", case_file_stem(id), scale), image, as_float, scale);
+}
+
 }  // namespace
+
+std::string case_file_stem(const std::string& case_id) {
+    std::string stem = case_id;
+    std::ranges::replace(stem, '/', '_');
+    return stem;
+}
 
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
     : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(settings) {}
@@ -139,11 +159,20 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
             r.cpu_iterations = cpu.iterations;
 
-            if (settings_.reference) {
+            if (settings_.reference || !settings_.images.empty()) {
                 const auto reference_start = steady::now();
                 members[i].renderer->draw_batch(1);
-                const ReferenceError e = reference_error(members[i].renderer->read(), references.reference(*members[i].prepared));
-                r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+                const Image image = members[i].renderer->read();
+                if (settings_.reference) {
+                    const ReferenceImage& reference = references.reference(*members[i].prepared);
+                    const ReferenceError e = reference_error(image, reference);
+                    r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+                    if (!settings_.images.empty()) write_reference_heatmap(settings_.images, r.id, image, reference, e.max_abs);
+                }
+                if (!settings_.images.empty()) {
+                    write_image(settings_.images / (case_file_stem(r.id) + ".png"), image);
+                    write_image(settings_.images / (case_file_stem(r.id) + ".exr"), image);
+                }
                 accounting_.reference_s += seconds_since(reference_start);
             }
             group_results.push_back(std::move(r));

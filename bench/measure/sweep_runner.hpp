@@ -4,6 +4,7 @@
 // Benchmark, score one frame against the float64 reference, and hand each
 // finished group to the caller (who writes it out at once, so an
 // interrupted run keeps it).
+#include <filesystem>
 #include <functional>
 #include <set>
 #include <string>
@@ -20,6 +21,7 @@ struct RunSettings {
     SamplingSettings sampling;
     double cpu_min_time_s = 0.05;  // Google Benchmark's loop per case
     bool reference = true;         // score each case against the float64 reference
+    std::filesystem::path images;  // non-empty: each case's PNG, EXR and reference heatmap go here
 };
 
 // Where the wall time went: the harness must spend it drawing measured frames.
@@ -53,6 +55,9 @@ private:
     bool timer_decided_ = false;
     RunAccounting accounting_;
 };
+
+// "multilight/ubo@multilight/lights=8" -> "multilight_ubo@multilight_lights=8": a file name.
+std::string case_file_stem(const std::string& case_id);
 
 // Per group: mark the cases no other case beats on both time and reference error.
 void mark_pareto_front(std::vector<CaseResult>& cases);
