@@ -25,6 +25,11 @@ TEST(Shaders, EveryFileCompilesInSomeVariant) {
     const Scene scene = build_scene(lt::catalogue().scene("perfragment"), {.width = 8, .height = 8});
     ASSERT_NO_THROW(render_gbuffer(lt::context(), scene, lt::data()));
     compiled.insert(std::filesystem::weakly_canonical(lt::data().shaders() / "gbuffer.frag"));
+    // So is the viewer's presentation pass (bench/view/presenter.cpp, outside the library).
+    ASSERT_NO_THROW(ShaderProgram present({assemble_source(lt::data().shaders(), "present.vert", {}, {}),
+                                           assemble_source(lt::data().shaders(), "present.frag", {}, {})}));
+    for (const char* stage : {"present.vert", "present.frag"})
+        compiled.insert(std::filesystem::weakly_canonical(lt::data().shaders() / stage));
     for (const auto& entry : std::filesystem::recursive_directory_iterator(lt::data().shaders())) {
         const auto ext = entry.path().extension();
         if (ext != ".glsl" && ext != ".vert" && ext != ".frag") continue;

@@ -87,8 +87,15 @@ struct GlContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     std::vector<std::string> pending_errors;
+    // An adopted context outlives this object: the callback must not keep
+    // pointing at pending_errors once it is gone.
+    bool adopted_with_callback = false;
 
     ~Impl() {
+        if (adopted_with_callback) {
+            glDebugMessageCallback(nullptr, nullptr);
+            glDisable(GL_DEBUG_OUTPUT);
+        }
         if (context != EGL_NO_CONTEXT) {
             eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             eglDestroyContext(display, context);
@@ -218,7 +225,30 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     }
     impl_->create_context(options.debug_output);
     if (options.debug_output) impl_->enable_debug_output();
+    read_info();
+    throw_pending_errors("context creation");
+}
 
+GlContext GlContext::adopt_current(const std::string& platform, bool debug_output) {
+    return GlContext(Adopt{}, platform, debug_output);
+}
+
+GlContext::GlContext(Adopt, const std::string& platform, bool debug_output) : impl_(std::make_unique<Impl>()) {
+    info_.platform = platform;
+    info_.device_name = platform;
+    read_info();
+    // Checked before the callback: below 4.3 there may be no KHR_debug entry points.
+    if (info_.major * 10 + info_.minor < 43)
+        throw InputError(fmt::format("no OpenGL 4.3+ core context from {}; it gave OpenGL {} ({})", platform,
+                                     info_.version, info_.renderer));
+    if (debug_output) {
+        impl_->enable_debug_output();
+        impl_->adopted_with_callback = true;
+    }
+    throw_pending_errors("adopting the " + platform + " context");
+}
+
+void GlContext::read_info() {
     info_.vendor = gl_string(GL_VENDOR);
     info_.renderer = gl_string(GL_RENDERER);
     info_.version = gl_string(GL_VERSION);
@@ -229,7 +259,6 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &info_.timer_query_bits);
     info_.has_extension_arb_gl_spirv = epoxy_has_gl_extension("GL_ARB_gl_spirv");
     info_.has_extension_arb_get_program_binary = epoxy_has_gl_extension("GL_ARB_get_program_binary");
-    throw_pending_errors("context creation");
 }
 
 GlContext::~GlContext() = default;

@@ -2,7 +2,9 @@
 // A headless OpenGL 4.3+ core context through EGL: the device platform first
 // (NVIDIA, Mesa's DRM and software devices), Mesa's surfaceless platform as
 // the fallback. The context is the only global GL state litbench has; it is
-// owned here and made current on construction.
+// owned here and made current on construction. The viewer's window context,
+// made by GLFW, is adopted instead (adopt_current): same info and error
+// reporting, nothing owned.
 #include <memory>
 #include <string>
 #include <vector>
@@ -53,6 +55,12 @@ public:
     GlContext(const GlContext&) = delete;
     GlContext& operator=(const GlContext&) = delete;
 
+    // The context current on this thread (a window's, made by GLFW): fills
+    // info() and installs the KHR_debug callback as the constructor does, but
+    // neither owns nor destroys the context. `platform` names where it came
+    // from (for info().platform). A context must be current: epoxy aborts otherwise.
+    static GlContext adopt_current(const std::string& platform, bool debug_output = true);
+
     const GlInfo& info() const { return info_; }
 
     // KHR_debug errors seen since the last call become one DeviceError that
@@ -62,6 +70,10 @@ public:
     static std::vector<EglDevice> list_devices();
 
 private:
+    struct Adopt {};
+    GlContext(Adopt, const std::string& platform, bool debug_output);
+    void read_info();
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
     GlInfo info_;
