@@ -12,7 +12,8 @@ file(GLOB_RECURSE LITBENCH_LIB_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
 
 add_library(litbench_lib STATIC ${LITBENCH_LIB_SOURCES})
 target_include_directories(litbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

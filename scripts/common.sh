@@ -7,7 +7,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev \
 libglfw3-dev libglm-dev libopenimageio-dev openimageio-tools libbenchmark-dev libbenchmark-tools \
 libgtest-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libtinyobjloader-dev \
-glslang-tools python3 python3-matplotlib python3-scipy xvfb xauth"
+glslang-tools python3 python3-matplotlib python3-scipy xvfb xauth chromium"
 
 install_missing_packages() {
     local missing=()

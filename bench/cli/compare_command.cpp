@@ -1,24 +1,49 @@
+#include <algorithm>
+#include <filesystem>
+
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "report/python_script.hpp"
 #include "results/compare_runs.hpp"
 
 namespace litbench::cli {
+namespace {
 
-Command add_compare(CLI::App& app, const CommonOptions&) {
+// "run1", "run1/" and "run1/results.json" all name the folder run1.
+std::filesystem::path results_folder(const std::string& folder_or_file) {
+    const auto path = std::filesystem::absolute(folder_or_file).lexically_normal();
+    const auto folder = std::filesystem::is_directory(path) ? path : path.parent_path();
+    return folder.has_filename() ? folder : folder.parent_path();
+}
+
+// AFTER/compare-vs-<BEFORE's folder name>.png and .svg; returns the script's exit code.
+int chart_comparison(const CommonOptions& common, const std::string& before, const std::string& after) {
+    const auto stem = results_folder(after) / ("compare-vs-" + results_folder(before).filename().string());
+    const int code = run_python_script(chart_script(data_paths(common.data_root)),
+                                       {"--compare", results_folder(before).string(), results_folder(after).string(), "--out", stem.string()});
+    if (code == 0) fmt::print("chart: {}.png\n", stem.string());
+    return code;
+}
+
+}  // namespace
+
+Command add_compare(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand("compare", "compare two runs benchmark by benchmark; exit 1 when anything is SLOWER");
     struct Options {
         std::string before, after;
         CompareSettings settings;
+        bool chart = false;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("BEFORE", o->before, "results folder or results.json")->required();
     sub->add_option("AFTER", o->after, "results folder or results.json")->required();
     sub->add_option("--floor", o->settings.effect_floor, "smallest relative change worth a verdict")->capture_default_str();
     sub->add_option("--alpha", o->settings.alpha, "significance level of the rank test")->capture_default_str();
-    return {sub, [o] {
+    sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");
+    return {sub, [o, &common] {
                 const RunResults before = read_results(o->before), after = read_results(o->after);
                 if (before.context.value("gl_renderer", "") != after.context.value("gl_renderer", ""))
                     fmt::print(stderr, "note: the runs come from different devices ({} vs {})\n", before.context.value("gl_renderer", "?"),
@@ -36,7 +61,8 @@ Command add_compare(CLI::App& app, const CommonOptions&) {
                 table.print();
                 for (const auto& id : cmp.only_before) fmt::print("only in {}: {}\n", o->before, id);
                 for (const auto& id : cmp.only_after) fmt::print("only in {}: {}\n", o->after, id);
-                return slower ? 1 : 0;
+                const int verdict = slower ? 1 : 0;
+                return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after)) : verdict;
             }};
 }
 

@@ -1,0 +1,825 @@
+#!/usr/bin/python3
+"""Charts and an HTML report of one litbench run, or a chart of two runs compared.
+
+    charts.py DIR                                   DIR/charts/*.png|svg and DIR/report.html
+    charts.py --compare BEFORE AFTER --out STEM     STEM.png and STEM.svg
+
+Everything comes from results.json (Google Benchmark's schema with litbench's
+fields on each "<id>_median" aggregate) and, for the report's image grid,
+DIR/images/. The results describe what was measured; this script only
+interprets them, so it names no variant, scene or family.
+
+Exit codes as litbench's: 0 done, 2 the results are unreadable or malformed
+(the message names the file and the key).
+
+Run it with Debian's /usr/bin/python3: that is the interpreter whose
+python3-matplotlib package (with numpy) scripts/common.sh installs.
+"""
+
+import argparse
+import glob
+import html
+import json
+import math
+import os
+import sys
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from urllib.parse import quote
+
+import matplotlib
+
+matplotlib.use("Agg")  # no display: charts are files
+import matplotlib.pyplot as plt  # noqa: E402  (after use())
+from matplotlib import ticker  # noqa: E402
+import numpy as np  # noqa: E402
+
+# The same input twice gives the same SVG bytes: no timestamp, fixed element ids.
+matplotlib.rcParams["svg.hashsalt"] = "litbench"
+SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None}}
+
+EXIT_INPUT_ERROR = 2
+ERROR_FLOOR = 1e-9  # a zero error has no place on a log axis; it is drawn here and labelled so
+BOOTSTRAP_RESAMPLES = 2000
+BOOTSTRAP_SEED = 1  # fixed: the same two runs always give the same whiskers
+
+
+class ResultsError(Exception):
+    """Malformed or unreadable input: one message naming the file and the key."""
+
+
+# ---------------------------------------------------------------- reading
+
+
+@dataclass
+class Case:
+    id: str
+    variant: str
+    family: str
+    scene: str
+    group: str
+    baseline: str
+    axes: dict
+    width: int
+    height: int
+    median_ns: float
+    ci_low_ns: float
+    ci_high_ns: float
+    noise: float
+    noisy: bool
+    stop_reason: str
+    sample_count: int
+    noise_history: list
+    ratio: float
+    ratio_low: float
+    ratio_high: float
+    ref_max_abs: float
+    ref_p99_abs: float
+    pareto: bool
+    samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
+
+    @property
+    def is_baseline(self):
+        return self.id == self.baseline
+
+    @property
+    def axes_text(self):
+        return ", ".join(f"{k}={v}" for k, v in sorted(self.axes.items())) or "-"
+
+
+@dataclass
+class Run:
+    source: Path
+    context: dict
+    cases: list
+
+    @property
+    def device(self):
+        return self.context["gl_renderer"]
+
+    @property
+    def driver(self):
+        return self.context["gl_version"]
+
+    @property
+    def settings(self):
+        settings = self.context.get("settings")
+        return settings if isinstance(settings, dict) else {}
+
+
+# key -> (Case attribute, kind). Kinds say what JSON may hold: "number" also
+# takes null, which litbench writes for infinity (a perfect PSNR, say).
+CASE_KEYS = {
+    "run_name": ("id", "string"),
+    "variant": ("variant", "string"),
+    "family": ("family", "string"),
+    "scene": ("scene", "string"),
+    "group": ("group", "string"),
+    "baseline": ("baseline", "string"),
+    "axes": ("axes", "object"),
+    "width": ("width", "integer"),
+    "height": ("height", "integer"),
+    "real_time": ("median_ns", "number"),
+    "ci_low": ("ci_low_ns", "number"),
+    "ci_high": ("ci_high_ns", "number"),
+    "noise": ("noise", "number"),
+    "noisy": ("noisy", "boolean"),
+    "stop_reason": ("stop_reason", "string"),
+    "samples": ("sample_count", "integer"),
+    "noise_history": ("noise_history", "array"),
+    "ratio": ("ratio", "number"),
+    "ratio_low": ("ratio_low", "number"),
+    "ratio_high": ("ratio_high", "number"),
+    "ref_max_abs": ("ref_max_abs", "number"),
+    "ref_p99_abs": ("ref_p99_abs", "number"),
+    "pareto": ("pareto", "boolean"),
+}
+CONTEXT_KEYS = ("gl_renderer", "gl_version", "size")  # every chart title needs them
+
+
+def is_kind(value, kind):
+    # bool is an int in Python, so it is ruled out of the numeric kinds explicitly.
+    if kind == "number":
+        return value is None or (isinstance(value, (int, float)) and not isinstance(value, bool))
+    if kind == "integer":
+        return isinstance(value, int) and not isinstance(value, bool)
+    return isinstance(value, {"string": str, "object": dict, "array": list, "boolean": bool}[kind])
+
+
+def required(entry, key, kind, where):
+    if key not in entry:
+        raise ResultsError(f"{where}: missing key '{key}'")
+    value = entry[key]
+    if not is_kind(value, kind):
+        raise ResultsError(f"{where}: key '{key}' should be a {kind}, not {json.dumps(value)[:40]}")
+    return math.inf if value is None else value
+
+
+def results_file(path):
+    """A results folder or its results.json, as `litbench compare` takes them."""
+    path = Path(path)
+    return path / "results.json" if path.is_dir() else path
+
+
+def read_json(file):
+    try:
+        with open(file, encoding="utf-8") as f:
+            return json.load(f)
+    except OSError as e:
+        raise ResultsError(f"{file}: cannot read results ({e.strerror})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise ResultsError(f"{file}: not JSON ({e})") from None
+
+
+def case_from(entry, where):
+    values = {attr: required(entry, key, kind, where) for key, (attr, kind) in CASE_KEYS.items()}
+    for name, value in values["axes"].items():
+        if not isinstance(value, str):
+            raise ResultsError(f"{where}: key 'axes.{name}' should be a string")
+    for i, point in enumerate(values["noise_history"]):
+        if not (isinstance(point, list) and len(point) == 2 and all(is_kind(v, "number") for v in point)):
+            raise ResultsError(f"{where}: key 'noise_history[{i}]' should be [measuring_s, noise]")
+    return Case(**values)
+
+
+def read_run(path):
+    file = results_file(path)
+    data = read_json(file)
+    if not isinstance(data, dict) or not isinstance(data.get("benchmarks"), list):
+        raise ResultsError(f"{file}: missing key 'benchmarks' (not a litbench results file: no benchmarks[] array)")
+    cases, samples = [], {}
+    for i, entry in enumerate(data["benchmarks"]):
+        where = f"{file}: benchmarks[{i}]"
+        if not isinstance(entry, dict):
+            raise ResultsError(f"{where}: should be an object")
+        run_type = required(entry, "run_type", "string", where)
+        if run_type == "iteration":
+            name = required(entry, "run_name", "string", where)
+            samples.setdefault(name, []).append(required(entry, "real_time", "number", where))
+        elif run_type == "aggregate" and entry.get("aggregate_name") == "median":
+            cases.append(case_from(entry, where))
+    if not cases:
+        raise ResultsError(f"{file}: benchmarks[] holds no median aggregate (key 'aggregate_name' = \"median\")")
+    # The context after the cases: a broken case entry is the likelier and more telling fault.
+    context = required(data, "context", "object", str(file))
+    for key in CONTEXT_KEYS:
+        required(context, key, "string", f"{file}: context")
+    for c in cases:
+        c.samples_ns = samples.get(c.id, [])
+    return Run(file, context, cases)
+
+
+# ---------------------------------------------------------------- writing
+
+
+def replace_atomically(target, write):
+    """write(temporary) into a hidden sibling, then rename: no reader sees half a file."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    fd, temporary = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        write(temporary)
+        os.replace(temporary, target)
+    except BaseException:
+        os.unlink(temporary)
+        raise
+
+
+def save_figure(fig, stem):
+    """stem.png and stem.svg; returns the PNG's path."""
+    for fmt in ("png", "svg"):
+        replace_atomically(f"{stem}.{fmt}", lambda t, fmt=fmt: fig.savefig(t, format=fmt, dpi=110, metadata=SAVE_METADATA[fmt]))
+    plt.close(fig)
+    return Path(f"{stem}.png")
+
+
+def file_stem(text):
+    """A file name from an id or group, as litbench names its images: '/' becomes '_'."""
+    return text.replace("/", "_")
+
+
+def sizes_text(run, cases):
+    sizes = sorted({(c.width, c.height) for c in cases}, key=lambda s: s[0] * s[1])
+    if len(sizes) == 1:
+        return f"{sizes[0][0]}x{sizes[0][1]}"
+    return f"{sizes[0][0]}x{sizes[0][1]} to {sizes[-1][0]}x{sizes[-1][1]}" if sizes else run.context["size"]
+
+
+def set_title(ax, run, what, cases):
+    # Every chart says where it was measured: numbers from two machines look alike.
+    ax.set_title(f"{what}\n{run.device} · {run.driver} · {sizes_text(run, cases)}", fontsize=9, loc="left")
+
+
+def ms(ns):
+    return ns * 1e-6
+
+
+def ci_whiskers(cases):
+    """Lengths below and above each median in ms, as errorbar wants them; never negative,
+    which matplotlib refuses, should a CI not contain its median."""
+    return [[max(0.0, ms(c.median_ns - c.ci_low_ns)) for c in cases], [max(0.0, ms(c.ci_high_ns - c.median_ns)) for c in cases]]
+
+
+class PlainLogFormatter(ticker.LogFormatter):
+    """Log ticks labelled 0.1, 2, 50 rather than 1e-01 or 5x10^1: times and percentages read as numbers.
+    LogFormatter still decides which minor ticks get a label (all on short axes, none on long ones)."""
+
+    def _num_to_string(self, x, vmin, vmax):
+        return f"{x:.4g}"
+
+
+def log_axes(ax, x=True, y=True):
+    for on, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
+        if on:
+            set_scale("log")
+            axis.set_major_formatter(PlainLogFormatter())
+            axis.set_minor_formatter(PlainLogFormatter(labelOnlyBase=False, minor_thresholds=(2, 0.5)))
+
+
+@dataclass
+class Chart:
+    kind: str  # the report's section
+    png: Path
+    caption: str
+
+
+# ---------------------------------------------------------------- per group: bars
+
+
+def group_chart(run, group, cases, folder):
+    cases = sorted(cases, key=lambda c: c.median_ns)
+    fig, ax = plt.subplots(figsize=(8, 1.4 + 0.45 * len(cases)))
+    y = np.arange(len(cases))
+    times = np.array([ms(c.median_ns) for c in cases])
+    colours = ["#d9a441" if c.is_baseline else "#4c78a8" for c in cases]
+    ax.barh(y, times, xerr=ci_whiskers(cases), color=colours, capsize=3, error_kw={"elinewidth": 1})
+    ax.set_yticks(y, [c.variant + (" (baseline)" if c.is_baseline else "") for c in cases], fontsize=8)
+    ax.invert_yaxis()  # fastest on top
+    right = max(ms(c.ci_high_ns) for c in cases)
+    for yi, c in zip(y, cases):
+        ax.text(ms(c.ci_high_ns) + 0.02 * right, yi, f"×{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", va="center", fontsize=7)
+    ax.set_xlim(0, right * 1.45)  # room for the ratio text
+    ax.set_xlabel("ms per frame (median, 95% CI)")
+    set_title(ax, run, f"{group}: time per variant, ratio against the baseline", cases)
+    fig.tight_layout()
+    return Chart("groups", save_figure(fig, folder / f"group-{file_stem(group)}"),
+                 f"{group}: median ms/frame with its 95% CI; × is the ratio to the baseline with its CI.")
+
+
+def group_charts(run, folder):
+    groups = {}
+    for c in run.cases:
+        groups.setdefault(c.group, []).append(c)
+    return [group_chart(run, g, cs, folder) for g, cs in groups.items()]
+
+
+# ---------------------------------------------------------------- sweeps
+
+
+@dataclass
+class Sweep:
+    axis: str
+    kind: str  # chart name prefix and report section
+    x_label: str
+    x_of: object  # Case -> number on the x axis
+    tick_of: object  # Case -> its label on the x axis
+    fit_unit: str = ""  # when set: fit time = a + b*x and report b per this unit
+
+
+def axis_number(case, axis):
+    try:
+        return float(case.axes[axis])
+    except ValueError:
+        raise ResultsError(f"{case.id}: key 'axes.{axis}' = '{case.axes[axis]}' is not a number") from None
+
+
+SWEEPS = [
+    Sweep("lights", "lights", "lights", lambda c: axis_number(c, "lights"), lambda c: c.axes["lights"], fit_unit="light"),
+    # Pixels come from width and height, which every case carries, not from parsing "WxH".
+    Sweep("size", "resolution", "pixels per frame", lambda c: c.width * c.height, lambda c: f"{c.width}x{c.height}"),
+    Sweep("tessellation", "tessellation", "tessellation", lambda c: axis_number(c, "tessellation"), lambda c: c.axes["tessellation"]),
+]
+
+
+def sweep_series(cases, sweep):
+    """{(family, scene, other axes): {variant: [(x, case)]}}, only where x takes 2+ values."""
+    series = {}
+    for c in cases:
+        if sweep.axis not in c.axes:
+            continue
+        others = tuple(sorted((k, v) for k, v in c.axes.items() if k != sweep.axis))
+        series.setdefault((c.family, c.scene, others), {}).setdefault(c.variant, []).append((sweep.x_of(c), c))
+    kept = {}
+    for key, lines in series.items():
+        if len({x for points in lines.values() for x, _ in points}) >= 2:
+            kept[key] = {v: sorted(points, key=lambda p: p[0]) for v, points in lines.items()}
+    return kept
+
+
+def fitted_line(points):
+    """Least squares time = a + b*x (ns); None with fewer than 2 distinct x."""
+    xs = np.array([x for x, _ in points], dtype=float)
+    if len(set(xs)) < 2:
+        return None
+    b, a = np.polyfit(xs, [c.median_ns for _, c in points], 1)
+    return a, b
+
+
+def crossovers(fits, x_range):
+    """Where two fitted lines cross inside the measured range: [(x, time ns, variant, variant)]."""
+    found, names = [], sorted(fits)
+    for i, p in enumerate(names):
+        for q in names[i + 1:]:
+            (a1, b1), (a2, b2) = fits[p], fits[q]
+            if b1 == b2:
+                continue
+            x = (a2 - a1) / (b1 - b2)
+            if x_range[0] <= x <= x_range[1]:
+                found.append((x, a1 + b1 * x, p, q))
+    return found
+
+
+def draw_fits(ax, fits, x_range, colours, unit):
+    """Dashed fitted lines, crossovers numbered on the chart and listed beside it:
+    with several variants their names would not fit next to the points."""
+    grid = np.geomspace(*x_range, 50)
+    for variant, (a, b) in fits.items():
+        t = a + b * grid
+        ax.plot(grid[t > 0], ms(t[t > 0]), "--", color=colours[variant], linewidth=0.8)
+    ax.plot([], [], "k--", linewidth=0.8, label=f"fit: time = a + b·{unit}s")
+    found = sorted(crossovers(fits, x_range))
+    for n, (x, t, _, _) in enumerate(found, 1):
+        ax.plot([x], [ms(t)], "kX", markersize=7, label="crossover of two fits" if n == 1 else None)
+        ax.annotate(str(n), (x, ms(t)), textcoords="offset points", xytext=(4, 4), fontsize=7, fontweight="bold")
+    if found:
+        listing = "\n".join(f"{n}: {p} = {q} at {x:.3g} {unit}s" for n, (x, _, p, q) in enumerate(found, 1))
+        ax.text(1.02, 0.0, "crossovers\n" + listing, transform=ax.transAxes, fontsize=6.5, va="bottom")
+
+
+def draw_sweep_lines(ax, lines, sweep, colours):
+    """One line per variant with CI whiskers; returns the fits {variant: (a, b)} when the sweep asks for them."""
+    fits = {}
+    for variant, points in sorted(lines.items()):
+        cs = [c for _, c in points]
+        fit = fitted_line(points) if sweep.fit_unit else None
+        label = variant
+        if fit:
+            fits[variant] = fit
+            label += f": {fit[1] * 1e-3:.3g} µs/{sweep.fit_unit}"
+        ax.errorbar([x for x, _ in points], [ms(c.median_ns) for c in cs], yerr=ci_whiskers(cs),
+                    marker="o", markersize=4, capsize=2, color=colours[variant], label=label)
+    return fits
+
+
+def sweep_axes(ax, lines, sweep):
+    log_axes(ax)
+    # Ticks at the measured values only: the sweep's points are what the reader looks up.
+    ticks = {x: sweep.tick_of(c) for points in lines.values() for x, c in points}
+    ax.set_xticks(sorted(ticks), [ticks[x] for x in sorted(ticks)])
+    ax.xaxis.set_minor_locator(ticker.NullLocator())
+    ax.set_xlabel(sweep.x_label)
+    ax.set_ylabel("ms per frame (median, 95% CI)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+
+
+def sweep_chart(run, sweep, key, lines, folder):
+    family, scene, others = key
+    fig, ax = plt.subplots(figsize=(10, 5))
+    colours = {v: f"C{i % 10}" for i, v in enumerate(sorted(lines))}
+    fits = draw_sweep_lines(ax, lines, sweep, colours)
+    xs = [x for points in lines.values() for x, _ in points]
+    if fits:
+        draw_fits(ax, fits, (min(xs), max(xs)), colours, sweep.fit_unit)
+    sweep_axes(ax, lines, sweep)
+    name = f"{family}@{scene}" + "".join(f"/{k}={v}" for k, v in others)
+    set_title(ax, run, f"{name}: time against {sweep.x_label}", [c for points in lines.values() for _, c in points])
+    fig.tight_layout()
+    caption = f"{name}: median ms/frame against {sweep.x_label}, log-log"
+    if sweep.fit_unit:
+        caption += (f"; dashed: least-squares time = a + b·N, b in µs per {sweep.fit_unit} in the legend; "
+                    "X: where two fits cross inside the measured range")
+    return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
+
+
+def sweep_charts(run, folder, sweep):
+    series = sweep_series(run.cases, sweep)
+    if not series:
+        print(f"skipped {sweep.kind} charts: no family sweeps axes.{sweep.axis} over two or more values")
+    return [sweep_chart(run, sweep, key, lines, folder) for key, lines in sorted(series.items())]
+
+
+# ---------------------------------------------------------------- time against error
+
+
+def family_colours(run):
+    families = sorted({c.family for c in run.cases})
+    palette = plt.get_cmap("tab10" if len(families) <= 10 else "tab20")
+    return {f: palette(i % palette.N) for i, f in enumerate(families)}
+
+
+def draw_pareto_fronts(ax, run, error_of, colours):
+    # litbench marks the front within each group (same family, scene and axes), so each group gets its own line.
+    groups = {}
+    for c in run.cases:
+        if c.pareto:
+            groups.setdefault(c.group, []).append(c)
+    for cases in groups.values():
+        cases.sort(key=lambda c: c.median_ns)
+        ax.plot([ms(c.median_ns) for c in cases], [error_of(c) for c in cases], "-", color=colours[cases[0].family], linewidth=1)
+    ax.plot([], [], "k-", linewidth=1, label="Pareto front (per group)")
+
+
+def error_chart(run, folder):
+    if run.settings.get("reference") is False:
+        print("skipped the time-against-error chart: the run was not scored against the reference")
+        return []
+    scored = [c for c in run.cases if math.isfinite(c.ref_max_abs)]
+    if not scored:
+        print("skipped the time-against-error chart: no case has a finite ref_max_abs")
+        return []
+    error_of = lambda c: max(c.ref_max_abs, ERROR_FLOOR)  # noqa: E731
+    colours = family_colours(run)
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    for family in sorted({c.family for c in scored}):
+        cs = [c for c in scored if c.family == family]
+        front = [c.pareto for c in cs]
+        ax.scatter([ms(c.median_ns) for c in cs], [error_of(c) for c in cs], s=[36 if p else 18 for p in front],
+                   color=colours[family], edgecolors=["black" if p else "none" for p in front], label=family, zorder=3)
+    draw_pareto_fronts(ax, run, error_of, colours)
+    clamped = sum(c.ref_max_abs < ERROR_FLOOR for c in scored)
+    if clamped:
+        ax.axhline(ERROR_FLOOR, color="grey", linestyle=":", linewidth=0.8)
+        ax.text(0.01, 0.02, f"{clamped} case(s) with error below {ERROR_FLOOR:g} (0 included) drawn at {ERROR_FLOOR:g}",
+                transform=ax.transAxes, fontsize=7, color="grey")
+    log_axes(ax)
+    ax.set_xlabel("ms per frame (median)")
+    ax.set_ylabel("max |variant − float64 reference|")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    set_title(ax, run, "Run time against error (edged: on its group's Pareto front)", scored)
+    fig.tight_layout()
+    return [Chart("error", save_figure(fig, folder / "time-vs-error"),
+                  "Every case: median time against its largest absolute error from the float64 reference; "
+                  "lines join each group's Pareto front (no other variant faster and more accurate).")]
+
+
+# ---------------------------------------------------------------- precision against measuring time
+
+
+def precision_chart(run, family, cases, folder):
+    fig, ax = plt.subplots(figsize=(9, 5))
+    for c in cases:
+        # The first point is often 0 (two samples): no place on a log axis.
+        points = [(s, 100 * w) for s, w in c.noise_history if w > 0 and math.isfinite(w)]
+        if points:
+            ax.plot(*zip(*points), marker=".", markersize=3, linewidth=1, label=c.id)
+    target = run.settings.get("max_noise")
+    if isinstance(target, (int, float)) and target > 0:
+        ax.axhline(100 * target, color="black", linestyle="--", linewidth=1, label=f"target ±{100 * target:g}%")
+    log_axes(ax, x=False)
+    ax.set_xlabel("measuring time, s")
+    ax.set_ylabel("95% CI half-width of the median, % of it")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1), ncol=1 + len(cases) // 24)
+    set_title(ax, run, f"{family}: precision against measuring time", cases)
+    fig.tight_layout()
+    return Chart("precision", save_figure(fig, folder / f"precision-{file_stem(family)}"),
+                 f"{family}: how each case's relative CI half-width shrank as it was measured; dashed: the run's --max-noise.")
+
+
+def precision_charts(run, folder):
+    with_history = [c for c in run.cases if any(w > 0 for _, w in c.noise_history)]
+    if not with_history:
+        print("skipped precision charts: no case has a noise_history")
+        return []
+    if not isinstance(run.settings.get("max_noise"), (int, float)):
+        print("precision charts: context.settings.max_noise missing, drawn without the target line")
+    families = sorted({c.family for c in with_history})
+    return [precision_chart(run, f, [c for c in with_history if c.family == f], folder) for f in families]
+
+
+# ---------------------------------------------------------------- the report
+
+
+SECTIONS = [  # report section -> heading; also the order of the charts
+    ("groups", "Time per variant, per group"),
+    ("lights", "Light-count sweeps"),
+    ("error", "Run time against error"),
+    ("precision", "Precision against measuring time"),
+    ("resolution", "Resolution sweeps"),
+    ("tessellation", "Tessellation sweeps"),
+]
+
+STYLE = """
+body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1400px; }
+table { border-collapse: collapse; font-size: 0.85em; margin-bottom: 1em; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+tr.noisy td { background: #fff3e0; }
+figure { display: inline-block; margin: 0.5em; vertical-align: top; }
+figure.chart { width: 640px; max-width: 100%; }
+figure.chart img { width: 100%; border: 1px solid #eee; }
+figure.frame { margin: 0.2em; }
+figure.frame img { width: 192px; image-rendering: pixelated; border: 1px solid #ddd; }
+.case { margin: 0 1.5em 1em 0; }
+.case p { font-size: 0.85em; margin: 0; font-weight: bold; }
+figcaption { font-size: 0.8em; max-width: 60em; }
+.grid { display: flex; flex-wrap: wrap; }
+"""
+
+# The one script: it lets a headless browser (tests/report_test.cpp) say whether every
+# image really loaded. The report reads the same without it.
+IMAGE_CHECK = """
+window.addEventListener("load", function () {
+  var images = Array.prototype.slice.call(document.images);
+  var broken = images.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });
+  var loaded = images.length - broken.length;
+  document.body.dataset.imagesLoaded = loaded + "/" + images.length;
+  document.getElementById("image-check").textContent = broken.length === 0
+    ? "all " + loaded + " images loaded"
+    : loaded + " of " + images.length + " images loaded; broken: " +
+      broken.map(function (i) { return i.getAttribute("src"); }).join(", ");
+});
+"""
+
+
+def e(value):
+    return html.escape(str(value))
+
+
+def href(folder, path):
+    return quote(Path(path).relative_to(folder).as_posix())
+
+
+# What a reader checks first leads; any other key the run wrote follows, so new ones show up unasked.
+CONTEXT_FIRST = ("gl_renderer", "gl_version", "egl_device", "size", "date", "timer", "settings", "accounting")
+
+
+def device_and_settings(context):
+    ordered = {k: context[k] for k in CONTEXT_FIRST if k in context}
+    ordered.update({k: v for k, v in context.items() if k not in ordered})
+    return context_table(ordered)
+
+
+def context_table(value):
+    """Nested objects as nested tables, lists one item a line."""
+    if isinstance(value, dict):
+        rows = "".join(f"<tr><th>{e(k)}</th><td>{context_table(v)}</td></tr>" for k, v in value.items())
+        return f"<table>{rows}</table>" if rows else "none"
+    if value and isinstance(value, list) and all(isinstance(v, dict) for v in value):
+        return records_table(value)
+    if isinstance(value, list):
+        return "<br>".join(context_table(v) for v in value) if value else "none"
+    return e(value)
+
+
+def records_table(records):
+    """A list of objects (merged_from, skipped) as one table, a row each."""
+    keys = list(dict.fromkeys(k for r in records for k in r))
+    head = "".join(f"<th>{e(k)}</th>" for k in keys)
+    rows = "".join("<tr>" + "".join(f"<td>{context_table(r.get(k, ''))}</td>" for k in keys) + "</tr>" for r in records)
+    return f"<table><tr>{head}</tr>{rows}</table>"
+
+
+def percent(c):
+    return 100 * (c.ci_high_ns - c.ci_low_ns) / 2 / c.median_ns if c.median_ns else math.nan
+
+
+SUMMARY_HEAD = ["variant", "scene", "axes", "ms/frame", "±CI %", "ratio [95% CI]", "samples", "stop", "ref max", "pareto"]
+
+
+def summary_row(c):
+    """One case as (html, is_number) cells, in SUMMARY_HEAD's order."""
+    baseline = " <small>(baseline)</small>" if c.is_baseline else ""
+    return [(e(c.variant) + baseline, False), (e(c.scene), False), (e(c.axes_text), False),
+            (f"{ms(c.median_ns):.3f}", True), (f"{percent(c):.1f}", True),
+            (f"{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", True), (str(c.sample_count), True),
+            (e(c.stop_reason), False), (f"{c.ref_max_abs:.2e}", True), ("★" if c.pareto else "", False)]
+
+
+def summary_table(run):
+    rows = []
+    for c in run.cases:
+        cells = "".join(f'<td class="num">{text}</td>' if number else f"<td>{text}</td>" for text, number in summary_row(c))
+        # A CI wider than the run asked for: the row says so before its numbers are trusted.
+        rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
+    head = "".join(f"<th>{e(h)}</th>" for h in SUMMARY_HEAD)
+    return (f"<table><tr>{head}</tr>{''.join(rows)}</table>"
+            "<p><small>Shaded: noisier than the run's precision target (noisy). ★: on its group's Pareto front.</small></p>")
+
+
+def chart_sections(folder, charts):
+    parts = []
+    for kind, heading in SECTIONS:
+        figures = [f'<figure class="chart"><a href="{href(folder, c.png.with_suffix(".svg"))}">'
+                   f'<img src="{href(folder, c.png)}" alt="{e(c.caption)}"></a><figcaption>{e(c.caption)} '
+                   f'(<a href="{href(folder, c.png.with_suffix(".svg"))}">SVG</a>)</figcaption></figure>'
+                   for c in charts if c.kind == kind]
+        if figures:
+            parts.append(f"<h2>{e(heading)}</h2>" + "".join(figures))
+    return "".join(parts)
+
+
+def heat_scale(heatmap, stem):
+    return heatmap.name[len(stem) + len(".heat-"):-len(".png")]
+
+
+def case_images(folder, case):
+    """The case's frame beside its heatmaps against the reference (litbench run --images), or "" if none was written."""
+    stem = file_stem(case.id)
+    images = folder / "images"
+    frame = images / f"{stem}.png"
+    heatmaps = sorted(Path(p) for p in glob.glob(str(images / f"{glob.escape(stem)}.heat-*.png")))
+    figures = []
+    if frame.is_file():
+        figures.append(f'<figure class="frame"><img src="{href(folder, frame)}" alt="{e(case.id)}"><figcaption>image</figcaption></figure>')
+    for h in heatmaps:
+        figures.append(f'<figure class="frame"><img src="{href(folder, h)}" alt="{e(case.id)} heatmap">'
+                       f"<figcaption>|image − reference|, full scale {e(heat_scale(h, stem))}</figcaption></figure>")
+    if not figures:
+        return ""
+    return f'<div class="case"><div>{"".join(figures)}</div><p>{e(case.id)}</p></div>'
+
+
+def image_sections(folder, run):
+    parts = []
+    for family in sorted({c.family for c in run.cases}):
+        blocks = "".join(case_images(folder, c) for c in run.cases if c.family == family)
+        if blocks:
+            parts.append(f'<h3>{e(family)}</h3><div class="grid">{blocks}</div>')
+    if not parts:
+        return "<p>No images: run with <code>--images</code> to see each variant next to its heatmap.</p>"
+    return "".join(parts)
+
+
+def report_html(folder, run, charts):
+    title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{e(title)}</title>
+<style>{STYLE}</style><script>{IMAGE_CHECK}</script></head>
+<body>
+<h1>{e(title)}</h1>
+<h2>Device and settings</h2>
+{device_and_settings(run.context)}
+<h2>Summary</h2>
+{summary_table(run)}
+{chart_sections(folder, charts)}
+<h2>Images and heatmaps against the float64 reference</h2>
+{image_sections(folder, run)}
+<p id="image-check">image check not run (it needs JavaScript; the report does not)</p>
+</body></html>
+"""
+
+
+def write_text(file, text):
+    def write(temporary):
+        with open(temporary, "w", encoding="utf-8") as f:
+            f.write(text)
+
+    replace_atomically(file, write)
+
+
+def report(folder):
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise ResultsError(f"{folder}: {'not a folder' if folder.exists() else 'no such folder'} (give the results folder holding results.json)")
+    run = read_run(folder)
+    charts_folder = folder / "charts"
+    charts = group_charts(run, charts_folder)
+    charts += error_chart(run, charts_folder)
+    charts += precision_charts(run, charts_folder)
+    for sweep in SWEEPS:
+        charts += sweep_charts(run, charts_folder, sweep)
+    write_text(folder / "report.html", report_html(folder, run, charts))
+    print(f"wrote {len(charts)} charts (PNG and SVG) into {charts_folder}, and {folder / 'report.html'}")
+
+
+# ---------------------------------------------------------------- compare mode
+
+
+def bootstrap_ratio(before, after, rng):
+    """Median ratio after/before and a 95% percentile-bootstrap interval from the samples."""
+    before, after = np.asarray(before, dtype=float), np.asarray(after, dtype=float)
+    ratio = np.median(after) / np.median(before)
+    b = np.median(rng.choice(before, (BOOTSTRAP_RESAMPLES, before.size)), axis=1)
+    a = np.median(rng.choice(after, (BOOTSTRAP_RESAMPLES, after.size)), axis=1)
+    low, high = np.percentile(a / b, [2.5, 97.5])
+    return ratio, low, high
+
+
+def compared_ratios(before, after):
+    """[(id, ratio, low, high)] for benchmarks in both runs, in AFTER's order."""
+    rng = np.random.default_rng(BOOTSTRAP_SEED)
+    old = {c.id: c for c in before.cases}
+    rows = []
+    for c in after.cases:
+        if c.id not in old:
+            continue
+        b = old[c.id]
+        if b.samples_ns and c.samples_ns:
+            rows.append((c.id, *bootstrap_ratio(b.samples_ns, c.samples_ns, rng)))
+        else:  # no iteration entries: the medians still give a ratio, just no interval
+            r = c.median_ns / b.median_ns
+            rows.append((c.id, r, r, r))
+    return rows
+
+
+def compare(before_path, after_path, out_stem):
+    before, after = read_run(before_path), read_run(after_path)
+    rows = compared_ratios(before, after)
+    if not rows:
+        raise ResultsError(f"{before.source} and {after.source}: the two runs share no benchmark (key 'run_name')")
+    fig, ax = plt.subplots(figsize=(9, 1.6 + 0.32 * len(rows)))
+    y = np.arange(len(rows))
+    # Colour says whether the interval leaves 1: slower, faster, or no difference shown.
+    colours = ["#c0392b" if lo > 1 else "#27ae60" if hi < 1 else "#7f8c8d" for _, _, lo, hi in rows]
+    for yi, (_, r, lo, hi), colour in zip(y, rows, colours):
+        ax.errorbar([r], [yi], xerr=[[max(0.0, r - lo)], [max(0.0, hi - r)]], fmt="o", color=colour, capsize=3)
+        ax.annotate(f"×{r:.3f} [{lo:.3f}, {hi:.3f}]", (r, yi), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=7)
+    ax.axvline(1, color="black", linewidth=0.8)
+    ax.set_yticks(y, [i for i, *_ in rows], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel(f"after / before, median time per frame (95% bootstrap CI, {BOOTSTRAP_RESAMPLES} resamples)")
+    ax.grid(True, axis="x", alpha=0.3)
+    device = after.device if after.device == before.device else f"{before.device} → {after.device}"
+    ax.set_title(f"{after.source.parent.name} against {before.source.parent.name}: red slower, green faster\n"
+                 f"{device} · {after.driver} · {sizes_text(after, after.cases)}", fontsize=9, loc="left")
+    fig.tight_layout()
+    png = save_figure(fig, out_stem)
+    print(f"wrote {png} and {png.with_suffix('.svg')}")
+
+
+# ---------------------------------------------------------------- main
+
+
+def parse_arguments(argv):
+    parser = argparse.ArgumentParser(description="charts and an HTML report of litbench results")
+    parser.add_argument("folder", nargs="?", help="results folder: writes FOLDER/charts/ and FOLDER/report.html")
+    parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="chart AFTER's times against BEFORE's")
+    parser.add_argument("--out", help="file stem of the --compare chart (writes STEM.png and STEM.svg)")
+    args = parser.parse_args(argv)
+    if bool(args.compare) == bool(args.folder):
+        parser.error("give either a results folder or --compare BEFORE AFTER --out STEM")
+    if args.compare and not args.out:
+        parser.error("--compare needs --out STEM")
+    return args
+
+
+def main(argv):
+    args = parse_arguments(argv)  # argparse exits 2 on a usage error, as litbench does
+    try:
+        if args.compare:
+            compare(*args.compare, args.out)
+        else:
+            report(args.folder)
+    except ResultsError as error:
+        print(f"charts.py: {error}", file=sys.stderr)
+        return EXIT_INPUT_ERROR
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
