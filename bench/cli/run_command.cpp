@@ -10,6 +10,7 @@
 #include "cli/table.hpp"
 #include "core/error.hpp"
 #include "measure/sweep_runner.hpp"
+#include "report/python_script.hpp"
 
 namespace litbench::cli {
 namespace {
@@ -20,7 +21,7 @@ struct RunOptions {
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false;
+    bool resume = false, no_reference = false, images = false, no_chart = false;
 };
 
 std::string slug(std::string text) {
@@ -157,7 +158,10 @@ int run(const CommonOptions& common, const RunOptions& o) {
     fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);
     print_accounting(a);
     fmt::print("results: {}\n", (out / "results.json").string());
-    return 0;
+    if (o.no_chart) return 0;
+    const int charted = run_python_script(chart_script(paths), {out.string()});
+    if (charted == 0) fmt::print("report: {}\n", (out / "report.html").string());
+    return charted;
 }
 
 }  // namespace
@@ -179,6 +183,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
+    sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
     sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");
     return {sub, [&common, o] { return run(common, *o); }};
 }

@@ -84,18 +84,14 @@ std::vector<float> pack_lights(const std::vector<EyeLight>& lights) {
 
 LightUpload::LightUpload(const ShaderProgram& program, const VariantSpec& variant, const std::vector<EyeLight>& lights,
                          const GlLimits& limits)
-    : storage_(variant.storage) {
+    : program_(&program), variant_(&variant), lights_(lights), storage_(variant.storage) {
     const int count = static_cast<int>(lights.size());
     require_light_capacity(variant, count, limits);
-    set_uniform(program, "LightCount", glm::vec4(static_cast<float>(count)));
+    if (storage_ == LightStorage::uniform && count > 1)
+        throw InputError(fmt::format("variant '{}' shades one light; the scene has {}", variant.id, count));
     switch (storage_) {
         case LightStorage::uniform:
-            if (count == 1) set_struct(program, variant.lights_name, lights[0]);
-            else if (count > 1) throw InputError(fmt::format("variant '{}' shades one light; the scene has {}", variant.id, count));
-            break;
-        case LightStorage::uniform_array:
-            for (int i = 0; i < count; ++i) set_struct(program, fmt::format("{}[{}]", variant.lights_name, i), lights[static_cast<std::size_t>(i)]);
-            break;
+        case LightStorage::uniform_array: break;
         case LightStorage::ubo:
         case LightStorage::ssbo: {
             // A zero-sized buffer cannot be bound: zero lights become one dark
@@ -110,6 +106,15 @@ LightUpload::LightUpload(const ShaderProgram& program, const VariantSpec& varian
             break;
         }
     }
+}
+
+void LightUpload::apply() const {
+    const int count = static_cast<int>(lights_.size());
+    set_uniform(*program_, "LightCount", glm::vec4(static_cast<float>(count)));
+    if (storage_ == LightStorage::uniform && count == 1) set_struct(*program_, variant_->lights_name, lights_[0]);
+    if (storage_ == LightStorage::uniform_array)
+        for (int i = 0; i < count; ++i)
+            set_struct(*program_, fmt::format("{}[{}]", variant_->lights_name, i), lights_[static_cast<std::size_t>(i)]);
 }
 
 void LightUpload::bind() const {

@@ -23,9 +23,13 @@ class LightUpload {
 public:
     LightUpload(const ShaderProgram& program, const VariantSpec& variant, const std::vector<EyeLight>& lights,
                 const GlLimits& limits);
-    void bind() const;  // buffer storages: attach to binding 0
+    void apply() const;  // uniform storages: write the values into the program
+    void bind() const;   // buffer storages: attach to binding 0
 
 private:
+    const ShaderProgram* program_;
+    const VariantSpec* variant_;
+    std::vector<EyeLight> lights_;
     LightStorage storage_;
     GlBuffer buffer_;
 };

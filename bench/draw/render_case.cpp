@@ -37,10 +37,10 @@ PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, co
     return p;
 }
 
-CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared)
+CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs)
     : context_(&context), prepared_(&prepared), target_(prepared.request.width, prepared.request.height) {
     target_.bind();
-    auto program = std::make_shared<const ShaderProgram>(prepared.sources);
+    auto program = programs ? programs->get(prepared.sources) : std::make_shared<const ShaderProgram>(prepared.sources);
     renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits);
 }
 

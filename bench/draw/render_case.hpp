@@ -11,6 +11,7 @@
 #include "draw/scene_renderer.hpp"
 #include "gl/context.hpp"
 #include "image/image.hpp"
+#include "program/program_cache.hpp"
 #include "spec/catalogue.hpp"
 #include "target/render_target.hpp"
 
@@ -42,7 +43,8 @@ PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, co
 
 class CaseRenderer {
 public:
-    CaseRenderer(GlContext& context, const PreparedCase& prepared);
+    // With a cache, a program whose sources were compiled before is reused.
+    CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs = nullptr);
     void draw_frame() const { renderer_->draw_frame(); }
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;

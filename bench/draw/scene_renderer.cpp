@@ -8,12 +8,18 @@ SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std
                              const GlLimits& limits)
     : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, scene.lights, limits) {
     for (const PlacedMesh& m : scene.meshes) meshes_.emplace_back(m.mesh);
-    const FogSpec& fog = scene.spec.fog;
+    set_constants();
+}
+
+void SceneRenderer::set_constants() const {
+    lights_.apply();
+    const FogSpec& fog = scene_->spec.fog;
     set_uniform(*program_, "Fog.MinDist", glm::vec4(fog.min_dist));
     set_uniform(*program_, "Fog.MaxDist", glm::vec4(fog.max_dist));
     set_uniform(*program_, "Fog.Density", glm::vec4(fog.density));
     set_uniform(*program_, "Fog.Color", glm::vec4(fog.color, 1));
-    set_uniform(*program_, "ProjectionMatrix", scene.projection);
+    set_uniform(*program_, "ProjectionMatrix", scene_->projection);
+    program_->set_constants_owner(this);
 }
 
 void SceneRenderer::draw_frame() const {
@@ -21,6 +27,7 @@ void SceneRenderer::draw_frame() const {
     glClearColor(c.r, c.g, c.b, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glUseProgram(program_->id());
+    if (program_->constants_owner() != this) set_constants();
     lights_.bind();
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
         set_mesh_uniforms(*program_, scene_->meshes[i]);

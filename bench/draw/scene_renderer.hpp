@@ -21,6 +21,7 @@ public:
     const ShaderProgram& program() const { return *program_; }
 
 private:
+    void set_constants() const;  // lights, fog, projection: constant across frames
     const Scene* scene_;
     std::shared_ptr<const ShaderProgram> program_;
     std::vector<GpuMesh> meshes_;

@@ -17,6 +17,7 @@ using steady = std::chrono::steady_clock;
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
 
 constexpr double stable_within = 1.15;
+constexpr double slow_frame_ns = 100e6;
 constexpr std::size_t ring_size = 4;
 
 struct Member {
@@ -54,7 +55,10 @@ void collect(Member& m) {
 }  // namespace
 
 bool warmed_up(const std::vector<double>& frame_ns) {
-    if (frame_ns.size() < 3) return false;
+    // A frame of 100 ms or more dwarfs first-use costs: two agreeing frames
+    // suffice; faster frames need a third.
+    const std::size_t needed = !frame_ns.empty() && frame_ns.front() >= slow_frame_ns ? 2 : 3;
+    if (frame_ns.size() < needed) return false;
     const double fastest = *std::ranges::min_element(frame_ns);
     return frame_ns[frame_ns.size() - 1] <= stable_within * fastest && frame_ns[frame_ns.size() - 2] <= stable_within * fastest;
 }

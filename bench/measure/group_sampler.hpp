@@ -42,8 +42,9 @@ struct GroupSamples {
 GroupSamples sample_group(const std::vector<const CaseRenderer*>& members, TimerMode mode, const SamplingSettings& settings);
 
 // Warm-up until first-use effects are gone: single frames, fenced by
-// glFinish, until the last two are within 15% of the fastest seen (or the
-// caps are hit). Returns the wall times, ns.
+// glFinish, until the last two are within 15% of the fastest seen (at least
+// three frames, two for frames over 100 ms; or the caps are hit). Returns the
+// wall times, ns.
 std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings& settings);
 bool warmed_up(const std::vector<double>& frame_ns);
 

@@ -110,6 +110,7 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         if (!done.contains(c.id)) groups[c.group].push_back(&c);
     const CpuClock cpu_clock(settings_.cpu_min_time_s);
     ReferenceCache references(*context_, *paths_);
+    ProgramCache programs;
     std::size_t finished = done.size();
     const std::size_t total = done.size() + [&] { std::size_t n = 0; for (auto& [g, m] : groups) n += m.size(); return n; }();
 
@@ -119,7 +120,7 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         for (const SweepCase* c : cases) {
             GroupMember m{c, std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request)), nullptr};
             const auto compile_start = steady::now();
-            m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared);
+            m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, &programs);
             m.renderer->draw_batch(1);
             glFinish();  // drivers compile lazily, on the first draw
             m.compile_s = seconds_since(compile_start);
@@ -131,7 +132,8 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             const std::vector<double> warm = warm_up(*members.front().renderer, settings_.sampling);
             const double frame_ns = *std::ranges::min_element(warm);
             const int frames = std::max(1, static_cast<int>(std::ceil(settings_.sampling.sample_target_s * 1e9 / frame_ns)));
-            timer_ = decide_timer_mode(run_timer_trials(*members.front().renderer, frames, 3));
+            // Three trials per mode, one when a frame is slow enough that three would dominate the run.
+            timer_ = decide_timer_mode(run_timer_trials(*members.front().renderer, frames, frame_ns < 50e6 ? 3 : 1));
             timer_decided_ = true;
             accounting_.timer_check_s += seconds_since(check_start);
         }

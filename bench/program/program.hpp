@@ -27,7 +27,13 @@ public:
     GLuint id() const { return program_.id(); }
     const UniformSlot& uniform(const std::string& name) const;
 
+    // Programs are shared between cases with identical sources; whoever set the
+    // per-scene uniforms last is recorded, so the next user knows to set its own.
+    const void* constants_owner() const { return constants_owner_; }
+    void set_constants_owner(const void* owner) const { constants_owner_ = owner; }
+
 private:
+    mutable const void* constants_owner_ = nullptr;
     GlProgram program_;
     mutable std::unordered_map<std::string, UniformSlot> uniforms_;
 };

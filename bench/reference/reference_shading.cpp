@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
@@ -104,6 +105,9 @@ dvec3 apply_fog(const ReferenceModel& m, const FogSpec& fog, const dvec3& color,
     return d3(fog.color) * (1 - f) + color * f;
 }
 
+void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& model, std::size_t begin, std::size_t end,
+                  ReferenceImage& out);
+
 }  // namespace
 
 std::string ReferenceModel::key() const { return fmt::format("{}/{}/{}/{}/{}", model, specular, attenuation, fog, toon_levels); }
@@ -119,8 +123,22 @@ ReferenceModel reference_model(const ProgramSources& sources, const Defines& def
 
 ReferenceImage reference_image(const GBuffer& g, const Scene& scene, const ReferenceModel& model) {
     ReferenceImage out{g.width, g.height, std::vector<double>(static_cast<std::size_t>(g.width) * g.height * 3)};
+    const std::size_t pixels = static_cast<std::size_t>(g.width) * g.height;
+    // Pixels are independent: split them over the cores (many lights at 800x600 is tens of millions of evaluations).
+    const std::size_t workers = std::max(1u, std::thread::hardware_concurrency());
+    std::vector<std::thread> threads;
+    for (std::size_t w = 0; w < workers; ++w)
+        threads.emplace_back([&, w] { shade_pixels(g, scene, model, w * pixels / workers, (w + 1) * pixels / workers, out); });
+    for (auto& t : threads) t.join();
+    return out;
+}
+
+namespace {
+
+void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& model, std::size_t begin, std::size_t end,
+                  ReferenceImage& out) {
     const dvec3 clear = d3(scene.spec.clear_color);
-    for (std::size_t i = 0; i < static_cast<std::size_t>(g.width) * g.height; ++i) {
+    for (std::size_t i = begin; i < end; ++i) {
         dvec3 c = clear;
         if (g.covered(i)) {
             const dvec3 p(g.position[i * 4], g.position[i * 4 + 1], g.position[i * 4 + 2]);
@@ -130,8 +148,9 @@ ReferenceImage reference_image(const GBuffer& g, const Scene& scene, const Refer
         }
         for (int k = 0; k < 3; ++k) out.rgb[i * 3 + static_cast<std::size_t>(k)] = c[k];
     }
-    return out;
 }
+
+}  // namespace
 
 ReferenceError reference_error(const Image& image, const ReferenceImage& reference) {
     if (image.width != reference.width || image.height != reference.height)

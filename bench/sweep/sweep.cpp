@@ -19,13 +19,19 @@ bool axis_applies(const std::string& axis, const VariantSpec& v, const SceneSpec
     return v.params.contains(axis);
 }
 
-// The variant's own axes, replaced by --axis and --set where they apply.
-AxisValues axes_for(const VariantSpec& v, const SceneSpec& scene, const SweepOptions& o) {
+bool declared_anywhere(const Catalogue& catalogue, const std::string& axis) {
+    return std::ranges::any_of(catalogue.variants(), [&](const VariantSpec& v) { return v.axes.contains(axis); });
+}
+
+// The variant's own axes; --axis replaces the values of variants that declare
+// the axis (or, for an axis no variant declares, such as size, adds it to
+// every case it applies to); --set fixes one value wherever it applies.
+AxisValues axes_for(const Catalogue& catalogue, const VariantSpec& v, const SceneSpec& scene, const SweepOptions& o) {
     AxisValues axes;
     for (const auto& [name, values] : v.axes)
         if (axis_applies(name, v, scene)) axes[name] = values;
     for (const auto& [name, values] : o.axes)
-        if (axis_applies(name, v, scene)) axes[name] = values;
+        if (axis_applies(name, v, scene) && (v.axes.contains(name) || !declared_anywhere(catalogue, name))) axes[name] = values;
     for (const auto& [name, value] : o.sets)
         if (axis_applies(name, v, scene)) axes[name] = {value};
     return axes;
@@ -112,7 +118,7 @@ Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const Swe
     for (const VariantSpec& v : catalogue.variants())
         for (const std::string& scene_name : v.scenes) {
             const SceneSpec scene = catalogue.scene(scene_name);
-            for (const auto& point : cartesian(axes_for(v, scene, o))) {
+            for (const auto& point : cartesian(axes_for(catalogue, v, scene, o))) {
                 SweepCase c;
                 c.variant = &v;
                 c.axes = point;
