@@ -22,7 +22,8 @@ struct Term {
 };
 
 const Term terms[] = {
-    {"model", &ReferenceModel::model, {"phong_sum", "spot_hard", "spot_soft", "toon"}},
+    {"model", &ReferenceModel::model, {"phong_sum", "spot", "toon"}},
+    {"spot", &ReferenceModel::spot, {"hard", "soft"}},
     {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
     {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic"}},
     {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2"}},
@@ -60,7 +61,7 @@ double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& 
 // Angular scale of a spot, and whether the fragment is inside the hard cone.
 double spot_scale(const ReferenceModel& m, const EyeLight& light, const dvec3& s, bool& lit) {
     const double cos_angle = glm::dot(-s, glm::normalize(d3(light.spot_direction)));
-    if (m.model == "spot_hard") {
+    if (m.spot == "hard") {
         lit = std::acos(std::clamp(cos_angle, -1.0, 1.0)) < static_cast<double>(light.spot_cutoff_rad);
         return lit ? std::pow(cos_angle, static_cast<double>(light.spot_exponent)) : 0.0;
     }
@@ -110,7 +111,9 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
 
 }  // namespace
 
-std::string ReferenceModel::key() const { return fmt::format("{}/{}/{}/{}/{}", model, specular, attenuation, fog, toon_levels); }
+std::string ReferenceModel::key() const {
+    return fmt::format("{}/{}/{}/{}/{}/{}", model, spot, specular, attenuation, fog, toon_levels);
+}
 
 ReferenceModel reference_model(const ProgramSources& sources, const Defines& defines) {
     ReferenceModel model;

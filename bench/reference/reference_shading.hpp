@@ -15,7 +15,8 @@
 namespace litbench {
 
 struct ReferenceModel {
-    std::string model = "phong_sum";  // phong_sum | spot_hard | spot_soft | toon
+    std::string model = "phong_sum";  // phong_sum | spot | toon
+    std::string spot = "hard";        // hard | soft (the cone of model=spot)
     std::string specular = "blinn";   // blinn | phong | blinn4
     std::string attenuation = "none";  // none | quadratic
     std::string fog = "none";          // none | linear_z | linear_radial | exp | exp2
