@@ -1,9 +1,8 @@
-#include <charconv>
-
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "sweep/sweep.hpp"
 #include "draw/render_case.hpp"
 
 namespace litbench::cli {
@@ -14,20 +13,6 @@ struct RenderOptions {
     std::vector<std::string> sets;
 };
 
-double number_value(const std::string& key, const std::string& text) {
-    double value = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size())
-        throw InputError(fmt::format("--set {}={}: expected a number", key, text));
-    return value;
-}
-
-int integer_value(const std::string& key, const std::string& text) {
-    const double value = number_value(key, text);
-    if (value != static_cast<int>(value)) throw InputError(fmt::format("--set {}={}: expected an integer", key, text));
-    return static_cast<int>(value);
-}
-
 RenderCase to_case(const RenderOptions& o) {
     RenderCase c;
     c.scene = o.scene;
@@ -35,9 +20,7 @@ RenderCase to_case(const RenderOptions& o) {
     std::tie(c.width, c.height) = parse_size(o.size);
     for (const auto& set : o.sets) {
         const auto [key, value] = parse_assignment(set);
-        if (key == "lights") c.light_count = integer_value(key, value);
-        else if (key == "tessellation") c.tessellation = integer_value(key, value);
-        else c.params[key] = number_value(key, value);
+        apply_axis_value(c, key, value, "--set " + key);
     }
     return c;
 }

@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "draw/light_upload.hpp"
 
 namespace litbench {
@@ -58,43 +59,10 @@ std::string axes_suffix(const std::map<std::string, std::string>& point) {
     return s;
 }
 
-int to_int(const std::string& axis, const std::string& value) {
-    std::size_t used = 0;
-    int n = 0;
-    try {
-        n = std::stoi(value, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != value.size()) throw InputError(fmt::format("axis {}: '{}' is not an integer", axis, value));
-    return n;
-}
-
-double to_number(const std::string& axis, const std::string& value) {
-    std::size_t used = 0;
-    double x = 0;
-    try {
-        x = std::stod(value, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used != value.size()) throw InputError(fmt::format("axis {}: '{}' is not a number", axis, value));
-    return x;
-}
-
 RenderCase request_for(const VariantSpec& v, const std::string& scene, const std::map<std::string, std::string>& point,
                        const SweepOptions& o) {
     RenderCase c{.scene = scene, .variant = v.id, .width = o.width, .height = o.height};
-    for (const auto& [name, value] : point) {
-        if (name == "lights") c.light_count = to_int(name, value);
-        else if (name == "tessellation") c.tessellation = to_int(name, value);
-        else if (name == "size") {
-            const auto x = value.find('x');
-            if (x == std::string::npos) throw InputError(fmt::format("axis size: '{}' is not WIDTHxHEIGHT", value));
-            c.width = to_int(name, value.substr(0, x));
-            c.height = to_int(name, value.substr(x + 1));
-        } else c.params[name] = to_number(name, value);
-    }
+    for (const auto& [name, value] : point) apply_axis_value(c, name, value, "axis " + name);
     return c;
 }
 
@@ -110,6 +78,17 @@ void check_known_axes(const Catalogue& catalogue, const SweepOptions& o) {
 }
 
 }  // namespace
+
+void apply_axis_value(RenderCase& c, const std::string& name, const std::string& value, const std::string& what) {
+    if (name == "lights") c.light_count = parse_integer(what, value);
+    else if (name == "tessellation") c.tessellation = parse_integer(what, value);
+    else if (name == "size") {
+        const auto x = value.find('x');
+        if (x == std::string::npos) throw InputError(fmt::format("{}: '{}' is not WIDTHxHEIGHT", what, value));
+        c.width = parse_integer(what, value.substr(0, x));
+        c.height = parse_integer(what, value.substr(x + 1));
+    } else c.params[name] = parse_number(what, value);
+}
 
 Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& o) {
     check_known_axes(catalogue, o);

@@ -39,6 +39,9 @@ struct Sweep {
     std::vector<SkippedCase> skipped;
 };
 
+// One axis value into a case: lights, tessellation, size ("WxH") or a variant parameter.
+void apply_axis_value(RenderCase& c, const std::string& name, const std::string& value, const std::string& what);
+
 Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& options);
 
 // The group's baseline: the member whose variant says `baseline = true`, else the first id.
