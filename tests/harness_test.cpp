@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "measure/timer_mode.hpp"
 #include "results/compare_runs.hpp"
+#include "results/result_cache.hpp"
 #include "results/run_results.hpp"
 #include "sweep/sweep.hpp"
 #include "test_support.hpp"
@@ -124,7 +125,7 @@ TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
 TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto out = lt::temporary_folder("run-directional");
     const auto result = lt::run_litbench("run --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
-                                         "--cpu-min-time 0.01 --out " + out.string());
+                                         "--cpu-min-time 0.01 --no-chart --cache '' --out " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     for (const char* f : {"results.json", "samples.csv", "summary.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
     EXPECT_NE(result.output.find("| directional/branch |"), std::string::npos) << result.output;
@@ -151,7 +152,8 @@ TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
 // Kill a run after its first group is written, then resume it.
 TEST(Run, KilledRunKeepsFinishedGroupsAndResumes) {
     const auto out = lt::temporary_folder("run-resume");
-    const std::string args = "run --filter '^toon/lecture@' --axis toon_levels=1,2,3,5 --size 96x72 --cpu-min-time 0.01 --out " + out.string();
+    const std::string args = "run --filter '^toon/lecture@' --axis toon_levels=1,2,3,5 --size 96x72 --cpu-min-time 0.01 --no-chart --cache '' --out " +
+                             out.string();
     const pid_t child = fork();
     if (child == 0) {
         const std::string command = std::string(LITBENCH_EXE) + " " + args + " > /dev/null 2>&1";
@@ -175,4 +177,41 @@ TEST(Run, KilledRunKeepsFinishedGroupsAndResumes) {
     std::size_t reused = 0;
     for (const auto& c : r.cases) reused += c.reused;
     EXPECT_EQ(reused, kept);
+}
+
+TEST(ResultCache, KeysChangeWithSourceDriverAndSettings) {
+    const CacheKeyInputs base{"vertex", "fragment", "scene", "a@s/lights=2", 800, 600, "llvmpipe|4.5 Mesa 22.3.6", "0.01|10|5"};
+    const std::string key = cache_key(base);
+    EXPECT_EQ(key, cache_key(base));
+    auto changed = base;
+    changed.fragment_source += " ";
+    EXPECT_NE(cache_key(changed), key) << "shader source";
+    changed = base;
+    changed.device = "llvmpipe|4.5 Mesa 23.0.0";
+    EXPECT_NE(cache_key(changed), key) << "driver";
+    changed = base;
+    changed.settings = "0.02|10|5";
+    EXPECT_NE(cache_key(changed), key) << "setting";
+    changed = base;
+    changed.scene_text = "scene ";
+    EXPECT_NE(cache_key(changed), key) << "scene file";
+}
+
+TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {
+    const auto folder = lt::temporary_folder("cache");
+    const std::string args = "run --filter '^spot/(cos|acos)@' --size 64x48 --cpu-min-time 0.01 --no-chart --cache " +
+                             (folder / "cache").string() + " --out ";
+    ASSERT_EQ(lt::run_litbench(args + (folder / "first").string()).exit_code, 0);
+    const auto second = lt::run_litbench(args + (folder / "second").string());
+    ASSERT_EQ(second.exit_code, 0) << second.output;
+    const RunResults first = read_results(folder / "first"), again = read_results(folder / "second");
+    ASSERT_EQ(again.cases.size(), 2u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_TRUE(again.cases[i].reused) << again.cases[i].id;
+        EXPECT_EQ(again.cases[i].measured_at, first.cases[i].measured_at) << "a reused number keeps when it was measured";
+        EXPECT_EQ(again.cases[i].samples_ns, first.cases[i].samples_ns);
+    }
+    EXPECT_NE(second.output.find("(reused)"), std::string::npos) << second.output;
+    ASSERT_EQ(lt::run_litbench(args + (folder / "forced").string() + " --force").exit_code, 0);
+    for (const auto& c : read_results(folder / "forced").cases) EXPECT_FALSE(c.reused) << c.id;
 }

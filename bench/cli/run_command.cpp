@@ -21,7 +21,8 @@ struct RunOptions {
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false, no_chart = false;
+    bool resume = false, no_reference = false, images = false, no_chart = false, force = false;
+    std::string cache = "results/.cache";
 };
 
 std::string slug(std::string text) {
@@ -138,6 +139,8 @@ int run(const CommonOptions& common, const RunOptions& o) {
     settings.cpu_min_time_s = o.cpu_min_time_s;
     settings.reference = !o.no_reference;
     if (o.images) settings.images = out / "images";
+    settings.cache = o.cache;
+    settings.force = o.force;
     SweepRunner runner(context, catalogue, paths, settings);
     const ProgressLine progress;
     runner.run(sweep, results,
@@ -183,6 +186,8 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
+    sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();
+    sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
     sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
     sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");
     return {sub, [&common, o] { return run(common, *o); }};

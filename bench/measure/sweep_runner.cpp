@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <fstream>
 #include <memory>
 
 #include <fmt/chrono.h>
@@ -99,7 +100,35 @@ std::string case_file_stem(const std::string& case_id) {
 }
 
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
-    : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(settings) {}
+    : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(settings) {
+    if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
+}
+
+std::string SweepRunner::cache_key_of(const PreparedCase& p, const std::string& id) const {
+    std::ifstream scene(p.scene.spec.file, std::ios::binary);
+    const StoppingSettings& s = settings_.sampling.stopping;
+    return cache_key({.vertex_source = p.sources.vertex.text,
+                      .fragment_source = p.sources.fragment.text,
+                      .scene_text = std::string(std::istreambuf_iterator<char>(scene), {}),
+                      .axes = id,
+                      .width = p.request.width,
+                      .height = p.request.height,
+                      .device = context_->info().renderer + "|" + context_->info().version,
+                      .settings = fmt::format("{}|{}|{}|{}|{}|{}|{}", s.max_noise, s.min_samples, s.timeout_s,
+                                              settings_.sampling.sample_target_s, settings_.sampling.seed,
+                                              settings_.cpu_min_time_s, settings_.reference)});
+}
+
+std::optional<std::vector<CaseResult>> SweepRunner::cached_group(const std::vector<std::string>& keys) const {
+    if (!cache_ || settings_.force) return std::nullopt;
+    std::vector<CaseResult> found;
+    for (const auto& key : keys) {
+        auto hit = cache_->find(key);
+        if (!hit) return std::nullopt;
+        found.push_back(std::move(*hit));
+    }
+    return found;
+}
 
 void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& events) {
     const auto start = steady::now();
@@ -117,15 +146,26 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
     for (const auto& [group_id, cases] : groups) {
         if (events.progress) events.progress(finished, total, group_id);
         std::vector<GroupMember> members;
+        std::vector<std::string> keys;
         for (const SweepCase* c : cases) {
-            GroupMember m{c, std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request)), nullptr};
+            members.push_back({c, std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request)), nullptr});
+            keys.push_back(cache_key_of(*members.back().prepared, c->id));
+        }
+        // A group is reused whole or measured whole: its ratios come from one interleaved sampling.
+        if (auto cached = cached_group(keys)) {
+            for (CaseResult& r : *cached) r.reused = true;
+            results.cases.insert(results.cases.end(), cached->begin(), cached->end());
+            finished += cached->size();
+            if (events.group_finished) events.group_finished(results);
+            continue;
+        }
+        for (GroupMember& m : members) {
             const auto compile_start = steady::now();
             m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, &programs);
             m.renderer->draw_batch(1);
             glFinish();  // drivers compile lazily, on the first draw
             m.compile_s = seconds_since(compile_start);
             accounting_.compile_s += m.compile_s;
-            members.push_back(std::move(m));
         }
         if (!timer_decided_) {
             const auto check_start = steady::now();
@@ -180,6 +220,8 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             group_results.push_back(std::move(r));
         }
         mark_pareto_front(group_results);
+        if (cache_)
+            for (std::size_t i = 0; i < group_results.size(); ++i) cache_->store(keys[i], group_results[i]);
         results.cases.insert(results.cases.end(), group_results.begin(), group_results.end());
         finished += members.size();
         accounting_.total_s = seconds_since(start);

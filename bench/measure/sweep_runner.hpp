@@ -6,13 +6,16 @@
 // interrupted run keeps it).
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <set>
 #include <string>
 
 #include "measure/group_sampler.hpp"
 #include "measure/timer_mode.hpp"
+#include "results/result_cache.hpp"
 #include "results/run_results.hpp"
 #include "spec/catalogue.hpp"
+#include "draw/render_case.hpp"
 #include "sweep/sweep.hpp"
 
 namespace litbench {
@@ -22,6 +25,8 @@ struct RunSettings {
     double cpu_min_time_s = 0.05;  // Google Benchmark's loop per case
     bool reference = true;         // score each case against the float64 reference
     std::filesystem::path images;  // non-empty: each case's PNG, EXR and reference heatmap go here
+    std::filesystem::path cache;   // non-empty: reuse measurements whose inputs are unchanged
+    bool force = false;            // measure again even when the cache has the case
 };
 
 // Where the wall time went: the harness must spend it drawing measured frames.
@@ -46,7 +51,9 @@ public:
     const RunAccounting& accounting() const { return accounting_; }
 
 private:
-    struct Impl;
+    std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
+    std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
+
     GlContext* context_;
     const Catalogue* catalogue_;
     const DataPaths* paths_;
@@ -54,6 +61,7 @@ private:
     TimerDecision timer_;
     bool timer_decided_ = false;
     RunAccounting accounting_;
+    std::optional<ResultCache> cache_;
 };
 
 // "multilight/ubo@multilight/lights=8" -> "multilight_ubo@multilight_lights=8": a file name.
