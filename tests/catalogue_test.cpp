@@ -66,6 +66,7 @@ TEST(Catalogue, ListJsonHasEveryFamilyAndItsVariants) {
         {"interpolation", {"interpolation/gouraud", "interpolation/perfragment"}},
         {"specular", {"specular/phong", "specular/blinn", "specular/blinn-matched"}},
         {"spot", {"spot/acos", "spot/cos", "spot/soft"}},
+        {"specialise", {"specialise/uber", "specialise/permutation"}},
         {"toon", {"toon/lecture", "toon/cookbook"}},
         {"fog", {"fog/linear-z", "fog/radial", "fog/exp", "fog/exp2"}},
     };

@@ -4,6 +4,7 @@
 
 #include "core/error.hpp"
 #include "program/variant_program.hpp"
+#include "spec/scene_features.hpp"
 
 namespace litbench {
 
@@ -31,7 +32,10 @@ PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, co
                           {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
     const int light_count = static_cast<int>(p.scene.lights.size());
     require_light_capacity(*p.variant, light_count, limits);
-    const ProgramCase program_case{.light_count = light_count, .max_lights = light_capacity(*p.variant, limits), .params = c.params};
+    const ProgramCase program_case{.light_count = light_count,
+                                   .max_lights = light_capacity(*p.variant, limits),
+                                   .params = c.params,
+                                   .features = feature_defines(p.scene.features)};
     p.defines = variant_defines(*p.variant, program_case);
     p.sources = variant_sources(*p.variant, paths, program_case);
     return p;

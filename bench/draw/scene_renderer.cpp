@@ -19,6 +19,11 @@ void SceneRenderer::set_constants() const {
     set_uniform(*program_, "Fog.Density", glm::vec4(fog.density));
     set_uniform(*program_, "Fog.Color", glm::vec4(fog.color, 1));
     set_uniform(*program_, "ProjectionMatrix", scene_->projection);
+    const SceneFeatures& f = scene_->features;
+    set_uniform(*program_, "Features.Spot", glm::vec4(f.spot_lights > 0));
+    set_uniform(*program_, "Features.Attenuation", glm::vec4(f.attenuation));
+    set_uniform(*program_, "Features.Fog", glm::vec4(f.fog));
+    set_uniform(*program_, "Features.Specular", glm::vec4(f.specular));
     program_->set_constants_owner(this);
 }
 

@@ -42,6 +42,7 @@ Defines variant_defines(const VariantSpec& variant, const ProgramCase& program_c
     // GLSL arrays cannot be empty; the loops still run LIGHT_COUNT times.
     defines.emplace_back("LIGHT_ARRAY_SIZE", std::to_string(std::max(program_case.light_count, 1)));
     defines.emplace_back("MAX_LIGHTS", std::to_string(std::max(program_case.max_lights, 1)));
+    defines.insert(defines.end(), program_case.features.begin(), program_case.features.end());
     return defines;
 }
 

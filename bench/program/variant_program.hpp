@@ -13,6 +13,7 @@ struct ProgramCase {
     int light_count = 1;
     int max_lights = 1;                     // array-at-maximum-size storage
     std::map<std::string, double> params;   // overrides of the variant's [params]
+    Defines features;                       // FEATURE_* of the scene drawn
 };
 
 Defines variant_defines(const VariantSpec& variant, const ProgramCase& program_case);

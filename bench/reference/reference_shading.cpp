@@ -22,11 +22,11 @@ struct Term {
 };
 
 const Term terms[] = {
-    {"model", &ReferenceModel::model, {"phong_sum", "spot", "toon"}},
+    {"model", &ReferenceModel::model, {"phong_sum", "spot", "toon", "scene"}},
     {"spot", &ReferenceModel::spot, {"hard", "soft"}},
     {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
     {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic"}},
-    {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2"}},
+    {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2", "scene"}},
 };
 
 void apply_terms(const AssembledSource& source, ReferenceModel& model) {
@@ -52,7 +52,8 @@ double specular_term(const ReferenceModel& m, const dvec3& s, const dvec3& n, co
 }
 
 double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& p) {
-    if (m.attenuation == "none" || light.position.w == 0) return 1;
+    // model=scene attenuates whatever the scene's lights say, (1, 0, 0) being exactly 1.
+    if ((m.attenuation == "none" && m.model != "scene") || light.position.w == 0) return 1;
     const double d = glm::length(dvec3(light.position) - p);
     const dvec3 k = d3(light.attenuation);
     return 1.0 / (k.x + k.y * d + k.z * d * d);
@@ -85,7 +86,8 @@ dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, co
             continue;
         }
         bool lit = true;
-        const double scale = m.model == "phong_sum" ? 1.0 : spot_scale(m, light, s, lit);
+        const bool coned = m.model == "spot" || (m.model == "scene" && light.kind == LightKind::spot);
+        const double scale = coned ? spot_scale(m, light, s, lit) : 1.0;
         const dvec3 diffuse = lit ? d3(mat.kd) * s_dot_n : dvec3(0);
         const dvec3 spec = lit && s_dot_n > 0 ? d3(mat.ks) * specular_term(m, s, n, v, mat.shininess) : dvec3(0);
         color += ambient + scale * falloff * (d3(light.ld) * diffuse + d3(light.ls) * spec);
@@ -94,10 +96,10 @@ dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, co
 }
 
 dvec3 apply_fog(const ReferenceModel& m, const FogSpec& fog, const dvec3& color, const dvec3& p) {
-    if (m.fog == "none") return color;
+    if (m.fog == "none" || (m.fog == "scene" && !fog.enabled)) return color;
     double f = 0;
-    if (m.fog == "linear_z" || m.fog == "linear_radial") {
-        const double dist = m.fog == "linear_z" ? std::abs(p.z) : glm::length(p);
+    if (m.fog == "linear_z" || m.fog == "linear_radial" || m.fog == "scene") {
+        const double dist = m.fog == "linear_radial" ? glm::length(p) : std::abs(p.z);
         f = std::clamp((double(fog.max_dist) - dist) / (double(fog.max_dist) - double(fog.min_dist)), 0.0, 1.0);
     } else {
         const double dd = double(fog.density) * glm::length(p);

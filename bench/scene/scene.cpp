@@ -80,7 +80,9 @@ Scene build_scene(const SceneSpec& spec, const SceneOptions& options) {
         placed.normal_matrix = glm::inverseTranspose(glm::mat3(placed.model_view));
         scene.meshes.push_back(std::move(placed));
     }
-    for (const LightSpec& l : scene_lights(spec, options.light_count)) scene.lights.push_back(to_eye(l, scene.view));
+    const std::vector<LightSpec> lights = scene_lights(spec, options.light_count);
+    for (const LightSpec& l : lights) scene.lights.push_back(to_eye(l, scene.view));
+    scene.features = scene_features(spec, lights);
     return scene;
 }
 

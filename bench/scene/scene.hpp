@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "scene/mesh.hpp"
+#include "spec/scene_features.hpp"
 #include "spec/scene_spec.hpp"
 
 namespace litbench {
@@ -49,6 +50,7 @@ struct Scene {
     glm::mat4 projection{1};
     std::vector<PlacedMesh> meshes;
     std::vector<EyeLight> lights;
+    SceneFeatures features;
 };
 
 Scene build_scene(const SceneSpec& spec, const SceneOptions& options);
