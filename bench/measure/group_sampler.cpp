@@ -43,7 +43,7 @@ void take_batch(Member& m, TimerMode mode) {
         return;
     }
     m.ring->begin();
-    draw_timed_batch(*m.renderer, m.out.frames_per_sample, mode);
+    draw_timed_batch([&](int frames) { m.renderer->draw_batch(frames); }, m.out.frames_per_sample, mode);
     m.ring->end();
 }
 

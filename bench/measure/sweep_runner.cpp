@@ -173,7 +173,8 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             const double frame_ns = *std::ranges::min_element(warm);
             const int frames = std::max(1, static_cast<int>(std::ceil(settings_.sampling.sample_target_s * 1e9 / frame_ns)));
             // Three trials per mode, one when a frame is slow enough that three would dominate the run.
-            timer_ = decide_timer_mode(run_timer_trials(*members.front().renderer, frames, frame_ns < 50e6 ? 3 : 1));
+            const CaseRenderer& first = *members.front().renderer;
+            timer_ = decide_timer_mode(run_timer_trials([&](int n) { first.draw_batch(n); }, frames, frame_ns < 50e6 ? 3 : 1));
             timer_decided_ = true;
             accounting_.timer_check_s += seconds_since(check_start);
         }

@@ -5,7 +5,6 @@
 
 #include <fmt/core.h>
 
-#include "draw/render_case.hpp"
 #include "gl/objects.hpp"
 #include "measure/statistics.hpp"
 
@@ -54,25 +53,25 @@ TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
     return d;
 }
 
-void draw_timed_batch(const CaseRenderer& renderer, int frames, TimerMode mode) {
+void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode) {
     if (mode != TimerMode::flush_each_frame) {
-        renderer.draw_batch(frames);
+        draw(frames);
         if (mode == TimerMode::flush) glFlush();
         return;
     }
     for (int i = 0; i < frames; ++i) {
-        renderer.draw_batch(1);
+        draw(1);
         glFlush();
     }
 }
 
-std::vector<TimerTrial> run_timer_trials(const CaseRenderer& renderer, int frames, int repeats) {
+std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats) {
     using clock = std::chrono::steady_clock;
     std::vector<TimerTrial> trials;
     const GlQuery query = generate<GlQuery>(glGenQueries);
     // llvmpipe's first query on a fresh context reports garbage: spend it untimed.
     glBeginQuery(GL_TIME_ELAPSED, query.id());
-    renderer.draw_batch(1);
+    draw(1);
     glEndQuery(GL_TIME_ELAPSED);
     GLuint64 discarded = 0;
     glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &discarded);
@@ -81,7 +80,7 @@ std::vector<TimerTrial> run_timer_trials(const CaseRenderer& renderer, int frame
             glFinish();
             const auto start = clock::now();
             glBeginQuery(GL_TIME_ELAPSED, query.id());
-            draw_timed_batch(renderer, frames, mode);
+            draw_timed_batch(draw, frames, mode);
             glEndQuery(GL_TIME_ELAPSED);
             glFinish();
             const double wall = std::chrono::duration<double, std::nano>(clock::now() - start).count();

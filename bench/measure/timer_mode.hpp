@@ -3,12 +3,14 @@
 // device. llvmpipe defers rasterisation to glFlush, so a plain query around
 // the draws reports about 1/250 of the real time (REFERENCE.md section 1);
 // tiled GPUs defer the same way. A timer is only trusted after it agreed.
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace litbench {
 
-class CaseRenderer;
+// Draws `frames` frames back to back into the bound target (no synchronisation).
+using DrawFrames = std::function<void(int frames)>;
 
 enum class TimerMode {
     plain,            // begin; draws; end
@@ -40,9 +42,9 @@ struct TimerDecision {
 TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials);
 
 // Draws a batch the way `mode` brackets it (the caller begins and ends the query).
-void draw_timed_batch(const CaseRenderer& renderer, int frames, TimerMode mode);
+void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode);
 
 // `repeats` batches of `frames` frames per mode, each fenced by glFinish.
-std::vector<TimerTrial> run_timer_trials(const CaseRenderer& renderer, int frames, int repeats);
+std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats);
 
 }  // namespace litbench

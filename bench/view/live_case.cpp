@@ -48,18 +48,26 @@ double LiveCase::seconds() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void LiveCase::draw() {
+void LiveCase::draw_untimed(int frames) {
     target_.bind();
-    timer_.begin();
-    renderer_->draw_frame();
-    // llvmpipe renders at flush time: without a flush inside the query it
-    // times only the command recording, about 250x too little.
-    glFlush();
-    timer_.end();
-    const double now = seconds();
-    for (const std::uint64_t ns : timer_.poll()) gpu_ms_.add(now, static_cast<double>(ns) * 1e-6);
+    for (int i = 0; i < frames; ++i) renderer_->draw_frame();
 }
 
-std::optional<double> LiveCase::gpu_ms() { return gpu_ms_.mean(seconds()); }
+void LiveCase::draw(TimerMode mode) {
+    if (mode == TimerMode::wall) {
+        const double start = seconds();
+        draw_untimed(1);
+        glFinish();
+        frame_ms_.add(seconds(), (seconds() - start) * 1e3);
+        return;
+    }
+    timer_.begin();
+    draw_timed_batch([this](int frames) { draw_untimed(frames); }, 1, mode);
+    timer_.end();
+    const double now = seconds();
+    for (const std::uint64_t ns : timer_.poll()) frame_ms_.add(now, static_cast<double>(ns) * 1e-6);
+}
+
+std::optional<double> LiveCase::frame_ms() { return frame_ms_.mean(seconds()); }
 
 }  // namespace litbench::view

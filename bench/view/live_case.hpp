@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "draw/render_case.hpp"
+#include "measure/timer_mode.hpp"
 #include "measure/timer_query_ring.hpp"
 #include "view/recent_mean.hpp"
 
@@ -26,11 +27,14 @@ public:
     void set_orbit(float radians);
     float orbit() const { return orbit_; }
 
-    // Draws one frame inside a GL_TIME_ELAPSED query and leaves the target
-    // bound, so the presenter can copy it.
-    void draw();
-    // Milliseconds of GPU time per frame over the last second; empty until a result arrives.
-    std::optional<double> gpu_ms();
+    // Draws one frame timed the way `mode` says (the validated bracketing of a
+    // GL_TIME_ELAPSED query, or glFinish and the wall clock) and leaves the
+    // target bound, so the presenter can copy it.
+    void draw(TimerMode mode);
+    // Frames without timing, for validating the timer.
+    void draw_untimed(int frames);
+    // Milliseconds per frame over the last second; empty until a result arrives.
+    std::optional<double> frame_ms();
 
 private:
     double seconds() const;
@@ -43,7 +47,7 @@ private:
     RenderTarget target_;
     std::unique_ptr<SceneRenderer> renderer_;
     TimerQueryRing timer_;
-    RecentMean gpu_ms_;
+    RecentMean frame_ms_;
     float orbit_ = 0;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <optional>
 
 #include <fmt/core.h>
 
@@ -136,11 +137,21 @@ private:
         }
     }
 
+    // The timer is validated against the wall clock once, as `run` does; when
+    // no bracketing agrees the title shows wall time per frame instead.
+    TimerMode timer_mode() {
+        if (!timer_) {
+            timer_ = decide_timer_mode(run_timer_trials([this](int frames) { viewed_->draw_untimed(frames); }, 1, 3));
+            fmt::print(stderr, "litbench view: timer {} ({})\n", to_string(timer_->mode), timer_->reason);
+        }
+        return timer_->mode;
+    }
+
     void draw() {
-        viewed_->draw();
+        viewed_->draw(timer_mode());
         presenter_.capture(Slot::primary);
         if (needs_compared(state_)) {
-            compared_->draw();
+            compared_->draw(timer_mode());
             presenter_.capture(Slot::secondary);
             reference_loaded_ = false;
         } else if (state_.difference == Difference::against_reference && !reference_loaded_) {
@@ -166,8 +177,9 @@ private:
         if (now - last_title_ < std::chrono::duration<double>(title_period_s)) return;
         last_title_ = now;
         // GPU times are means over the last second.
-        std::string title = fmt::format("{} · {} · GPU {}", viewed_variant(state_), scene(), milliseconds(viewed_->gpu_ms()));
-        if (needs_compared(state_)) title += fmt::format(" | {} {}", compared_variant(state_), milliseconds(compared_->gpu_ms()));
+        const char* clock = timer_mode() == TimerMode::wall ? "wall" : "GPU";
+        std::string title = fmt::format("{} · {} · {} {}", viewed_variant(state_), scene(), clock, milliseconds(viewed_->frame_ms()));
+        if (needs_compared(state_)) title += fmt::format(" | {} {}", compared_variant(state_), milliseconds(compared_->frame_ms()));
         if (state_.difference == Difference::against_compared) title += fmt::format(" · |V-W| x{}", state_.amplification);
         if (state_.difference == Difference::against_reference) title += fmt::format(" · |V-reference| x{}", state_.amplification);
         if (state_.difference == Difference::off && state_.split) title += " · split";
@@ -187,6 +199,7 @@ private:
     GlContext context_;
     Presenter presenter_;
     ViewState state_;
+    std::optional<TimerDecision> timer_;
     std::unique_ptr<LiveCase> viewed_;
     std::unique_ptr<LiveCase> compared_;
     std::unique_ptr<ReferenceCache> references_;
