@@ -139,7 +139,9 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         if (!done.contains(c.id)) groups[c.group].push_back(&c);
     const CpuClock cpu_clock(settings_.cpu_min_time_s);
     ReferenceCache references(*context_, *paths_);
-    ProgramCache programs;
+    ProgramCache programs = settings_.cache.empty()
+                                ? ProgramCache()
+                                : ProgramCache(settings_.cache / "programs", context_->info().renderer + "|" + context_->info().version);
     std::size_t finished = done.size();
     const std::size_t total = done.size() + [&] { std::size_t n = 0; for (auto& [g, m] : groups) n += m.size(); return n; }();
 

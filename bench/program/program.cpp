@@ -39,6 +39,7 @@ ShaderProgram::ShaderProgram(const ProgramSources& sources) : program_(glCreateP
     const GlShader fragment = compile(GL_FRAGMENT_SHADER, sources.fragment);
     glAttachShader(program_.id(), vertex.id());
     glAttachShader(program_.id(), fragment.id());
+    glProgramParameteri(program_.id(), GL_PROGRAM_BINARY_RETRIEVABLE_HINT, GL_TRUE);
     glLinkProgram(program_.id());
     glDetachShader(program_.id(), vertex.id());
     glDetachShader(program_.id(), fragment.id());
@@ -48,6 +49,26 @@ ShaderProgram::ShaderProgram(const ProgramSources& sources) : program_(glCreateP
         throw InputError(fmt::format("program ({} + {}) does not link:\n{}", sources.vertex.files.front().string(),
                                      sources.fragment.files.front().string(),
                                      sources.fragment.map_log(info_log(program_.id(), true))));
+}
+
+std::optional<ShaderProgram> ShaderProgram::from_binary(GLenum format, const std::vector<char>& binary) {
+    GlProgram program(glCreateProgram());
+    glProgramBinary(program.id(), format, binary.data(), static_cast<GLsizei>(binary.size()));
+    GLint ok = GL_FALSE;
+    glGetProgramiv(program.id(), GL_LINK_STATUS, &ok);
+    if (!ok) return std::nullopt;
+    return ShaderProgram(std::move(program));
+}
+
+ShaderProgram::Binary ShaderProgram::binary() const {
+    Binary b;
+    GLint length = 0;
+    glGetProgramiv(program_.id(), GL_PROGRAM_BINARY_LENGTH, &length);
+    b.bytes.resize(static_cast<std::size_t>(length));
+    GLsizei written = 0;
+    if (length > 0) glGetProgramBinary(program_.id(), length, &written, &b.format, b.bytes.data());
+    b.bytes.resize(static_cast<std::size_t>(written));
+    return b;
 }
 
 const UniformSlot& ShaderProgram::uniform(const std::string& name) const {

@@ -2,8 +2,10 @@
 // A linked GL program built from assembled sources, with uniform locations
 // looked up once. Compile and link failures are InputErrors whose text points
 // at the original GLSL files.
+#include <optional>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "gl/objects.hpp"
 #include "program/source.hpp"
@@ -23,6 +25,15 @@ struct UniformSlot {
 class ShaderProgram {
 public:
     explicit ShaderProgram(const ProgramSources& sources);
+    // A program the driver stored with binary(); empty when the driver refuses
+    // it (another driver version), so the caller compiles instead.
+    static std::optional<ShaderProgram> from_binary(GLenum format, const std::vector<char>& binary);
+
+    struct Binary {
+        GLenum format = 0;
+        std::vector<char> bytes;
+    };
+    Binary binary() const;
 
     GLuint id() const { return program_.id(); }
     const UniformSlot& uniform(const std::string& name) const;
@@ -33,6 +44,8 @@ public:
     void set_constants_owner(const void* owner) const { constants_owner_ = owner; }
 
 private:
+    explicit ShaderProgram(GlProgram program) : program_(std::move(program)) {}
+
     mutable const void* constants_owner_ = nullptr;
     GlProgram program_;
     mutable std::unordered_map<std::string, UniformSlot> uniforms_;
