@@ -119,7 +119,7 @@ TEST(Catalogue, IdenticalVariantsAgreeOnFloatOutput) {
         const PairVerdict verdict = check_identical(render(p.a, p.scene), render(p.b, p.scene), p.relation.tolerance);
         EXPECT_TRUE(verdict.pass) << p.a << " vs " << p.b << " on " << p.scene << ": " << verdict.reason;
         if (p.relation.tolerance.edge_fraction == 0) {
-            EXPECT_LE(verdict.diff.max_abs, 1e-4) << p.a << " vs " << p.b;
+            EXPECT_LE(verdict.diff.max_abs, p.relation.tolerance.max_abs) << p.a << " vs " << p.b;
         }
     }
 }

@@ -26,6 +26,7 @@ TEST(SceneFeatures, DerivedForEveryShippedScene) {
         {"pointlight", {.point_lights = 1, .attenuation = true, .specular = true}},
         {"spot", {.spot_lights = 1, .specular = true}},
         {"toon", {.point_lights = 1, .specular = false}},
+        {"lightfield", {.point_lights = 16, .attenuation = true, .specular = true}},
     };
     ASSERT_EQ(lt::catalogue().scenes().size(), expected.size()) << "a new scene needs its expected features here";
     for (const auto& [scene, features] : expected) EXPECT_EQ(features_of(scene), features) << scene;

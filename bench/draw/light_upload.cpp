@@ -75,7 +75,7 @@ std::vector<float> pack_lights(const std::vector<EyeLight>& lights) {
             glm::vec4(l.ls, 0),
             glm::vec4(l.attenuation, static_cast<float>(l.kind)),  // w: 0 directional, 1 point, 2 spot
             glm::vec4(l.spot_direction, l.spot_exponent),
-            glm::vec4(l.spot_cutoff_rad, l.spot_cos_cutoff, l.spot_cos_inner, 0),
+            glm::vec4(l.spot_cutoff_rad, l.spot_cos_cutoff, l.spot_cos_inner, l.range),
         };
         for (const glm::vec4& row : rows) packed.insert(packed.end(), {row.x, row.y, row.z, row.w});
     }

@@ -49,6 +49,7 @@ public:
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;
     const PreparedCase& prepared() const { return *prepared_; }
+    std::size_t dropped_lights() const { return renderer_->dropped_lights(); }
     Image read() const;  // also turns pending GL errors into a DeviceError
 
 private:

@@ -1,5 +1,6 @@
 #include "draw/scene_renderer.hpp"
 
+#include "draw/light_culling.hpp"
 #include "draw/uniforms.hpp"
 
 namespace litbench {
@@ -7,7 +8,13 @@ namespace litbench {
 SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
                              const GlLimits& limits)
     : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, scene.lights, limits) {
-    for (const PlacedMesh& m : scene.meshes) meshes_.emplace_back(m.mesh);
+    for (const PlacedMesh& m : scene.meshes) {
+        meshes_.emplace_back(m.mesh);
+        if (variant.cull_lights.empty()) continue;
+        const CulledLights culled = cull_lights(scene.lights, m, variant.cull_lights == "range" ? CullRule::range : CullRule::budget);
+        dropped_lights_ += culled.dropped;
+        mesh_lights_.emplace_back(*program_, variant, culled.lights, limits);
+    }
     set_constants();
 }
 
@@ -35,6 +42,7 @@ void SceneRenderer::draw_frame() const {
     if (program_->constants_owner() != this) set_constants();
     lights_.bind();
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
+        if (!mesh_lights_.empty()) mesh_lights_[i].bind();
         set_mesh_uniforms(*program_, scene_->meshes[i]);
         meshes_[i].draw();
     }

@@ -19,6 +19,8 @@ public:
     // Clears and draws every mesh; no synchronisation (the caller times it).
     void draw_frame() const;
     const ShaderProgram& program() const { return *program_; }
+    // Lights culled over all draws of a frame (variants with [lights] cull = true).
+    std::size_t dropped_lights() const { return dropped_lights_; }
 
 private:
     void set_constants() const;  // lights, fog, projection: constant across frames
@@ -26,6 +28,8 @@ private:
     std::shared_ptr<const ShaderProgram> program_;
     std::vector<GpuMesh> meshes_;
     LightUpload lights_;
+    std::vector<LightUpload> mesh_lights_;  // per draw, when culling
+    std::size_t dropped_lights_ = 0;
 };
 
 }  // namespace litbench

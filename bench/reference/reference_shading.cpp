@@ -25,7 +25,7 @@ const Term terms[] = {
     {"model", &ReferenceModel::model, {"phong_sum", "spot", "toon", "scene"}},
     {"spot", &ReferenceModel::spot, {"hard", "soft"}},
     {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
-    {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic"}},
+    {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic", "windowed"}},
     {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2", "scene"}},
 };
 
@@ -56,7 +56,11 @@ double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& 
     if ((m.attenuation == "none" && m.model != "scene") || light.position.w == 0) return 1;
     const double d = glm::length(dvec3(light.position) - p);
     const dvec3 k = d3(light.attenuation);
-    return 1.0 / (k.x + k.y * d + k.z * d * d);
+    const double falloff = 1.0 / (k.x + k.y * d + k.z * d * d);
+    if (m.attenuation != "windowed") return falloff;
+    const double x = d / light.range;
+    const double window = std::clamp(1 - x * x * x * x, 0.0, 1.0);
+    return falloff * window * window;
 }
 
 // Angular scale of a spot, and whether the fragment is inside the hard cone.

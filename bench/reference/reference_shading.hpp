@@ -18,7 +18,7 @@ struct ReferenceModel {
     std::string model = "phong_sum";  // phong_sum | spot | toon | scene (spot cones and attenuation where the scene's lights have them)
     std::string spot = "hard";        // hard | soft (the cone of model=spot)
     std::string specular = "blinn";   // blinn | phong | blinn4
-    std::string attenuation = "none";  // none | quadratic
+    std::string attenuation = "none";  // none | quadratic | windowed
     std::string fog = "none";          // none | linear_z | linear_radial | exp | exp2 | scene (linear_z if the scene has fog)
     int toon_levels = 4;
 

@@ -29,6 +29,13 @@ Mesh generate(const ShapeSpec& shape, std::optional<int> tessellation) {
     return load_obj(shape.obj_file);
 }
 
+float attenuation_range(const glm::vec3& k) {
+    const double a = k.z, b = k.y, c = k.x - 256.0;  // Kq d^2 + Kl d + Kc = 256
+    if (c >= 0) return 0;
+    if (a == 0) return b > 0 ? static_cast<float>(-c / b) : 1e30f;
+    return static_cast<float>((-b + std::sqrt(b * b - 4 * a * c)) / (2 * a));
+}
+
 EyeLight to_eye(const LightSpec& light, const glm::mat4& view) {
     EyeLight eye;
     eye.kind = light.kind;
@@ -38,6 +45,7 @@ EyeLight to_eye(const LightSpec& light, const glm::mat4& view) {
     eye.ld = light.ld;
     eye.ls = light.ls;
     eye.attenuation = light.attenuation;
+    eye.range = attenuation_range(light.attenuation);
     if (light.kind == LightKind::spot) {
         eye.spot_direction = glm::normalize(glm::mat3(view) * (light.spot_target - light.position));
         eye.spot_exponent = light.spot_exponent;

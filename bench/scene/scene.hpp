@@ -32,6 +32,9 @@ struct EyeLight {
     float spot_cutoff_rad = 0;
     float spot_cos_cutoff = 0;  // computed once on the host: the cheaper spot test
     float spot_cos_inner = 1;
+    // Where 1 / (Kc + Kl d + Kq d^2) falls to 1/256: the windowed attenuation
+    // reaches exactly zero there, so culling beyond it changes nothing.
+    float range = 1e30f;
 };
 
 struct PlacedMesh {

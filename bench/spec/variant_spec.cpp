@@ -50,6 +50,11 @@ void read_lights(const TableReader& t, VariantSpec& v) {
     v.lights_name = t.string("name", v.lights_name);
     v.vec4s_per_light = t.integer("vec4s_per_light", v.vec4s_per_light);
     if (v.vec4s_per_light < 1) t.fail("vec4s_per_light", "must be at least 1");
+    v.cull_lights = t.string("cull", "");
+    if (!v.cull_lights.empty() && v.cull_lights != "budget" && v.cull_lights != "range")
+        t.fail("cull", "must be \"budget\" or \"range\"");
+    if (!v.cull_lights.empty() && v.storage != LightStorage::ssbo)
+        t.fail("cull", "per-draw light lists need storage = \"ssbo\"");
     if (t.has("kinds")) v.light_kinds = t.strings("kinds");
     for (const auto& kind : v.light_kinds)
         if (std::ranges::find(known_light_kinds, kind) == known_light_kinds.end())

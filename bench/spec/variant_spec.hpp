@@ -51,6 +51,9 @@ struct VariantSpec {
     LightStorage storage = LightStorage::uniform;
     std::string lights_name = "Light";  // GLSL struct instance or array name
     int vec4s_per_light = 4;            // default-block cost, for the light-count limit
+    // Per-draw light culling: "" none; "budget": drop lights whose summed reach
+    // stays under 1/256; "range": drop lights whose windowed attenuation ends before the mesh.
+    std::string cull_lights;
     std::vector<std::string> light_kinds{"directional", "point"};  // what it can shade
     std::vector<std::string> requires_features;                    // fog, light_ring, spot
     std::map<std::string, VariantParam> params;                     // injected as UPPERCASE defines

@@ -10,3 +10,4 @@ float spot_exponent(int i) { return lights[i].SpotDirection.w; }
 float spot_cutoff(int i) { return lights[i].SpotCone.x; }
 float spot_cos_cutoff(int i) { return lights[i].SpotCone.y; }
 float spot_cos_inner(int i) { return lights[i].SpotCone.z; }
+float light_range(int i) { return lights[i].SpotCone.w; }

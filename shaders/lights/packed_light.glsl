@@ -7,5 +7,5 @@ struct PackedLight {
     vec4 Ls;
     vec4 Attenuation;    // xyz: Kc, Kl, Kq; w: kind (0 directional, 1 point, 2 spot)
     vec4 SpotDirection;  // xyz: axis, w: exponent
-    vec4 SpotCone;       // x: cutoff (rad), y: cos(cutoff), z: cos(inner)
+    vec4 SpotCone;       // x: cutoff (rad), y: cos(cutoff), z: cos(inner), w: range of the windowed attenuation
 };
