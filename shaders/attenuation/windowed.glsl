@@ -3,13 +3,13 @@
 // the falloff reaches 1/256) by the window clamp(1 - (d/range)^4, 0, 1)^2, as
 // real-time engines do so that lights can be culled by distance without a
 // seam. Reads light_range(i): PackedLight storages only.
+#include "attenuation/falloff.glsl"
 float attenuation(int i, vec3 p_eye) {
-    vec4 position = light_position(i);
-    if (position.w == 0.0)
+    if (light_position(i).w == 0.0)
         return 1.0;
-    float d = length(position.xyz - p_eye);
-    vec3 k = light_falloff(i);
+    float d;
+    float f = falloff(i, p_eye, d);
     float x = d / light_range(i);
     float window = clamp(1.0 - x * x * x * x, 0.0, 1.0);
-    return window * window / (k.x + k.y * d + k.z * d * d);
+    return f * window * window;
 }
