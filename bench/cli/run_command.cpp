@@ -99,6 +99,10 @@ private:
     std::chrono::steady_clock::time_point start_;
 };
 
+nlohmann::json timer_json(const TimerDecision& timer) {
+    return {{"mode", to_string(timer.mode)}, {"agreement", timer.agreement}, {"reason", timer.reason}};
+}
+
 void print_accounting(const RunAccounting& a) {
     const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
     fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
@@ -147,13 +151,11 @@ int run(const CommonOptions& common, const RunOptions& o) {
                {.progress = progress,
                 .group_finished = [&](const RunResults& so_far) {
                     RunResults snapshot = so_far;
-                    snapshot.context["timer"] = {{"mode", to_string(runner.timer().mode)},
-                                                 {"agreement", runner.timer().agreement},
-                                                 {"reason", runner.timer().reason}};
+                    snapshot.context["timer"] = timer_json(runner.timer());
                     write_results(out, snapshot);
                 }});
     const RunAccounting& a = runner.accounting();
-    results.context["timer"] = {{"mode", to_string(runner.timer().mode)}, {"agreement", runner.timer().agreement}, {"reason", runner.timer().reason}};
+    results.context["timer"] = timer_json(runner.timer());
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
                                      {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
     write_results(out, results);

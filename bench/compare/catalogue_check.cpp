@@ -8,17 +8,13 @@
 #include <fmt/core.h>
 
 #include "compare/heatmap.hpp"
+#include "core/file_stem.hpp"
 #include "draw/render_case.hpp"
 #include "reference/reference_cache.hpp"
 
 namespace litbench {
 namespace {
 
-std::string file_stem(const std::string& variant, const std::string& scene) {
-    std::string stem = variant + "@" + scene;
-    std::ranges::replace(stem, '/', '_');
-    return stem;
-}
 
 void write_images(const std::filesystem::path& dir, const std::string& stem, const Image& image) {
     write_image(dir / (stem + ".png"), image);
@@ -51,7 +47,7 @@ CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, cons
             renderer.draw_frame();
             Image image = renderer.read();
             VariantCheck check{v.id, scene, gate_image(image, v.may_be_blank), reference_error(image, references.reference(prepared))};
-            if (options.images_dir) write_images(*options.images_dir, file_stem(v.id, scene), image);
+            if (options.images_dir) write_images(*options.images_dir, case_file_stem(v.id + "@" + scene), image);
             if (progress) progress(fmt::format("rendered {} on {}", v.id, scene));
             report.variants.push_back(std::move(check));
             images.emplace(std::pair{v.id, scene}, std::move(image));
@@ -70,7 +66,7 @@ CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, cons
                     // The scale (the difference drawn brightest) is in the name: heatmaps are only comparable with it.
                     const double max = pair.verdict.diff.max_abs;
                     const double scale = std::isfinite(max) ? std::max(max, 1e-7) : 1.0;
-                    const std::string name = fmt::format("{}--vs--{}.heat-{:.1e}.png", file_stem(v.id, scene), file_stem(r.other, scene), scale);
+                    const std::string name = fmt::format("{}--vs--{}.heat-{:.1e}.png", case_file_stem(v.id + "@" + scene), case_file_stem(r.other + "@" + scene), scale);
                     write_heatmap(*options.images_dir / name, a->second, b->second, scale);
                 }
                 report.pairs.push_back(std::move(pair));

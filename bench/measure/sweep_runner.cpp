@@ -12,6 +12,7 @@
 #include <fmt/core.h>
 
 #include "compare/heatmap.hpp"
+#include "core/file_stem.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
 #include "measure/statistics.hpp"
@@ -92,12 +93,6 @@ void write_reference_heatmap(const std::filesystem::path& folder, const std::str
 }
 
 }  // namespace
-
-std::string case_file_stem(const std::string& case_id) {
-    std::string stem = case_id;
-    std::ranges::replace(stem, '/', '_');
-    return stem;
-}
 
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
     : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(settings) {

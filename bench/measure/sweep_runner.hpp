@@ -64,9 +64,6 @@ private:
     std::optional<ResultCache> cache_;
 };
 
-// "multilight/ubo@multilight/lights=8" -> "multilight_ubo@multilight_lights=8": a file name.
-std::string case_file_stem(const std::string& case_id);
-
 // Per group: mark the cases no other case beats on both time and reference error.
 void mark_pareto_front(std::vector<CaseResult>& cases);
 
