@@ -1,0 +1,10 @@
+// litbench-reference: spot=hard
+// The lecture's acos test, guarded: a dot product rounded just above 1 on the
+// cone's axis is clamped before acos, so it cannot turn NaN and darken the
+// centre pixel (REFERENCE.md section 7).
+float spot_scale(int i, float cosAng) {
+    float c = clamp(cosAng, -1.0, 1.0);
+    if (acos(c) < spot_cutoff(i))
+        return pow(c, spot_exponent(i));
+    return 0.0;
+}
