@@ -176,9 +176,12 @@ std::string summary_markdown(const RunResults& results) {
                               group, c.baseline.substr(0, c.baseline.find('@')));
         }
         const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
-        md += fmt::format("| {} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {}{} | {:.2e} | {:.2e} | {} |\n", c.variant,
+        // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
+        const bool scored = c.ref_psnr_db != 0;
+        md += fmt::format("| {} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {}{} | {} | {} | {} |\n", c.variant,
                           c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low, c.ratio_high, c.samples_ns.size(),
-                          c.stop_reason, c.reused ? " (reused)" : "", c.ref_max_abs, c.ref_p99_abs, c.pareto ? "*" : "");
+                          c.stop_reason, c.reused ? " (reused)" : "", scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-",
+                          scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-", c.pareto ? "*" : "");
     }
     return md;
 }
