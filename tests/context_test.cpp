@@ -20,9 +20,20 @@ TEST(Context, OffersAtLeastGl43Core) {
 }
 
 TEST(Context, DevicesAreEnumerated) {
+    const std::string renderer = lt::context().info().renderer;
     const auto devices = litbench::GlContext::list_devices();
     ASSERT_FALSE(devices.empty());
     EXPECT_FALSE(devices.front().renderer.empty()) << "device 0 should give a 4.3 context";
+    // Probing leaves the context that was current usable.
+    const auto* now = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    ASSERT_NE(now, nullptr);
+    EXPECT_EQ(renderer, now);
+    {
+        litbench::GlContext second;  // another context on the same device, destroyed again
+    }
+    lt::context().make_current();
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    EXPECT_NO_THROW(lt::context().throw_pending_errors("after a second context came and went"));
 }
 
 TEST(Context, UnknownDeviceNameIsAnInputError) {

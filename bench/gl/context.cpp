@@ -97,10 +97,11 @@ struct GlContext::Impl {
             glDisable(GL_DEBUG_OUTPUT);
         }
         if (context != EGL_NO_CONTEXT) {
-            eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+            if (eglGetCurrentContext() == context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
             eglDestroyContext(display, context);
         }
-        if (display != EGL_NO_DISPLAY) eglTerminate(display);
+        // No eglTerminate: a device's EGLDisplay is one per process, shared by
+        // every context on it, and terminating it would pull it from under them.
     }
 
     bool open(EGLDisplay candidate) {
@@ -271,7 +272,16 @@ void GlContext::throw_pending_errors(const std::string& stage) {
     throw DeviceError(fmt::format("GL errors during {}:{}", stage, all));
 }
 
+void GlContext::make_current() const {
+    if (impl_->context != EGL_NO_CONTEXT && !eglMakeCurrent(impl_->display, EGL_NO_SURFACE, EGL_NO_SURFACE, impl_->context))
+        throw DeviceError(fmt::format("eglMakeCurrent failed (EGL error 0x{:x})", eglGetError()));
+}
+
 std::vector<EglDevice> GlContext::list_devices() {
+    // Probing makes each probe context current; whatever was current before is restored.
+    const EGLDisplay current_display = eglGetCurrentDisplay();
+    const EGLContext current_context = eglGetCurrentContext();
+    const EGLSurface current_draw = eglGetCurrentSurface(EGL_DRAW), current_read = eglGetCurrentSurface(EGL_READ);
     std::vector<EglDevice> listed;
     const auto devices = query_devices();
     for (std::size_t i = 0; i < devices.size(); ++i) {
@@ -287,6 +297,7 @@ std::vector<EglDevice> GlContext::list_devices() {
         }
         listed.push_back(std::move(d));
     }
+    if (current_context != EGL_NO_CONTEXT) eglMakeCurrent(current_display, current_draw, current_read, current_context);
     return listed;
 }
 

@@ -62,6 +62,8 @@ public:
     static GlContext adopt_current(const std::string& platform, bool debug_output = true);
 
     const GlInfo& info() const { return info_; }
+    // Construction makes a context current; with several, this switches back.
+    void make_current() const;
 
     // KHR_debug errors seen since the last call become one DeviceError that
     // names the stage; warnings were already printed.
