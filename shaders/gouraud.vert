@@ -13,9 +13,10 @@ invariant gl_Position;
 #include "@attenuation=attenuation/none.glsl"
 #include "@specular=specular/blinn.glsl"
 #include "@model=model/phong_sum.glsl"
+#include "@unit_normal=unit_normal/normalize.glsl"
 
 void main() {
     Position = (ModelViewMatrix * vec4(VertexPosition, 1.0)).xyz;
-    Color = shade(Position, normalize(NormalMatrix * VertexNormal));
+    Color = shade(Position, unit_normal(NormalMatrix * VertexNormal));
     gl_Position = MVP * vec4(VertexPosition, 1.0);
 }

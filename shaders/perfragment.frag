@@ -11,7 +11,8 @@ layout(location = 0) out vec4 FragColor;
 #include "@specular=specular/blinn.glsl"
 #include "@model=model/phong_sum.glsl"
 #include "@fog=fog/none.glsl"
+#include "@unit_normal=unit_normal/normalize.glsl"
 
 void main() {
-    FragColor = vec4(apply_fog(shade(Position, normalize(Normal)), Position), 1.0);
+    FragColor = vec4(apply_fog(shade(Position, unit_normal(Normal)), Position), 1.0);
 }

@@ -8,9 +8,10 @@ out vec3 Normal;
 // Identical coverage and depth for every variant sharing this stage.
 invariant gl_Position;
 #include "common/transforms.glsl"
+#include "@unit_normal=unit_normal/normalize.glsl"
 
 void main() {
-    Normal = normalize(NormalMatrix * VertexNormal);
+    Normal = unit_normal(NormalMatrix * VertexNormal);
     Position = (ModelViewMatrix * vec4(VertexPosition, 1.0)).xyz;
     gl_Position = MVP * vec4(VertexPosition, 1.0);
 }

@@ -31,6 +31,7 @@ Command add_run(CLI::App& app, const CommonOptions& common);
 Command add_compare(CLI::App& app, const CommonOptions& common);
 Command add_merge(CLI::App& app, const CommonOptions& common);
 Command add_chart(CLI::App& app, const CommonOptions& common);
+Command add_stress(CLI::App& app, const CommonOptions& common);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);

@@ -80,19 +80,23 @@ PairVerdict check_identical(const Image& a, const Image& b, const Tolerance& tol
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
             bool over = false;
-            double sum = 0;
+            double sum = 0, worst = 0;
             for (int c = 0; c < colour_channels; ++c) {
-                const double e = std::abs(static_cast<double>(a.at(x, y, c)) - b.at(x, y, c));
+                double e = std::abs(static_cast<double>(a.at(x, y, c)) - b.at(x, y, c));
+                if (std::isnan(e)) e = std::numeric_limits<double>::infinity();
                 over |= !(e <= tolerance.max_abs);
                 sum += e;
+                worst = std::max(worst, e);
             }
             if (over && tolerance.edge_fraction > 0 && is_edge_pixel(a, b, x, y, tolerance.max_abs)) {
                 ++v.edge_pixels;
                 continue;
             }
             if (over && hard++ == 0) hard_x = x, hard_y = y;
+            if (over) v.hard_max_abs = std::max(v.hard_max_abs, worst);
             sum_outside_edges += sum;
         }
+    v.hard_pixels = hard;
     const double allowed_edges = tolerance.edge_fraction * static_cast<double>(v.diff.pixels);
     const double mean = sum_outside_edges / (static_cast<double>(v.diff.pixels - v.edge_pixels) * colour_channels);
     if (hard > 0)

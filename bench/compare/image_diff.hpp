@@ -25,6 +25,8 @@ struct PairVerdict {
     bool pass = false;
     PixelDiff diff;
     std::size_t edge_pixels = 0;  // over max_abs but matched by a 3x3 neighbour
+    std::size_t hard_pixels = 0;  // over max_abs and not on an edge
+    double hard_max_abs = 0;      // the largest error among them (infinite for NaN)
     std::string reason;           // why it failed, naming the pixel
 };
 

@@ -64,6 +64,19 @@ void require_light_capacity(const VariantSpec& variant, int count, const GlLimit
                                      variant.id, to_string(variant.storage), capacity, count));
 }
 
+std::vector<EyeLight> shader_lights(const VariantSpec& variant, const Scene& scene) {
+    if (!variant.world_space) return scene.lights;
+    std::vector<EyeLight> lights = scene.lights;
+    for (EyeLight& l : lights) {
+        // Two nearby floats subtract exactly (Sterbenz), so this keeps exactly
+        // the rounding of float world coordinates: the world formulation's error.
+        const glm::vec3 world(l.world_position);
+        l.position = glm::vec4(world - scene.camera_world * l.world_position.w, l.world_position.w);
+        l.spot_direction = l.world_spot_direction;
+    }
+    return lights;
+}
+
 std::vector<float> pack_lights(const std::vector<EyeLight>& lights) {
     std::vector<float> packed;
     packed.reserve(lights.size() * packed_vec4s * 4);

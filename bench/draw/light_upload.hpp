@@ -34,6 +34,10 @@ private:
     GlBuffer buffer_;
 };
 
+// The scene's lights as `variant` reads them: eye space, or for world-space
+// variants float world coordinates taken relative to the float camera.
+std::vector<EyeLight> shader_lights(const VariantSpec& variant, const Scene& scene);
+
 // Seven vec4s, identical under std140 and std430.
 std::vector<float> pack_lights(const std::vector<EyeLight>& lights);
 

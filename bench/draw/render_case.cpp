@@ -24,20 +24,29 @@ RenderCase resolve_case(const Catalogue& catalogue, RenderCase request) {
 }
 
 PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, const GlLimits& limits, RenderCase request) {
+    request = resolve_case(catalogue, std::move(request));
+    const VariantSpec& variant = catalogue.variant(request.variant);
+    const SceneSpec scene = catalogue.scene(request.scene);
+    return prepare_case(variant, scene, paths, limits, std::move(request));
+}
+
+PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, const DataPaths& paths, const GlLimits& limits,
+                          RenderCase request) {
+    if (const auto why = why_not_applicable(variant, scene)) throw InputError(*why);
     PreparedCase p;
-    p.request = resolve_case(catalogue, std::move(request));
+    p.request = std::move(request);
+    p.request.variant = variant.id;
     const RenderCase& c = p.request;
-    p.variant = &catalogue.variant(c.variant);
-    p.scene = build_scene(catalogue.scene(c.scene),
-                          {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
+    p.variant = &variant;
+    p.scene = build_scene(scene, {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
     const int light_count = static_cast<int>(p.scene.lights.size());
-    require_light_capacity(*p.variant, light_count, limits);
+    require_light_capacity(variant, light_count, limits);
     const ProgramCase program_case{.light_count = light_count,
-                                   .max_lights = light_capacity(*p.variant, limits),
+                                   .max_lights = light_capacity(variant, limits),
                                    .params = c.params,
                                    .features = feature_defines(p.scene.features)};
-    p.defines = variant_defines(*p.variant, program_case);
-    p.sources = variant_sources(*p.variant, paths, program_case);
+    p.defines = variant_defines(variant, program_case);
+    p.sources = variant_sources(variant, paths, program_case);
     return p;
 }
 

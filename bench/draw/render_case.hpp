@@ -40,6 +40,10 @@ struct PreparedCase {
 RenderCase resolve_case(const Catalogue& catalogue, RenderCase request);
 
 PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, const GlLimits& limits, RenderCase request);
+// The same for a scene that is not in the catalogue (a stress case's);
+// `request.scene` only names it.
+PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, const DataPaths& paths, const GlLimits& limits,
+                          RenderCase request);
 
 class CaseRenderer {
 public:

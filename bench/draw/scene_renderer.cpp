@@ -7,7 +7,7 @@ namespace litbench {
 
 SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
                              const GlLimits& limits)
-    : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, scene.lights, limits) {
+    : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, shader_lights(variant, scene), limits) {
     for (const PlacedMesh& m : scene.meshes) {
         meshes_.emplace_back(m.mesh);
         if (variant.cull_lights.empty()) continue;
@@ -26,6 +26,7 @@ void SceneRenderer::set_constants() const {
     set_uniform(*program_, "Fog.Density", glm::vec4(fog.density));
     set_uniform(*program_, "Fog.Color", glm::vec4(fog.color, 1));
     set_uniform(*program_, "ProjectionMatrix", scene_->projection);
+    set_uniform(*program_, "CameraPosition", glm::vec4(scene_->camera_world, 1));
     const SceneFeatures& f = scene_->features;
     set_uniform(*program_, "Features.Spot", glm::vec4(f.spot_lights > 0));
     set_uniform(*program_, "Features.Attenuation", glm::vec4(f.attenuation));

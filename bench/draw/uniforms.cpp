@@ -36,6 +36,8 @@ void set_mesh_uniforms(const ShaderProgram& program, const PlacedMesh& mesh) {
     set_uniform(program, "ModelViewMatrix", mesh.model_view);
     set_uniform(program, "NormalMatrix", mesh.normal_matrix);
     set_uniform(program, "MVP", mesh.mvp);
+    set_uniform(program, "ModelMatrix", mesh.model);
+    set_uniform(program, "WorldNormalMatrix", mesh.world_normal_matrix);
     set_uniform(program, "Material.Ka", glm::vec4(mesh.material.ka, 0));
     set_uniform(program, "Material.Kd", glm::vec4(mesh.material.kd, 0));
     set_uniform(program, "Material.Ks", glm::vec4(mesh.material.ks, 0));

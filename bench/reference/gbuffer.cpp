@@ -9,14 +9,16 @@ namespace litbench {
 namespace {
 
 // The per-fragment variants' vertex stage: the reference sees exactly their
-// interpolated inputs.
+// interpolated inputs. Its normals are normalised safely, so a zero-length
+// normal reaches the reference as zero rather than NaN.
 constexpr const char* reference_vertex_stage = "perfragment.vert";
+constexpr const char* reference_unit_normal = "unit_normal/safe.glsl";
 constexpr const char* gbuffer_fragment_stage = "gbuffer.frag";
 
 }  // namespace
 
 GBuffer render_gbuffer(GlContext& context, const Scene& scene, const DataPaths& paths) {
-    const ShaderProgram program({assemble_source(paths.shaders(), reference_vertex_stage, {}, {}),
+    const ShaderProgram program({assemble_source(paths.shaders(), reference_vertex_stage, {{"unit_normal", reference_unit_normal}}, {}),
                                  assemble_source(paths.shaders(), gbuffer_fragment_stage, {}, {})});
     const RenderTarget target(scene.options.width, scene.options.height, 2);
     target.bind();

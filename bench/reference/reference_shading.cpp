@@ -42,12 +42,16 @@ void apply_terms(const AssembledSource& source, ReferenceModel& model) {
 
 dvec3 d3(const glm::vec3& v) { return dvec3(v); }
 
+// A zero vector (a light on the surface, the view opposite the light) has no
+// direction: it stays zero, so the terms that need it vanish.
+dvec3 unit_or_zero(const dvec3& v) { return glm::dot(v, v) > 0 ? glm::normalize(v) : dvec3(0); }
+
 double specular_term(const ReferenceModel& m, const dvec3& s, const dvec3& n, const dvec3& v, double shininess) {
     if (m.specular == "phong") {
         const dvec3 r = -s + 2.0 * glm::dot(s, n) * n;
         return std::pow(std::max(glm::dot(r, v), 0.0), shininess);
     }
-    const dvec3 h = glm::normalize(v + s);
+    const dvec3 h = unit_or_zero(v + s);
     return std::pow(std::max(glm::dot(h, n), 0.0), m.specular == "blinn4" ? 4.0 * shininess : shininess);
 }
 
@@ -68,11 +72,12 @@ double spot_scale(const ReferenceModel& m, const EyeLight& light, const dvec3& s
     const double cos_angle = glm::dot(-s, glm::normalize(d3(light.spot_direction)));
     if (m.spot == "hard") {
         lit = std::acos(std::clamp(cos_angle, -1.0, 1.0)) < static_cast<double>(light.spot_cutoff_rad);
-        return lit ? std::pow(cos_angle, static_cast<double>(light.spot_exponent)) : 0.0;
+        return lit ? std::pow(std::max(cos_angle, 0.0), static_cast<double>(light.spot_exponent)) : 0.0;
     }
     lit = true;
     const double outer = light.spot_cos_cutoff, inner = light.spot_cos_inner;
-    const double edge = std::clamp((cos_angle - outer) / (inner - outer), 0.0, 1.0);
+    // No ramp when the inner cone is the outer one: the edge is hard.
+    const double edge = inner > outer ? std::clamp((cos_angle - outer) / (inner - outer), 0.0, 1.0) : cos_angle > outer ? 1.0 : 0.0;
     return edge * std::pow(std::max(cos_angle, 0.0), static_cast<double>(light.spot_exponent));
 }
 
@@ -80,12 +85,13 @@ dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, co
     const dvec3 v = glm::normalize(-p);
     dvec3 color(0);
     for (const EyeLight& light : scene.lights) {
-        const dvec3 s = glm::normalize(dvec3(light.position) - p * static_cast<double>(light.position.w));
+        const dvec3 s = unit_or_zero(dvec3(light.position) - p * static_cast<double>(light.position.w));
         const double s_dot_n = std::max(glm::dot(s, n), 0.0);
         const dvec3 ambient = d3(light.la) * d3(mat.ka);
         const double falloff = attenuation(m, light, p);
         if (m.model == "toon") {
-            const double bands = std::floor(s_dot_n * m.toon_levels) / m.toon_levels;
+            // `levels` bands: sDotN = 1 exactly belongs to the top band, not to a (levels+1)-th.
+            const double bands = std::min(std::floor(s_dot_n * m.toon_levels), m.toon_levels - 1.0) / m.toon_levels;
             color += ambient + falloff * d3(light.ld) * (d3(mat.kd) * bands);
             continue;
         }
@@ -104,7 +110,10 @@ dvec3 apply_fog(const ReferenceModel& m, const FogSpec& fog, const dvec3& color,
     double f = 0;
     if (m.fog == "linear_z" || m.fog == "linear_radial" || m.fog == "scene") {
         const double dist = m.fog == "linear_radial" ? glm::length(p) : std::abs(p.z);
-        f = std::clamp((double(fog.max_dist) - dist) / (double(fog.max_dist) - double(fog.min_dist)), 0.0, 1.0);
+        const double max = fog.max_dist, span = max - double(fog.min_dist);
+        // MinDist >= MaxDist leaves no ramp: a hard step after MaxDist (a
+        // fragment at MinDist stays clear, as it does whenever MinDist < MaxDist).
+        f = span > 0 ? std::clamp((max - dist) / span, 0.0, 1.0) : dist <= max ? 1.0 : 0.0;
     } else {
         const double dd = double(fog.density) * glm::length(p);
         f = m.fog == "exp" ? std::exp(-dd) : std::exp(-dd * dd);
@@ -151,7 +160,9 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
         dvec3 c = clear;
         if (g.covered(i)) {
             const dvec3 p(g.position[i * 4], g.position[i * 4 + 1], g.position[i * 4 + 2]);
-            const dvec3 n = glm::normalize(dvec3(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]));
+            // A zero normal (a degenerate mesh) has no direction: only ambient light reaches it.
+            const dvec3 raw(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]);
+            const dvec3 n = glm::dot(raw, raw) > 0 ? glm::normalize(raw) : dvec3(0);
             const auto& mesh = scene.meshes[static_cast<std::size_t>(g.position[i * 4 + 3])];
             c = apply_fog(model, scene.spec.fog, shade(model, scene, mesh.material, p, n), p);
         }
@@ -160,6 +171,13 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
 }
 
 }  // namespace
+
+Image to_image(const ReferenceImage& reference) {
+    Image image{reference.width, reference.height, 4,
+                std::vector<float>(static_cast<std::size_t>(reference.width) * reference.height * 4, 1.0f)};
+    for (std::size_t i = 0; i < reference.rgb.size(); ++i) image.pixels[i / 3 * 4 + i % 3] = static_cast<float>(reference.rgb[i]);
+    return image;
+}
 
 ReferenceError reference_error(const Image& image, const ReferenceImage& reference) {
     if (image.width != reference.width || image.height != reference.height)

@@ -34,6 +34,8 @@ struct ReferenceImage {
 };
 
 ReferenceImage reference_image(const GBuffer& gbuffer, const Scene& scene, const ReferenceModel& model);
+// Rounded to a float RGBA image (alpha 1), for heatmaps and image files.
+Image to_image(const ReferenceImage& reference);
 
 struct ReferenceError {
     double max_abs = 0;

@@ -36,18 +36,25 @@ float attenuation_range(const glm::vec3& k) {
     return static_cast<float>((-b + std::sqrt(b * b - 4 * a * c)) / (2 * a));
 }
 
-EyeLight to_eye(const LightSpec& light, const glm::mat4& view) {
+glm::dvec3 d3(const glm::vec3& v) { return glm::dvec3(v); }
+
+EyeLight to_eye(const LightSpec& light, const glm::dmat4& view, const glm::dvec3& origin) {
     EyeLight eye;
     eye.kind = light.kind;
-    const float w = light.kind == LightKind::directional ? 0.0f : 1.0f;
-    eye.position = view * glm::vec4(light.position, w);
+    const bool directional = light.kind == LightKind::directional;
+    const double w = directional ? 0.0 : 1.0;
+    const glm::dvec3 world = directional ? d3(light.position) : origin + d3(light.position);
+    eye.position = glm::vec4(view * glm::dvec4(world, w));
+    eye.world_position = glm::vec4(glm::vec3(world), static_cast<float>(w));
     eye.la = light.la;
     eye.ld = light.ld;
     eye.ls = light.ls;
     eye.attenuation = light.attenuation;
     eye.range = attenuation_range(light.attenuation);
     if (light.kind == LightKind::spot) {
-        eye.spot_direction = glm::normalize(glm::mat3(view) * (light.spot_target - light.position));
+        const glm::dvec3 axis = d3(light.spot_target) - d3(light.position);
+        eye.spot_direction = glm::vec3(glm::normalize(glm::dmat3(view) * axis));
+        eye.world_spot_direction = glm::vec3(glm::normalize(axis));
         eye.spot_exponent = light.spot_exponent;
         eye.spot_cutoff_rad = glm::radians(light.spot_cutoff_deg);
         eye.spot_cos_cutoff = std::cos(eye.spot_cutoff_rad);
@@ -56,15 +63,20 @@ EyeLight to_eye(const LightSpec& light, const glm::mat4& view) {
     return eye;
 }
 
-}  // namespace
-
-glm::mat4 model_matrix(const Transform& transform) {
-    glm::mat4 m = glm::translate(glm::mat4(1), transform.translate);
-    m = glm::rotate(m, glm::radians(transform.rotate_deg.z), glm::vec3(0, 0, 1));
-    m = glm::rotate(m, glm::radians(transform.rotate_deg.y), glm::vec3(0, 1, 0));
-    m = glm::rotate(m, glm::radians(transform.rotate_deg.x), glm::vec3(1, 0, 0));
-    return glm::scale(m, transform.scale);
+glm::dmat4 model_matrix(const Transform& transform, const glm::dvec3& origin) {
+    glm::dmat4 m = glm::translate(glm::dmat4(1), origin + d3(transform.translate));
+    m = glm::rotate(m, glm::radians(double(transform.rotate_deg.z)), glm::dvec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(double(transform.rotate_deg.y)), glm::dvec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(double(transform.rotate_deg.x)), glm::dvec3(1, 0, 0));
+    return glm::scale(m, d3(transform.scale));
 }
+
+void scale_normals(Mesh& mesh, float scale) {
+    if (scale == 1) return;
+    for (Vertex& v : mesh.vertices) v.normal *= scale;
+}
+
+}  // namespace
 
 Scene build_scene(const SceneSpec& spec, const SceneOptions& options) {
     if (options.width <= 0 || options.height <= 0)
@@ -75,21 +87,28 @@ Scene build_scene(const SceneSpec& spec, const SceneOptions& options) {
     scene.spec = spec;
     scene.options = options;
     const CameraSpec& c = spec.camera;
-    scene.view = glm::lookAt(c.eye, c.center, c.up);
-    scene.projection = glm::perspective(glm::radians(c.fovy_deg),
-                                        static_cast<float>(options.width) / static_cast<float>(options.height), c.near, c.far);
+    const glm::dmat4 view = glm::lookAt(spec.origin + d3(c.eye), spec.origin + d3(c.center), d3(c.up));
+    const glm::dmat4 projection = glm::perspective(glm::radians(double(c.fovy_deg)),
+                                                   double(options.width) / double(options.height), double(c.near), double(c.far));
+    scene.view = glm::mat4(view);
+    scene.projection = glm::mat4(projection);
+    scene.camera_world = glm::vec3(spec.origin + d3(c.eye));
     for (const MeshSpec& m : spec.meshes) {
         PlacedMesh placed;
         placed.mesh = generate(m.shape, options.tessellation);
+        scale_normals(placed.mesh, m.normal_scale);
         placed.material = m.material;
-        placed.model = model_matrix(m.transform);
-        placed.model_view = scene.view * placed.model;
-        placed.mvp = scene.projection * placed.model_view;
-        placed.normal_matrix = glm::inverseTranspose(glm::mat3(placed.model_view));
+        const glm::dmat4 model = model_matrix(m.transform, spec.origin);
+        const glm::dmat4 model_view = view * model;
+        placed.model = glm::mat4(model);
+        placed.world_normal_matrix = glm::mat3(glm::inverseTranspose(glm::dmat3(model)));
+        placed.model_view = glm::mat4(model_view);
+        placed.mvp = glm::mat4(projection * model_view);
+        placed.normal_matrix = glm::mat3(glm::inverseTranspose(glm::dmat3(model_view)));
         scene.meshes.push_back(std::move(placed));
     }
     const std::vector<LightSpec> lights = scene_lights(spec, options.light_count);
-    for (const LightSpec& l : lights) scene.lights.push_back(to_eye(l, scene.view));
+    for (const LightSpec& l : lights) scene.lights.push_back(to_eye(l, view, spec.origin));
     scene.features = scene_features(spec, lights);
     return scene;
 }

@@ -25,6 +25,10 @@ struct SceneOptions {
 struct EyeLight {
     LightKind kind = LightKind::point;
     glm::vec4 position{0};  // eye space; w = 0 for directional (towards the light)
+    // The same light as float world coordinates, for variants that shade in
+    // world space (and inherit its rounding far from the origin).
+    glm::vec4 world_position{0};
+    glm::vec3 world_spot_direction{0, 0, -1};
     glm::vec3 la{0}, ld{0}, ls{0};
     glm::vec3 attenuation{1, 0, 0};
     glm::vec3 spot_direction{0, 0, -1};  // eye space, unit
@@ -37,10 +41,13 @@ struct EyeLight {
     float range = 1e30f;
 };
 
+// Matrices are composed in double and rounded once: a scene far from the
+// origin keeps eye-space (camera-relative) values exact to float precision.
 struct PlacedMesh {
     Mesh mesh;
     Material material;
-    glm::mat4 model{1};
+    glm::mat4 model{1};  // world space, origin included
+    glm::mat3 world_normal_matrix{1};  // inverse-transpose of mat3(model)
     glm::mat4 model_view{1};
     glm::mat4 mvp{1};
     glm::mat3 normal_matrix{1};  // inverse-transpose of mat3(model_view)
@@ -51,13 +58,12 @@ struct Scene {
     SceneOptions options;
     glm::mat4 view{1};
     glm::mat4 projection{1};
+    glm::vec3 camera_world{0};  // the eye as float world coordinates
     std::vector<PlacedMesh> meshes;
     std::vector<EyeLight> lights;
     SceneFeatures features;
 };
 
 Scene build_scene(const SceneSpec& spec, const SceneOptions& options);
-
-glm::mat4 model_matrix(const Transform& transform);
 
 }  // namespace litbench

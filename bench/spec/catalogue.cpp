@@ -9,21 +9,23 @@
 #include "core/error.hpp"
 
 namespace litbench {
-namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<fs::path> toml_files(const fs::path& folder, const fs::path& skip) {
+std::vector<fs::path> toml_files(const fs::path& folder, const std::vector<fs::path>& skip) {
     std::vector<fs::path> files;
-    if (!fs::is_directory(folder)) throw InputError(fmt::format("{}: variant folder does not exist", folder.string()));
+    if (!fs::is_directory(folder)) throw InputError(fmt::format("{}: data folder does not exist", folder.string()));
     for (const auto& entry : fs::recursive_directory_iterator(folder)) {
         if (!entry.is_regular_file() || entry.path().extension() != ".toml") continue;
-        if (!skip.empty() && entry.path().string().starts_with(skip.string() + "/")) continue;
+        if (std::ranges::any_of(skip, [&](const fs::path& s) { return entry.path().string().starts_with(s.string() + "/"); }))
+            continue;
         files.push_back(entry.path());
     }
     std::ranges::sort(files);  // stable ids and order whatever the filesystem's
     return files;
 }
+
+namespace {
 
 void check_relations(const std::vector<VariantSpec>& variants) {
     std::set<std::string> ids;
@@ -77,12 +79,12 @@ std::vector<std::string> Catalogue::families() const {
 
 Catalogue load_catalogue(const DataPaths& paths, const std::vector<fs::path>& extra_variant_dirs) {
     std::vector<SceneSpec> scenes;
-    for (const auto& file : toml_files(paths.scenes(), {})) scenes.push_back(load_scene(file));
+    for (const auto& file : toml_files(paths.scenes())) scenes.push_back(load_scene(file));
     std::vector<VariantSpec> variants;
-    for (const auto& file : toml_files(paths.variants(), paths.scenes()))
+    for (const auto& file : toml_files(paths.variants(), {paths.scenes(), paths.stress_cases()}))
         variants.push_back(load_variant(file, paths.variants(), paths.shaders()));
     for (const auto& dir : extra_variant_dirs)
-        for (const auto& file : toml_files(dir, {})) variants.push_back(load_variant(file, dir, paths.shaders()));
+        for (const auto& file : toml_files(dir)) variants.push_back(load_variant(file, dir, paths.shaders()));
     check_relations(variants);
     for (const auto& v : variants)
         for (const auto& s : v.scenes)

@@ -16,6 +16,7 @@ struct DataPaths {
     std::filesystem::path shaders() const { return root / "shaders"; }
     std::filesystem::path variants() const { return root / "variants"; }
     std::filesystem::path scenes() const { return root / "variants" / "scenes"; }
+    std::filesystem::path stress_cases() const { return root / "variants" / "stress"; }
 };
 
 // --data, else $LITBENCH_DATA, else the source tree litbench was built from.
@@ -37,7 +38,11 @@ private:
     std::vector<SceneSpec> scenes_;
 };
 
-// variants/**/*.toml (outside variants/scenes) and variants/scenes/*.toml;
+// Every *.toml under `folder` except those under `skip`, sorted.
+std::vector<std::filesystem::path> toml_files(const std::filesystem::path& folder,
+                                              const std::vector<std::filesystem::path>& skip = {});
+
+// variants/**/*.toml (outside variants/scenes and variants/stress) and variants/scenes/*.toml;
 // `extra_variant_dirs` add user folders whose files get ids relative to them.
 Catalogue load_catalogue(const DataPaths& paths, const std::vector<std::filesystem::path>& extra_variant_dirs = {});
 

@@ -85,6 +85,7 @@ MeshSpec read_mesh(const TableReader& t) {
     mesh.transform.scale = t.vec3("scale", mesh.transform.scale);
     if (glm::any(glm::equal(mesh.transform.scale, glm::vec3(0)))) t.fail("scale", "components must not be zero");
     if (const auto material = t.table("material")) mesh.material = read_material(*material);
+    mesh.normal_scale = static_cast<float>(t.number("normal_scale", mesh.normal_scale));
     t.finish();
     return mesh;
 }
@@ -171,8 +172,9 @@ CameraSpec read_camera(const TableReader& t) {
 
 }  // namespace
 
-SceneSpec load_scene(const std::filesystem::path& file) {
-    const toml::table root = TableReader::parse_file(file);
+SceneSpec load_scene(const std::filesystem::path& file) { return load_scene(TableReader::parse_file(file), file); }
+
+SceneSpec load_scene(const toml::table& root, const std::filesystem::path& file) {
     const TableReader t(root, file);
     SceneSpec scene;
     scene.name = file.stem().string();
@@ -180,6 +182,7 @@ SceneSpec load_scene(const std::filesystem::path& file) {
     scene.description = t.string("description", "");
     scene.variant = t.string("variant");
     scene.clear_color = t.vec3("clear_color", scene.clear_color);
+    scene.origin = t.dvec3("origin", scene.origin);
     if (const auto camera = t.table("camera")) scene.camera = read_camera(*camera);
     for (const TableReader& m : t.tables("mesh")) scene.meshes.push_back(read_mesh(m));
     for (const TableReader& l : t.tables("light")) scene.lights.push_back(read_light(l));

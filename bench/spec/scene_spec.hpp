@@ -7,6 +7,8 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <toml++/toml.h>
+#include <glm/ext/vector_double3.hpp>
 
 namespace litbench {
 
@@ -43,6 +45,9 @@ struct MeshSpec {
     ShapeSpec shape;
     Transform transform;
     Material material;
+    // Multiplies every vertex normal after generation: 0 gives zero-length
+    // normals and other values non-unit ones (degenerate inputs for `stress`).
+    float normal_scale = 1;
 };
 
 enum class LightKind { directional, point, spot };
@@ -86,6 +91,9 @@ struct SceneSpec {
     std::filesystem::path file;
     std::string description;
     std::string variant;  // the variant `render` draws it with when none is given
+    // Where the scene sits in world space: camera, meshes and lights are all
+    // moved by it, in double precision, before anything is rounded to float.
+    glm::dvec3 origin{0};
     CameraSpec camera;
     glm::vec3 clear_color{0};
     std::vector<MeshSpec> meshes;
@@ -95,6 +103,9 @@ struct SceneSpec {
 };
 
 SceneSpec load_scene(const std::filesystem::path& file);
+// A scene from an already parsed table (a stress case's merged overrides);
+// `file` names it and resolves relative paths.
+SceneSpec load_scene(const toml::table& table, const std::filesystem::path& file);
 
 // The scene's fixed lights followed by its light_ring, with `light_count`
 // ring lights when given (the ring's own count otherwise).

@@ -40,7 +40,9 @@ std::string TableReader::dotted(std::string_view key) const {
 
 std::string TableReader::line_of(const toml::node& node) const {
     const auto line = node.source().begin.line;
-    return line > 0 ? fmt::format("{}:{}", file_.string(), line) : file_.string();
+    // A node moved in from another file (a stress case's override) names that file.
+    const std::string file = node.source().path ? *node.source().path : file_.string();
+    return line > 0 ? fmt::format("{}:{}", file, line) : file;
 }
 
 std::string TableReader::where(std::string_view key) const {
@@ -112,20 +114,24 @@ std::vector<std::string> TableReader::strings(std::string_view key) const {
     return out;
 }
 
-glm::vec3 TableReader::vec3(std::string_view key) const {
+glm::dvec3 TableReader::dvec3(std::string_view key) const {
     const toml::node& n = node(key);
-    if (n.is_integer() || n.is_floating_point()) return glm::vec3(static_cast<float>(*n.value<double>()));
+    if (n.is_integer() || n.is_floating_point()) return glm::dvec3(*n.value<double>());
     const toml::array* array = n.as_array();
     if (array == nullptr || array->size() != 3)
         fail_at(n, key, "expected three numbers [x, y, z] or one number, got " + type_name(n));
-    glm::vec3 out;
+    glm::dvec3 out;
     for (int i = 0; i < 3; ++i) {
         const toml::node& c = *array->get(static_cast<std::size_t>(i));
         if (!(c.is_integer() || c.is_floating_point())) fail_at(c, key, "expected numbers only, found " + type_name(c));
-        out[i] = static_cast<float>(*c.value<double>());
+        out[i] = *c.value<double>();
     }
     return out;
 }
+
+glm::dvec3 TableReader::dvec3(std::string_view key, glm::dvec3 fallback) const { return has(key) ? dvec3(key) : fallback; }
+
+glm::vec3 TableReader::vec3(std::string_view key) const { return glm::vec3(dvec3(key)); }
 
 glm::vec3 TableReader::vec3(std::string_view key, glm::vec3 fallback) const { return has(key) ? vec3(key) : fallback; }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include <glm/ext/vector_double3.hpp>
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
@@ -29,6 +30,8 @@ public:
     std::vector<std::string> strings(std::string_view key) const;  // absent: empty
     // A 3-array, or one number meaning all three components.
     glm::vec3 vec3(std::string_view key) const;
+    glm::dvec3 dvec3(std::string_view key) const;
+    glm::dvec3 dvec3(std::string_view key, glm::dvec3 fallback) const;
     glm::vec3 vec3(std::string_view key, glm::vec3 fallback) const;
     std::vector<glm::vec3> vec3s(std::string_view key) const;
     std::optional<TableReader> table(std::string_view key) const;

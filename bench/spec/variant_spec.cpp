@@ -55,6 +55,10 @@ void read_lights(const TableReader& t, VariantSpec& v) {
         t.fail("cull", "must be \"budget\" or \"range\"");
     if (!v.cull_lights.empty() && v.storage != LightStorage::ssbo)
         t.fail("cull", "per-draw light lists need storage = \"ssbo\"");
+    const std::string space = t.string("space", "eye");
+    if (space != "eye" && space != "world") t.fail("space", "must be \"eye\" or \"world\"");
+    v.world_space = space == "world";
+    if (v.world_space && !v.cull_lights.empty()) t.fail("space", "light culling works on eye-space lights only");
     if (t.has("kinds")) v.light_kinds = t.strings("kinds");
     for (const auto& kind : v.light_kinds)
         if (std::ranges::find(known_light_kinds, kind) == known_light_kinds.end())
@@ -62,15 +66,6 @@ void read_lights(const TableReader& t, VariantSpec& v) {
     t.finish();
 }
 
-Tolerance read_tolerance(const TableReader& t, Tolerance tolerance) {
-    tolerance.max_abs = t.number("max_abs", tolerance.max_abs);
-    tolerance.mean_abs = t.number("mean_abs", tolerance.mean_abs);
-    tolerance.edge_fraction = t.number("edge_fraction", tolerance.edge_fraction);
-    if (tolerance.max_abs < 0 || tolerance.mean_abs < 0 || tolerance.edge_fraction < 0 || tolerance.edge_fraction > 1)
-        t.fail("max_abs", "tolerances must be non-negative (edge_fraction at most 1)");
-    t.finish();
-    return tolerance;
-}
 
 // [[relation]] kind = "identical", with = ["a/b"], plus optional tolerances.
 void read_relations(const TableReader& root, VariantSpec& v) {
@@ -139,6 +134,16 @@ void read_axes(const TableReader& t, VariantSpec& v) {
 
 }  // namespace
 
+Tolerance read_tolerance(const TableReader& t, Tolerance tolerance) {
+    tolerance.max_abs = t.number("max_abs", tolerance.max_abs);
+    tolerance.mean_abs = t.number("mean_abs", tolerance.mean_abs);
+    tolerance.edge_fraction = t.number("edge_fraction", tolerance.edge_fraction);
+    if (tolerance.max_abs < 0 || tolerance.mean_abs < 0 || tolerance.edge_fraction < 0 || tolerance.edge_fraction > 1)
+        t.fail("max_abs", "tolerances must be non-negative (edge_fraction at most 1)");
+    t.finish();
+    return tolerance;
+}
+
 const char* to_string(LightStorage storage) {
     for (const auto& s : storage_names)
         if (s.storage == storage) return s.name;
@@ -186,6 +191,11 @@ VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, co
     if (const auto axes = t.table("axes")) read_axes(*axes, v);
     read_relations(t, v);
     v.may_be_blank = t.boolean("may_be_blank", false);
+    if (const auto stress = t.table("stress")) {
+        v.stress_robust = stress->boolean("robust", false);
+        if (const auto tol = stress->table("tolerance")) v.stress_tolerance = read_tolerance(*tol, {});
+        stress->finish();
+    }
     v.baseline = t.boolean("baseline", false);
     t.finish();
     return v;

@@ -4,6 +4,7 @@
 // Its id is its path under variants/ without ".toml" (e.g. "directional/wmul").
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,17 +55,28 @@ struct VariantSpec {
     // Per-draw light culling: "" none; "budget": drop lights whose summed reach
     // stays under 1/256; "range": drop lights whose windowed attenuation ends before the mesh.
     std::string cull_lights;
+    // Lights reach the shader in float world coordinates rather than eye space
+    // ([lights] space = "world"): the world-space formulation.
+    bool world_space = false;
     std::vector<std::string> light_kinds{"directional", "point"};  // what it can shade
     std::vector<std::string> requires_features;                    // fog, light_ring, spot
     std::map<std::string, VariantParam> params;                     // injected as UPPERCASE defines
     std::map<std::string, std::vector<std::string>> axes;          // sweep axes and their values
     std::vector<Relation> relations;
     bool may_be_blank = false;
+    // [stress]: a guarded form claims to stay robust on every stress case it
+    // applies to, within this tolerance of the float64 reference.
+    bool stress_robust = false;
+    std::optional<Tolerance> stress_tolerance;
     bool baseline = false;  // the member other variants of its comparison group are measured against
 };
 
 VariantSpec load_variant(const std::filesystem::path& file, const std::filesystem::path& variants_root,
                          const std::filesystem::path& shader_root);
+
+class TableReader;
+// `{ max_abs = .., mean_abs = .., edge_fraction = .. }`, unset keys from `defaults`.
+Tolerance read_tolerance(const TableReader& t, Tolerance defaults);
 
 const char* to_string(LightStorage storage);
 const char* to_string(RelationKind kind);

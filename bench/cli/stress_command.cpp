@@ -1,0 +1,85 @@
+#include <cmath>
+#include <ctime>
+
+#include <fmt/chrono.h>
+#include <fmt/core.h>
+
+#include "cli/commands.hpp"
+#include "cli/table.hpp"
+#include "core/error.hpp"
+#include "results/stress_results.hpp"
+
+namespace litbench::cli {
+namespace {
+
+std::string sci(double v) { return std::isfinite(v) ? fmt::format("{:.2e}", v) : "inf"; }
+
+void print_scores(const StressReport& report) {
+    Table table({"case", "variant", "NaN", "Inf", "max err", "at", "p99 err", "jitter px", "off edge", "verdict", "why"});
+    for (const StressScore& s : report.scores) {
+        const bool ran = s.verdict != StressVerdict::skipped;
+        table.add({s.stress_case, s.variant, ran ? std::to_string(s.nan) : "-", ran ? std::to_string(s.inf) : "-",
+                   ran ? sci(s.max_error) : "-", ran ? fmt::format("{},{}", s.max_x, s.max_y) : "-", ran ? sci(s.p99_error) : "-",
+                   ran ? std::to_string(s.jitter_changed) : "-", ran ? std::to_string(s.jitter_off_edge) : "-",
+                   to_string(s.verdict), s.reason});
+    }
+    table.print();
+}
+
+void print_summary(const StressReport& report) {
+    Table table({"variant", "robust", "fragile", "broken", "skipped", "worst", "on case"});
+    for (const VariantStressSummary& v : summarise_by_variant(report))
+        table.add({v.variant, std::to_string(v.robust), std::to_string(v.fragile), std::to_string(v.broken),
+                   std::to_string(v.skipped), to_string(v.worst), v.worst_case});
+    table.print();
+}
+
+nlohmann::json stress_context(const GlInfo& info, const StressOptions& options) {
+    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
+            {"litbench_version", LITBENCH_VERSION},
+            {"gl_renderer", info.renderer},
+            {"gl_version", info.version},
+            {"egl_platform", info.platform},
+            {"egl_device", info.device_name},
+            {"filter", options.filter},
+            {"cases", options.case_filter}};
+}
+
+}  // namespace
+
+Command add_stress(CLI::App& app, const CommonOptions& common) {
+    auto* sub = app.add_subcommand(
+        "stress", "drive every variant through the stress cases (variants/stress/) and score each against the float64 reference");
+    struct Options {
+        std::string filter, cases, out = "results/stress", images;
+    };
+    auto o = std::make_shared<Options>();
+    sub->add_option("--filter", o->filter, "regex on variant ids");
+    sub->add_option("--cases", o->cases, "regex on stress case names");
+    sub->add_option("--out", o->out, "folder for stress.json (rewritten after every case)")->capture_default_str();
+    sub->add_option("--images", o->images, "write the image and reference heatmap of every variant that is not robust here");
+    return {sub, [&common, o] {
+                const DataPaths paths = data_paths(common.data_root);
+                const Catalogue catalogue = load_catalogue(common);
+                const std::vector<StressCase> cases = load_stress_cases(paths, catalogue);
+                StressOptions options{.filter = o->filter, .case_filter = o->cases};
+                if (!o->images.empty()) options.images_dir = o->images;
+                GlContext context({.device = common.device});
+                const nlohmann::json run_context = stress_context(context.info(), options);
+                const StressReport report =
+                    run_stress(context, catalogue, paths, cases, options, progress_printer(),
+                               [&](const StressReport& so_far) { write_stress_results(o->out, so_far, run_context); });
+                end_progress();
+                if (report.scores.empty()) throw InputError("no variant and stress case match --filter and --cases");
+                print_scores(report);
+                fmt::print("\nPer variant\n");
+                print_summary(report);
+                const std::vector<std::string> failures = expectation_failures(report, catalogue);
+                for (const std::string& f : failures) fmt::print("\nEXPECTATION FAILED: {}", f);
+                fmt::print("\n{} cases, {} scores, {} expectations failed; results in {}/stress.json\n", report.cases.size(),
+                           report.scores.size(), failures.size(), o->out);
+                return failures.empty() ? 0 : 1;
+            }};
+}
+
+}  // namespace litbench::cli

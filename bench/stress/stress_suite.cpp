@@ -1,0 +1,164 @@
+#include "stress/stress_suite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <regex>
+
+#include <fmt/core.h>
+
+#include "compare/heatmap.hpp"
+#include "core/file_stem.hpp"
+#include "draw/light_upload.hpp"
+#include "draw/render_case.hpp"
+#include "reference/reference_cache.hpp"
+
+namespace litbench {
+namespace {
+
+glm::vec3 next_ulp(glm::vec3 v) {
+    for (int i = 0; i < 3; ++i) v[i] = std::nextafter(v[i], std::numeric_limits<float>::infinity());
+    return v;
+}
+
+bool named_in(const std::vector<std::string>& ids, const std::string& id) { return std::ranges::find(ids, id) != ids.end(); }
+
+// The looser of what the input allows and what the variant declares it needs.
+Tolerance tolerance_for(const VariantSpec& variant, const StressCase& c) {
+    Tolerance t = c.tolerance;
+    if (const auto& v = variant.stress_tolerance) {
+        t.max_abs = std::max(t.max_abs, v->max_abs);
+        t.mean_abs = std::max(t.mean_abs, v->mean_abs);
+        t.edge_fraction = std::max(t.edge_fraction, v->edge_fraction);
+    }
+    return t;
+}
+
+// The case's parameters the variant declares, or why one is out of its range.
+std::optional<std::string> case_params(const VariantSpec& v, const StressCase& c, std::map<std::string, double>& out) {
+    for (const auto& [name, value] : c.params) {
+        const auto p = v.params.find(name);
+        if (p == v.params.end()) continue;
+        if (value < p->second.min || value > p->second.max)
+            return fmt::format("{} = {} is outside the variant's range [{}, {}]", name, value, p->second.min, p->second.max);
+        out[name] = value;
+    }
+    return std::nullopt;
+}
+
+Image draw(GlContext& context, const PreparedCase& prepared, ProgramCache& programs) {
+    const CaseRenderer renderer(context, prepared, &programs);
+    renderer.draw_frame();
+    return renderer.read();
+}
+
+void write_evidence(const std::filesystem::path& dir, const StressScore& s, const Image& image, const ReferenceImage& reference) {
+    const std::string stem = case_file_stem(s.variant + "@" + s.stress_case);
+    write_image(dir / (stem + ".png"), image);
+    write_image(dir / (stem + ".exr"), image);
+    const double scale = std::isfinite(s.max_error) ? std::max(s.max_error, 1e-7) : 1.0;
+    write_heatmap(dir / fmt::format("{}--vs--reference.heat-{:.1e}.png", stem, scale), image, to_image(reference), scale);
+}
+
+class CaseRun {
+public:
+    CaseRun(GlContext& context, const DataPaths& paths, const StressCase& c, ProgramCache& programs)
+        : context_(&context), paths_(&paths), case_(&c), jittered_scene_(jittered(c.scene)), programs_(&programs),
+          references_(context, paths) {}
+
+    StressScore score(const VariantSpec& v, const StressOptions& options) {
+        RenderCase request{.scene = case_->scene.name, .width = case_->width, .height = case_->height};
+        if (const auto why = case_params(v, *case_, request.params)) return named({.reason = *why}, v);
+        const GlLimits& limits = context_->info().limits;
+        if (case_->max_light_count) request.light_count = std::min(*case_->max_light_count, light_capacity(v, limits));
+        const PreparedCase prepared = prepare_case(v, case_->scene, *paths_, limits, request);
+        const PreparedCase moved = prepare_case(v, jittered_scene_, *paths_, limits, request);
+        const Image image = draw(*context_, prepared, *programs_);
+        const ReferenceImage& reference = references_.reference(prepared);
+        StressScore s = named(score_stress_image(image, draw(*context_, moved, *programs_), reference, tolerance_for(v, *case_)), v);
+        s.light_count = static_cast<int>(prepared.scene.lights.size());
+        if (options.images_dir && s.verdict != StressVerdict::robust) write_evidence(*options.images_dir, s, image, reference);
+        return s;
+    }
+
+private:
+    StressScore named(StressScore s, const VariantSpec& v) const {
+        s.variant = v.id;
+        s.stress_case = case_->name;
+        return s;
+    }
+
+    GlContext* context_;
+    const DataPaths* paths_;
+    const StressCase* case_;
+    SceneSpec jittered_scene_;
+    ProgramCache* programs_;
+    ReferenceCache references_;  // per case: its references are of no use to the next
+};
+
+}  // namespace
+
+SceneSpec jittered(SceneSpec scene) {
+    if (!scene.lights.empty()) scene.lights.front().position = next_ulp(scene.lights.front().position);
+    else if (scene.light_ring) scene.light_ring->center = next_ulp(scene.light_ring->center);
+    return scene;
+}
+
+std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::string& filter) {
+    const std::regex pattern(filter.empty() ? ".*" : filter);
+    std::vector<const VariantSpec*> out;
+    for (const VariantSpec& v : catalogue.variants()) {
+        const bool named = named_in(c.catches, v.id) || named_in(c.holds, v.id);
+        if (!named && !named_in(v.scenes, c.base_scene)) continue;
+        if (!std::regex_search(v.id, pattern) || why_not_applicable(v, c.scene)) continue;
+        out.push_back(&v);
+    }
+    return out;
+}
+
+std::vector<std::string> expectation_failures(const StressReport& report, const Catalogue& catalogue) {
+    std::vector<std::string> failures;
+    const auto verdict_of = [&](const std::string& variant, const std::string& stress_case) -> const StressScore* {
+        const auto it = std::ranges::find_if(report.scores, [&](const StressScore& s) {
+            return s.variant == variant && s.stress_case == stress_case;
+        });
+        return it == report.scores.end() ? nullptr : &*it;
+    };
+    const auto describe = [](const StressScore& s) {
+        return fmt::format("{} on {} is {}{}", s.variant, s.stress_case, to_string(s.verdict), s.reason.empty() ? "" : ": " + s.reason);
+    };
+    for (const StressScore& s : report.scores)
+        if (catalogue.variant(s.variant).stress_robust && s.verdict != StressVerdict::robust)
+            failures.push_back(fmt::format("{} ([stress] robust = true)", describe(s)));
+    for (const StressCase& c : report.cases) {
+        for (const std::string& id : c.catches)
+            if (const StressScore* s = verdict_of(id, c.name);
+                s && s->verdict != StressVerdict::fragile && s->verdict != StressVerdict::broken)
+                failures.push_back(fmt::format("{} (the case's `catches` expects fragile or broken)", describe(*s)));
+        for (const std::string& id : c.holds)
+            if (const StressScore* s = verdict_of(id, c.name); s && s->verdict != StressVerdict::robust)
+                failures.push_back(fmt::format("{} (the case's `holds` expects robust)", describe(*s)));
+    }
+    return failures;
+}
+
+StressReport run_stress(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
+                        const std::vector<StressCase>& cases, const StressOptions& options, const StressProgress& progress,
+                        const StressCheckpoint& checkpoint) {
+    const std::regex case_pattern(options.case_filter.empty() ? ".*" : options.case_filter);
+    StressReport report;
+    ProgramCache programs;
+    for (const StressCase& c : cases) {
+        if (!std::regex_search(c.name, case_pattern)) continue;
+        CaseRun run(context, paths, c, programs);
+        for (const VariantSpec* v : stress_variants(catalogue, c, options.filter)) {
+            report.scores.push_back(run.score(*v, options));
+            if (progress) progress(fmt::format("{} on {}: {}", v->id, c.name, to_string(report.scores.back().verdict)));
+        }
+        report.cases.push_back(c);
+        if (checkpoint) checkpoint(report);
+    }
+    return report;
+}
+
+}  // namespace litbench
