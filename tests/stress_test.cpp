@@ -203,6 +203,16 @@ TEST(StressSuite, FindsTheToonExtraBand) {
     EXPECT_EQ(score(report, "toon/lecture-guarded", "toon-facing-light").verdict, StressVerdict::robust);
 }
 
+// Toon bands flip on ulp-level differences: a one-ULP light move flips some
+// pixels, and every one of them lies on a band edge.
+TEST(StressSuite, OneUlpBandFlickerStaysOnBandEdges) {
+    const StressReport report = run("toon/lecture-guarded", "toon-levels-256");
+    const StressScore& s = score(report, "toon/lecture-guarded", "toon-levels-256");
+    EXPECT_GT(s.jitter_changed, 0u);
+    EXPECT_EQ(s.jitter_off_edge, 0u);
+    EXPECT_EQ(s.verdict, StressVerdict::robust) << s.reason;
+}
+
 // Far from the origin, eye-space (camera-relative) shading stays within the
 // identical-variant tolerance while world-space shading degrades with distance.
 TEST(StressSuite, CameraRelativeShadingHoldsFarFromTheOrigin) {
