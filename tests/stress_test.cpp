@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -262,4 +263,16 @@ TEST(StressCommand, WritesJsonAndTheImagesOfWhatBroke) {
 
     const auto none = lt::run_litbench("stress --cases '^no-such-case$' --out " + (dir / "none").string());
     EXPECT_EQ(none.exit_code, 2) << none.output;
+}
+
+TEST(StressCommand, ReportShowsStressResultsKeptBesideARun) {
+    const auto dir = lt::temporary_folder("stress-report") / "run";
+    std::filesystem::copy(std::filesystem::path(LITBENCH_TEST_DATA) / "small-run", dir, std::filesystem::copy_options::recursive);
+    ASSERT_EQ(lt::run_litbench("stress --cases '^toon-facing-light$' --filter '^toon/' --out " + dir.string()).exit_code, 0);
+    const auto chart = lt::run_litbench("chart " + dir.string());
+    ASSERT_EQ(chart.exit_code, 0) << chart.output;
+    std::stringstream html;
+    html << std::ifstream(dir / "report.html").rdbuf();
+    EXPECT_NE(html.str().find("<h2>Numerical stress</h2>"), std::string::npos);
+    EXPECT_NE(html.str().find("<td>toon/lecture</td><td>broken</td>"), std::string::npos);
 }

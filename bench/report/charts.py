@@ -695,6 +695,25 @@ def image_sections(folder, run):
     return "".join(parts)
 
 
+def stress_section(folder):
+    """`litbench stress` results kept beside the run (the main job writes both), or "" if there are none."""
+    file = folder / "stress.json"
+    if not file.is_file():
+        return ""
+    stress = read_json(file)
+    where = str(file)
+    variants = required(stress, "variants", "array", where)
+    scores = required(stress, "scores", "array", where)
+    summary = records_table([{k: v.get(k, "") for k in ("variant", "worst", "worst_case", "robust", "fragile", "broken", "skipped")}
+                             for v in variants])
+    keys = ("case", "variant", "verdict", "nan", "inf", "max_error", "p99_error", "jitter_changed_pixels", "jitter_off_edge_pixels", "reason")
+    failing = [{k: s.get(k, "") for k in keys} for s in scores if s.get("verdict") not in ("robust", "skipped")]
+    cases = len(required(stress, "cases", "array", where))
+    return (f"<h2>Numerical stress</h2><p>{cases} stress cases, {len(scores)} variant × case scores "
+            f"(<code>litbench stress</code>). Per variant, its worst verdict and the case that gave it:</p>{summary}"
+            f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")
+
+
 def report_html(folder, run, charts):
     title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
     return f"""<!DOCTYPE html>
@@ -707,6 +726,7 @@ def report_html(folder, run, charts):
 <h2>Summary</h2>
 {summary_table(run)}
 {chart_sections(folder, charts)}
+{stress_section(folder)}
 <h2>Images and heatmaps against the float64 reference</h2>
 {image_sections(folder, run)}
 <p id="image-check">image check not run (it needs JavaScript; the report does not)</p>
