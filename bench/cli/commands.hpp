@@ -5,6 +5,9 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "gl/context.hpp"
 
 #include "spec/catalogue.hpp"
 
@@ -35,6 +38,9 @@ Command add_stress(CLI::App& app, const CommonOptions& common);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);
+
+// When and with what a result was made: date, litbench version, GL and EGL identity.
+nlohmann::json device_context(const GlInfo& info);
 
 // "800x600" -> {800, 600}; InputError otherwise.
 std::pair<int, int> parse_size(const std::string& text);

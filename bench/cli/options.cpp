@@ -1,5 +1,7 @@
 #include <charconv>
+#include <ctime>
 
+#include <fmt/chrono.h>
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
@@ -10,6 +12,18 @@ namespace litbench::cli {
 Catalogue load_catalogue(const CommonOptions& common) {
     std::vector<std::filesystem::path> extra(common.variant_dirs.begin(), common.variant_dirs.end());
     return litbench::load_catalogue(data_paths(common.data_root), extra);
+}
+
+nlohmann::json device_context(const GlInfo& info) {
+    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
+            {"litbench_version", LITBENCH_VERSION},
+            {"gl_vendor", info.vendor},
+            {"gl_renderer", info.renderer},
+            {"gl_version", info.version},
+            {"glsl_version", info.glsl_version},
+            {"driver", info.version},
+            {"egl_platform", info.platform},
+            {"egl_device", info.device_name}};
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

@@ -56,25 +56,17 @@ SweepOptions sweep_options(const RunOptions& o) {
 nlohmann::json run_context(const GlInfo& info, const RunOptions& o) {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
-    const std::time_t t = std::time(nullptr);
-    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(t))},
-            {"host_name", host},
-            {"executable", "litbench"},
-            {"num_cpus", ::sysconf(_SC_NPROCESSORS_ONLN)},
-            {"library_build_type", "release"},
-            {"litbench_version", LITBENCH_VERSION},
-            {"gl_vendor", info.vendor},
-            {"gl_renderer", info.renderer},
-            {"gl_version", info.version},
-            {"glsl_version", info.glsl_version},
-            {"driver", info.version},
-            {"egl_platform", info.platform},
-            {"egl_device", info.device_name},
-            {"size", o.size},
-            {"settings",
-             {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s}, {"sample_ms", o.sample_ms},
-              {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter}, {"axes", o.axes}, {"sets", o.sets},
-              {"shard", o.shard}, {"reference", !o.no_reference}}}};
+    nlohmann::json context = device_context(info);
+    context.update({{"host_name", host},
+                    {"executable", "litbench"},
+                    {"num_cpus", ::sysconf(_SC_NPROCESSORS_ONLN)},
+                    {"library_build_type", "release"},
+                    {"size", o.size},
+                    {"settings",
+                     {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s},
+                      {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter},
+                      {"axes", o.axes}, {"sets", o.sets}, {"shard", o.shard}, {"reference", !o.no_reference}}}});
+    return context;
 }
 
 class ProgressLine {

@@ -1,7 +1,5 @@
 #include <cmath>
-#include <ctime>
 
-#include <fmt/chrono.h>
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
@@ -35,14 +33,9 @@ void print_summary(const StressReport& report) {
 }
 
 nlohmann::json stress_context(const GlInfo& info, const StressOptions& options) {
-    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
-            {"litbench_version", LITBENCH_VERSION},
-            {"gl_renderer", info.renderer},
-            {"gl_version", info.version},
-            {"egl_platform", info.platform},
-            {"egl_device", info.device_name},
-            {"filter", options.filter},
-            {"cases", options.case_filter}};
+    nlohmann::json context = device_context(info);
+    context.update({{"filter", options.filter}, {"cases", options.case_filter}});
+    return context;
 }
 
 }  // namespace
