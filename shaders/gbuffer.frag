@@ -1,7 +1,7 @@
 #version 430 core
 // The float64 reference's inputs: each pixel's interpolated eye-space position
-// and normal (not renormalised: the reference does that in double) and which
-// mesh it belongs to. Paired with perfragment.vert, so coverage and
+// and normal (not renormalised: the reference does that in double), which
+// mesh it belongs to, and whether the face is seen from the front. Paired with perfragment.vert, so coverage and
 // interpolation are exactly those of the per-fragment variants.
 in vec3 Position;
 in vec3 Normal;
@@ -11,5 +11,5 @@ layout(location = 1) out vec4 GNormal;
 
 void main() {
     GPosition = vec4(Position, MeshIndex);
-    GNormal = vec4(Normal, 0.0);
+    GNormal = vec4(Normal, gl_FrontFacing ? 1.0 : -1.0);
 }

@@ -12,7 +12,8 @@ layout(location = 0) out vec4 FragColor;
 #include "@model=model/phong_sum.glsl"
 #include "@fog=fog/none.glsl"
 #include "@unit_normal=unit_normal/normalize.glsl"
+#include "@surface_side=surface_side/one_sided.glsl"
 
 void main() {
-    FragColor = vec4(apply_fog(shade(Position, unit_normal(Normal)), Position), 1.0);
+    FragColor = vec4(apply_fog(shade(Position, facing_normal(unit_normal(Normal))), Position), 1.0);
 }

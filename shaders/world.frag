@@ -18,8 +18,9 @@ layout(location = 0) out vec4 FragColor;
 #include "@model=model/phong_sum.glsl"
 #include "@fog=fog/none.glsl"
 #include "@unit_normal=unit_normal/normalize.glsl"
+#include "@surface_side=surface_side/one_sided.glsl"
 
 void main() {
     vec3 p = WorldPosition - CameraPosition;
-    FragColor = vec4(apply_fog(shade(p, unit_normal(WorldNormal)), p), 1.0);
+    FragColor = vec4(apply_fog(shade(p, facing_normal(unit_normal(WorldNormal))), p), 1.0);
 }

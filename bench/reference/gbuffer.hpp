@@ -13,7 +13,7 @@ namespace litbench {
 struct GBuffer {
     int width = 0, height = 0;
     std::vector<float> position;  // xyz eye space, w: mesh index or -1 for background; row 0 at the top
-    std::vector<float> normal;    // xyz interpolated (not unit), w unused
+    std::vector<float> normal;    // xyz interpolated (not unit), w: 1 front face, -1 back face
 
     bool covered(std::size_t pixel) const { return position[pixel * 4 + 3] >= 0; }
 };

@@ -27,6 +27,7 @@ const Term terms[] = {
     {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
     {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic", "windowed"}},
     {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2", "scene"}},
+    {"sides", &ReferenceModel::sides, {"one", "two"}},
 };
 
 void apply_terms(const AssembledSource& source, ReferenceModel& model) {
@@ -127,7 +128,7 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
 }  // namespace
 
 std::string ReferenceModel::key() const {
-    return fmt::format("{}/{}/{}/{}/{}/{}", model, spot, specular, attenuation, fog, toon_levels);
+    return fmt::format("{}/{}/{}/{}/{}/{}/{}", model, spot, specular, attenuation, fog, sides, toon_levels);
 }
 
 ReferenceModel reference_model(const ProgramSources& sources, const Defines& defines) {
@@ -162,7 +163,8 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
             const dvec3 p(g.position[i * 4], g.position[i * 4 + 1], g.position[i * 4 + 2]);
             // A zero normal (a degenerate mesh) has no direction: only ambient light reaches it.
             const dvec3 raw(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]);
-            const dvec3 n = glm::dot(raw, raw) > 0 ? glm::normalize(raw) : dvec3(0);
+            const bool flip = model.sides == "two" && g.normal[i * 4 + 3] < 0;
+            const dvec3 n = (flip ? -1.0 : 1.0) * (glm::dot(raw, raw) > 0 ? glm::normalize(raw) : dvec3(0));
             const auto& mesh = scene.meshes[static_cast<std::size_t>(g.position[i * 4 + 3])];
             c = apply_fog(model, scene.spec.fog, shade(model, scene, mesh.material, p, n), p);
         }

@@ -20,6 +20,7 @@ struct ReferenceModel {
     std::string specular = "blinn";   // blinn | phong | blinn4
     std::string attenuation = "none";  // none | quadratic | windowed
     std::string fog = "none";          // none | linear_z | linear_radial | exp | exp2 | scene (linear_z if the scene has fog)
+    std::string sides = "one";         // one | two (back faces shaded with the normal flipped)
     int toon_levels = 4;
 
     std::string key() const;  // identifies the formulas, for caching reference images
