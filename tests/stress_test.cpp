@@ -138,7 +138,31 @@ TEST(StressCases, BadFilesNameTheFileLineAndKey) {
     expect_error(head + "size = \"12\"\n", ":3: key 'size'");
     expect_error(head + "light_count = \"max\"\nmax_light_count = 4\n", "key 'light_count': needs a scene with a [light_ring]");
     expect_error(head + "colour = 1\n", "key 'colour'");
-    expect_error("description = \"x\"\nscene = \"nowhere\"\n", "unknown scene 'nowhere'");
+    expect_error("description = \"x\"\nscene = \"nowhere\"\n", ":2: key 'scene': unknown scene 'nowhere'");
+    expect_error(head + "catches = [\"fog/linear-z\"]\n", ":3: key 'catches': scene 'spot+case' has a spot light");
+    expect_error(head + "[params]\ntoon_level = 1\n", ":4: key 'params.toon_level': no variant declares this parameter");
+    expect_error(head + "[overrides]\norigin = [0, nan, 0]\n", "key 'origin'");
+}
+
+TEST(StressCases, OverridesAppendAndReplaceReplacesWholeKeys) {
+    const auto dir = lt::temporary_folder("stress-merge");
+    const std::string head = "description = \"x\"\nscene = \"spot\"\n";
+    const StressCase appended = load_stress_case(
+        write_case(dir, head + "[[overrides.light]]\nexponent = 7\n[[overrides.light]]\nkind = \"point\"\nposition = [1, 2, 3]\n"),
+        lt::catalogue());
+    ASSERT_EQ(appended.scene.lights.size(), 2u);
+    EXPECT_EQ(appended.scene.lights[0].spot_exponent, 7);
+    EXPECT_EQ(appended.scene.lights[0].kind, LightKind::spot);  // merged: the base's keys stay
+    EXPECT_EQ(appended.scene.lights[1].position, glm::vec3(1, 2, 3));
+
+    const StressCase emptied = load_stress_case(write_case(dir, head + "[replace]\nlight = []\n"), lt::catalogue());
+    EXPECT_TRUE(emptied.scene.lights.empty());
+
+    // [replace] drops the base's keys: a camera with only an eye gets the defaults for the rest.
+    const StressCase replaced = load_stress_case(write_case(dir, head + "[replace]\ncamera = { eye = [0, 0, 9] }\n"), lt::catalogue());
+    EXPECT_EQ(replaced.scene.camera.eye, glm::vec3(0, 0, 9));
+    EXPECT_EQ(replaced.scene.camera.center, CameraSpec{}.center);
+    EXPECT_NE(lt::catalogue().scene("spot").camera.center, CameraSpec{}.center);
 }
 
 TEST(StressScene, CameraRelativeMatricesDoNotDependOnTheOrigin) {
@@ -224,12 +248,15 @@ TEST(StressSuite, CameraRelativeShadingHoldsFarFromTheOrigin) {
         const StressScore& eye = score(report, "space/eye", name);
         EXPECT_EQ(eye.verdict, StressVerdict::robust) << name << ": " << eye.reason;
         EXPECT_LE(eye.max_error, identical.max_abs) << name;
+        EXPECT_EQ(eye.jitter_changed, 0u) << name;
         const StressScore& world = score(report, "space/world", name);
         EXPECT_GT(world.max_error, previous_world) << name;
         previous_world = world.max_error;
     }
     EXPECT_TRUE(caught(score(report, "space/world", "far-1e5")));
     EXPECT_EQ(score(report, "space/world", "far-1e6").verdict, StressVerdict::broken);
+    // One ULP of a float world coordinate at 1e6 is 0.0625: the world form sees the move everywhere.
+    EXPECT_GT(score(report, "space/world", "far-1e6").jitter_off_edge, 1000u);
 }
 
 // Every claim in the data at once: [stress] robust, `catches` and `holds`.
@@ -251,18 +278,26 @@ TEST(StressCommand, WritesJsonAndTheImagesOfWhatBroke) {
     EXPECT_NE(result.output.find("toon/lecture-guarded"), std::string::npos) << result.output;
     const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "out" / "stress.json"));
     ASSERT_EQ(j["scores"].size(), 2u);
+    int unguarded = 0;
     for (const auto& s : j["scores"]) {
         EXPECT_TRUE(s.contains("nan") && s.contains("p99_error") && s.contains("jitter_changed_pixels"));
         if (s["variant"] == "toon/lecture") {
+            ++unguarded;
             EXPECT_EQ(s["verdict"], "broken");
         }
     }
+    EXPECT_EQ(unguarded, 1);
     EXPECT_EQ(j["variants"].size(), 2u);
     EXPECT_TRUE(std::filesystem::exists(dir / "images" / "toon_lecture@toon-facing-light.png"));
     EXPECT_FALSE(std::filesystem::exists(dir / "images" / "toon_lecture-guarded@toon-facing-light.png"));
 
-    const auto none = lt::run_litbench("stress --cases '^no-such-case$' --out " + (dir / "none").string());
+    // Nothing to run, or a malformed filter: exit 2 before anything is written.
+    const auto none = lt::run_litbench("stress --cases '^toon-facing-light$' --filter '^no-such-variant$' --out " + (dir / "out").string());
     EXPECT_EQ(none.exit_code, 2) << none.output;
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(dir / "out" / "stress.json"))["scores"].size(), 2u);  // kept
+    const auto malformed = lt::run_litbench("stress --cases '(' --out " + (dir / "none").string());
+    EXPECT_EQ(malformed.exit_code, 2) << malformed.output;
+    EXPECT_NE(malformed.output.find("--cases '('"), std::string::npos) << malformed.output;
 }
 
 TEST(StressCommand, ReportShowsStressResultsKeptBesideARun) {

@@ -57,13 +57,15 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
                 const std::vector<StressCase> cases = load_stress_cases(paths, catalogue);
                 StressOptions options{.filter = o->filter, .case_filter = o->cases};
                 if (!o->images.empty()) options.images_dir = o->images;
+                // Checked before anything runs: an empty run would replace an earlier stress.json.
+                if (stress_plan(catalogue, cases, options).empty())
+                    throw InputError("no variant and stress case match --filter and --cases");
                 GlContext context({.device = common.device});
                 const nlohmann::json run_context = stress_context(context.info(), options);
                 const StressReport report =
                     run_stress(context, catalogue, paths, cases, options, progress_printer(),
                                [&](const StressReport& so_far) { write_stress_results(o->out, so_far, run_context); });
                 end_progress();
-                if (report.scores.empty()) throw InputError("no variant and stress case match --filter and --cases");
                 print_scores(report);
                 fmt::print("\nPer variant\n");
                 print_summary(report);

@@ -9,6 +9,7 @@
 
 #include "compare/heatmap.hpp"
 #include "core/file_stem.hpp"
+#include "core/filter_pattern.hpp"
 #include "draw/render_case.hpp"
 #include "reference/reference_cache.hpp"
 
@@ -33,7 +34,7 @@ bool CheckReport::pass() const {
 
 CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
                             const CheckOptions& options, const Progress& progress) {
-    const std::regex filter(options.filter.empty() ? ".*" : options.filter);
+    const std::regex filter = filter_pattern("--filter", options.filter);
     CheckReport report;
     ReferenceCache references(context, paths);
     std::map<std::pair<std::string, std::string>, Image> images;  // (variant, scene)

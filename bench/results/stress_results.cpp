@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <map>
 
 #include <fmt/core.h>
@@ -65,8 +64,12 @@ std::vector<VariantStressSummary> summarise_by_variant(const StressReport& repor
         const auto [it, inserted] = index.try_emplace(s.variant, out.size());
         if (inserted) out.push_back({.variant = s.variant});
         VariantStressSummary& v = out[it->second];
-        int* counts[] = {&v.robust, &v.fragile, &v.broken, &v.skipped};
-        ++*counts[static_cast<int>(s.verdict)];
+        switch (s.verdict) {
+            case StressVerdict::robust: ++v.robust; break;
+            case StressVerdict::fragile: ++v.fragile; break;
+            case StressVerdict::broken: ++v.broken; break;
+            case StressVerdict::skipped: ++v.skipped; break;
+        }
         if (severity(s.verdict) > severity(v.worst)) v.worst = s.verdict, v.worst_case = s.stress_case;
     }
     return out;

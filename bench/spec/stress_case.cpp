@@ -47,12 +47,34 @@ toml::table* scene_keys(const TableReader& t, toml::table& root, std::string_vie
     return root.get_as<toml::table>(key);
 }
 
-std::vector<std::string> variant_ids(const TableReader& t, std::string_view key, const Catalogue& catalogue) {
+// Variants the case makes a claim about: each must exist and be able to draw
+// the case, or the claim could never be judged.
+std::vector<std::string> variant_ids(const TableReader& t, std::string_view key, const Catalogue& catalogue, const SceneSpec& scene) {
     std::vector<std::string> ids = t.strings(key);
-    for (const std::string& id : ids)
-        if (std::ranges::none_of(catalogue.variants(), [&](const VariantSpec& v) { return v.id == id; }))
-            t.fail(key, fmt::format("names variant '{}', which does not exist", id));
+    for (const std::string& id : ids) {
+        const auto v = std::ranges::find_if(catalogue.variants(), [&](const VariantSpec& v) { return v.id == id; });
+        if (v == catalogue.variants().end()) t.fail(key, fmt::format("names variant '{}', which does not exist", id));
+        if (const auto why = why_not_applicable(*v, scene)) t.fail(key, *why);
+    }
     return ids;
+}
+
+const SceneSpec& base_scene(const TableReader& t, const Catalogue& catalogue) {
+    const std::string name = t.string("scene");
+    const auto it = std::ranges::find_if(catalogue.scenes(), [&](const SceneSpec& s) { return s.name == name; });
+    if (it == catalogue.scenes().end()) t.fail("scene", fmt::format("unknown scene '{}'; a stress case builds on a shipped scene", name));
+    return *it;
+}
+
+// A parameter no variant declares is a typo: it would silently change nothing.
+std::map<std::string, double> read_params(const TableReader& t, const Catalogue& catalogue) {
+    std::map<std::string, double> params;
+    for (const std::string& name : t.keys()) {
+        if (std::ranges::none_of(catalogue.variants(), [&](const VariantSpec& v) { return v.params.contains(name); }))
+            t.fail(name, "no variant declares this parameter");
+        params[name] = t.number(name);
+    }
+    return params;
 }
 
 std::optional<int> positive(std::string_view text) {
@@ -90,8 +112,8 @@ StressCase load_stress_case(const std::filesystem::path& file, const Catalogue& 
     c.name = file.stem().string();
     c.file = file;
     c.description = t.string("description");
-    c.base_scene = t.string("scene");
-    const SceneSpec base = catalogue.scene(c.base_scene);
+    const SceneSpec& base = base_scene(t, catalogue);
+    c.base_scene = base.name;
     toml::table merged = TableReader::parse_file(base.file);
     // Both are validated by the scene reader below, key by key, against the merged table.
     if (toml::table* overrides = scene_keys(t, root, "overrides")) merge_into(merged, *overrides);
@@ -103,11 +125,10 @@ StressCase load_stress_case(const std::filesystem::path& file, const Catalogue& 
     c.scene.file = file;
     read_size(t, c);
     read_light_count(t, c);
-    if (const auto params = t.table("params"))
-        for (const std::string& name : params->keys()) c.params[name] = params->number(name);
+    if (const auto params = t.table("params")) c.params = read_params(*params, catalogue);
     if (const auto tolerance = t.table("tolerance")) c.tolerance = read_tolerance(*tolerance, c.tolerance);
-    c.catches = variant_ids(t, "catches", catalogue);
-    c.holds = variant_ids(t, "holds", catalogue);
+    c.catches = variant_ids(t, "catches", catalogue, c.scene);
+    c.holds = variant_ids(t, "holds", catalogue, c.scene);
     t.finish();
     return c;
 }

@@ -167,7 +167,8 @@ std::vector<TableReader> TableReader::tables(std::string_view key) const {
     if (!has(key)) return {};
     const toml::node& n = node(key);
     const toml::array* array = n.as_array();
-    if (array == nullptr || !array->is_array_of_tables())
+    // `key = []` is zero tables (a stress case removing every light).
+    if (array == nullptr || !(array->empty() || array->is_array_of_tables()))
         fail_at(n, key, fmt::format("expected [[{}]] tables, got {}", key, type_name(n)));
     std::vector<TableReader> out;
     for (std::size_t i = 0; i < array->size(); ++i)

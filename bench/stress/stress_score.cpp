@@ -42,7 +42,8 @@ void judge(StressScore& s, const PairVerdict& against_reference, const Tolerance
         s.reason = fmt::format("{} NaN and {} Inf channels", s.nan, s.inf);
     } else if (against_reference.hard_max_abs > std::max(broken_error, tolerance.max_abs)) {
         s.verdict = StressVerdict::broken;
-        s.reason = fmt::format("{} pixels off the reference by up to {:.3g}", s.hard_pixels, against_reference.hard_max_abs);
+        s.reason = fmt::format("{} pixels outside the tolerance, the worst off by {:.3g}", s.hard_pixels,
+                               against_reference.hard_max_abs);
     } else if (!against_reference.pass) {
         s.verdict = StressVerdict::fragile;
         s.reason = against_reference.reason;

@@ -8,7 +8,9 @@
 #include <fmt/core.h>
 
 #include "compare/heatmap.hpp"
+#include "compare/image_diff.hpp"
 #include "core/file_stem.hpp"
+#include "core/filter_pattern.hpp"
 #include "draw/light_upload.hpp"
 #include "draw/render_case.hpp"
 #include "reference/reference_cache.hpp"
@@ -16,9 +18,8 @@
 namespace litbench {
 namespace {
 
-glm::vec3 next_ulp(glm::vec3 v) {
+void next_ulp(glm::vec4& v) {
     for (int i = 0; i < 3; ++i) v[i] = std::nextafter(v[i], std::numeric_limits<float>::infinity());
-    return v;
 }
 
 bool named_in(const std::vector<std::string>& ids, const std::string& id) { return std::ranges::find(ids, id) != ids.end(); }
@@ -56,15 +57,17 @@ void write_evidence(const std::filesystem::path& dir, const StressScore& s, cons
     const std::string stem = case_file_stem(s.variant + "@" + s.stress_case);
     write_image(dir / (stem + ".png"), image);
     write_image(dir / (stem + ".exr"), image);
-    const double scale = std::isfinite(s.max_error) ? std::max(s.max_error, 1e-7) : 1.0;
-    write_heatmap(dir / fmt::format("{}--vs--reference.heat-{:.1e}.png", stem, scale), image, to_image(reference), scale);
+    // Heatmaps show absolute differences; the score's error is relative above 1.
+    const Image reference_image = to_image(reference);
+    const double max_abs = diff_images(image, reference_image, 0).max_abs;
+    const double scale = std::isfinite(max_abs) ? std::max(max_abs, 1e-7) : 1.0;
+    write_heatmap(dir / fmt::format("{}--vs--reference.heat-{:.1e}.png", stem, scale), image, reference_image, scale);
 }
 
 class CaseRun {
 public:
     CaseRun(GlContext& context, const DataPaths& paths, const StressCase& c, ProgramCache& programs)
-        : context_(&context), paths_(&paths), case_(&c), jittered_scene_(jittered(c.scene)), programs_(&programs),
-          references_(context, paths) {}
+        : context_(&context), paths_(&paths), case_(&c), programs_(&programs), references_(context, paths) {}
 
     StressScore score(const VariantSpec& v, const StressOptions& options) {
         RenderCase request{.scene = case_->scene.name, .width = case_->width, .height = case_->height};
@@ -72,7 +75,8 @@ public:
         const GlLimits& limits = context_->info().limits;
         if (case_->max_light_count) request.light_count = std::min(*case_->max_light_count, light_capacity(v, limits));
         const PreparedCase prepared = prepare_case(v, case_->scene, *paths_, limits, request);
-        const PreparedCase moved = prepare_case(v, jittered_scene_, *paths_, limits, request);
+        PreparedCase moved = prepared;
+        move_first_light_one_ulp(moved.scene);
         const Image image = draw(*context_, prepared, *programs_);
         const ReferenceImage& reference = references_.reference(prepared);
         StressScore s = named(score_stress_image(image, draw(*context_, moved, *programs_), reference, tolerance_for(v, *case_)), v);
@@ -91,21 +95,20 @@ private:
     GlContext* context_;
     const DataPaths* paths_;
     const StressCase* case_;
-    SceneSpec jittered_scene_;
     ProgramCache* programs_;
     ReferenceCache references_;  // per case: its references are of no use to the next
 };
 
 }  // namespace
 
-SceneSpec jittered(SceneSpec scene) {
-    if (!scene.lights.empty()) scene.lights.front().position = next_ulp(scene.lights.front().position);
-    else if (scene.light_ring) scene.light_ring->center = next_ulp(scene.light_ring->center);
-    return scene;
+void move_first_light_one_ulp(Scene& scene) {
+    if (scene.lights.empty()) return;
+    next_ulp(scene.lights.front().position);
+    next_ulp(scene.lights.front().world_position);
 }
 
 std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::string& filter) {
-    const std::regex pattern(filter.empty() ? ".*" : filter);
+    const std::regex pattern = filter_pattern("--filter", filter);
     std::vector<const VariantSpec*> out;
     for (const VariantSpec& v : catalogue.variants()) {
         const bool named = named_in(c.catches, v.id) || named_in(c.holds, v.id);
@@ -128,7 +131,7 @@ std::vector<std::string> expectation_failures(const StressReport& report, const 
         return fmt::format("{} on {} is {}{}", s.variant, s.stress_case, to_string(s.verdict), s.reason.empty() ? "" : ": " + s.reason);
     };
     for (const StressScore& s : report.scores)
-        if (catalogue.variant(s.variant).stress_robust && s.verdict != StressVerdict::robust)
+        if (catalogue.variant(s.variant).stress_robust && s.verdict != StressVerdict::robust && s.verdict != StressVerdict::skipped)
             failures.push_back(fmt::format("{} ([stress] robust = true)", describe(s)));
     for (const StressCase& c : report.cases) {
         for (const std::string& id : c.catches)
@@ -145,20 +148,35 @@ std::vector<std::string> expectation_failures(const StressReport& report, const 
 StressReport run_stress(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
                         const std::vector<StressCase>& cases, const StressOptions& options, const StressProgress& progress,
                         const StressCheckpoint& checkpoint) {
-    const std::regex case_pattern(options.case_filter.empty() ? ".*" : options.case_filter);
+    const std::vector<StressPlanEntry> plan = stress_plan(catalogue, cases, options);
     StressReport report;
     ProgramCache programs;
-    for (const StressCase& c : cases) {
-        if (!std::regex_search(c.name, case_pattern)) continue;
-        CaseRun run(context, paths, c, programs);
-        for (const VariantSpec* v : stress_variants(catalogue, c, options.filter)) {
+    std::size_t done = 0, total = 0;
+    for (const StressPlanEntry& entry : plan) total += entry.variants.size();
+    for (const StressPlanEntry& entry : plan) {
+        CaseRun run(context, paths, *entry.stress_case, programs);
+        for (const VariantSpec* v : entry.variants) {
             report.scores.push_back(run.score(*v, options));
-            if (progress) progress(fmt::format("{} on {}: {}", v->id, c.name, to_string(report.scores.back().verdict)));
+            if (progress)
+                progress(fmt::format("[{}/{}] {} on {}: {}", ++done, total, v->id, entry.stress_case->name,
+                                     to_string(report.scores.back().verdict)));
         }
-        report.cases.push_back(c);
+        report.cases.push_back(*entry.stress_case);
         if (checkpoint) checkpoint(report);
     }
     return report;
+}
+
+std::vector<StressPlanEntry> stress_plan(const Catalogue& catalogue, const std::vector<StressCase>& cases,
+                                         const StressOptions& options) {
+    const std::regex case_pattern = filter_pattern("--cases", options.case_filter);
+    std::vector<StressPlanEntry> plan;
+    for (const StressCase& c : cases) {
+        if (!std::regex_search(c.name, case_pattern)) continue;
+        std::vector<const VariantSpec*> variants = stress_variants(catalogue, c, options.filter);
+        if (!variants.empty()) plan.push_back({&c, std::move(variants)});
+    }
+    return plan;
 }
 
 }  // namespace litbench

@@ -34,6 +34,15 @@ StressReport run_stress(GlContext& context, const Catalogue& catalogue, const Da
                         const std::vector<StressCase>& cases, const StressOptions& options,
                         const StressProgress& progress = {}, const StressCheckpoint& checkpoint = {});
 
+// Which variants each case will drive, before any GL work: empty when the
+// filters match nothing. InputError for a malformed filter.
+struct StressPlanEntry {
+    const StressCase* stress_case;
+    std::vector<const VariantSpec*> variants;
+};
+std::vector<StressPlanEntry> stress_plan(const Catalogue& catalogue, const std::vector<StressCase>& cases,
+                                         const StressOptions& options);
+
 // What the data claims and this run contradicts: a variant with [stress]
 // robust = true that was not robust, a case's `catches` found robust, a
 // case's `holds` found not robust. Pairs the run filtered out are not judged.
@@ -44,8 +53,9 @@ std::vector<std::string> expectation_failures(const StressReport& report, const 
 std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& stress_case,
                                                 const std::string& filter = {});
 
-// The scene with its first light (or its light ring's centre) moved by one
-// ULP in every coordinate.
-SceneSpec jittered(SceneSpec scene);
+// Moves the first light by one ULP in every coordinate of both its eye-space
+// and its world-space position: the smallest change of input each formulation
+// can see (a ULP of the scene file's local coordinates vanishes far from the origin).
+void move_first_light_one_ulp(Scene& scene);
 
 }  // namespace litbench

@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "core/filter_pattern.hpp"
 #include "core/parse.hpp"
 #include "draw/light_upload.hpp"
 
@@ -92,7 +93,7 @@ void apply_axis_value(RenderCase& c, const std::string& name, const std::string&
 
 Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& o) {
     check_known_axes(catalogue, o);
-    const std::regex filter(o.filter.empty() ? ".*" : o.filter);
+    const std::regex filter = filter_pattern("--filter", o.filter);
     Sweep sweep;
     for (const VariantSpec& v : catalogue.variants())
         for (const std::string& scene_name : v.scenes) {
