@@ -310,4 +310,6 @@ TEST(StressCommand, ReportShowsStressResultsKeptBesideARun) {
     html << std::ifstream(dir / "report.html").rdbuf();
     EXPECT_NE(html.str().find("<h2>Numerical stress</h2>"), std::string::npos);
     EXPECT_NE(html.str().find("<td>toon/lecture</td><td>broken</td>"), std::string::npos);
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir / "charts" / "stress-verdicts.png"));
+    EXPECT_NE(html.str().find("charts/stress-verdicts.png"), std::string::npos);
 }

@@ -695,26 +695,70 @@ def image_sections(folder, run):
     return "".join(parts)
 
 
-def stress_section(folder):
-    """`litbench stress` results kept beside the run (the main job writes both), or "" if there are none."""
+@dataclass
+class StressRun:
+    file: Path
+    cases: list
+    scores: list
+    variants: list
+
+
+def read_stress(folder):
+    """`litbench stress` results kept beside the run (the main job writes both), or None."""
     file = folder / "stress.json"
     if not file.is_file():
-        return ""
+        return None
     stress = read_json(file)
     where = str(file)
-    variants = required(stress, "variants", "array", where)
-    scores = required(stress, "scores", "array", where)
+    return StressRun(file, required(stress, "cases", "array", where), required(stress, "scores", "array", where),
+                     required(stress, "variants", "array", where))
+
+
+VERDICT_COLOURS = {"robust": "#4daf4a", "fragile": "#ff9f1c", "broken": "#d7263d", "skipped": "#bbbbbb"}
+
+
+def stress_chart(stress, folder):
+    """Every variant against every case it ran on, coloured by verdict: where each formulation breaks."""
+    variants = sorted({s["variant"] for s in stress.scores})
+    cases = [c["name"] for c in stress.cases]
+    verdicts = {(s["variant"], s["case"]): s["verdict"] for s in stress.scores}
+    fig, ax = plt.subplots(figsize=(2 + 0.32 * len(cases), 1.2 + 0.26 * len(variants)))
+    for y, variant in enumerate(variants):
+        for x, case in enumerate(cases):
+            verdict = verdicts.get((variant, case))
+            if verdict:
+                ax.add_patch(matplotlib.patches.Rectangle((x, y), 0.92, 0.92, color=VERDICT_COLOURS.get(verdict, "#000000")))
+    ax.set_xlim(0, len(cases))
+    ax.set_ylim(len(variants), 0)
+    ax.set_xticks([x + 0.46 for x in range(len(cases))], cases, rotation=90, fontsize=7)
+    ax.set_yticks([y + 0.46 for y in range(len(variants))], variants, fontsize=7)
+    ax.tick_params(length=0)
+    for spine in ax.spines.values():
+        spine.set_visible(False)
+    handles = [matplotlib.patches.Patch(color=c, label=v) for v, c in VERDICT_COLOURS.items()]
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.01, 1), fontsize=7, frameon=False)
+    ax.set_title("Stress verdicts per variant and case (blank: the case does not apply)", fontsize=9)
+    fig.tight_layout()
+    return [Chart("stress", save_figure(fig, folder / "stress-verdicts"),
+                  "Stress verdicts: green robust, orange fragile, red broken, grey skipped.")]
+
+
+def stress_section(folder, stress, charts):
+    if stress is None:
+        return ""
+    variants, scores = stress.variants, stress.scores
     summary = records_table([{k: v.get(k, "") for k in ("variant", "worst", "worst_case", "robust", "fragile", "broken", "skipped")}
                              for v in variants])
     keys = ("case", "variant", "verdict", "nan", "inf", "max_error", "p99_error", "jitter_changed_pixels", "jitter_off_edge_pixels", "reason")
     failing = [{k: s.get(k, "") for k in keys} for s in scores if s.get("verdict") not in ("robust", "skipped")]
-    cases = len(required(stress, "cases", "array", where))
-    return (f"<h2>Numerical stress</h2><p>{cases} stress cases, {len(scores)} variant × case scores "
-            f"(<code>litbench stress</code>). Per variant, its worst verdict and the case that gave it:</p>{summary}"
+    figures = "".join(f'<figure class="chart"><a href="{href(folder, c.png.with_suffix(".svg"))}"><img src="{href(folder, c.png)}" '
+                      f'alt="{e(c.caption)}"></a><figcaption>{e(c.caption)}</figcaption></figure>' for c in charts if c.kind == "stress")
+    return (f"<h2>Numerical stress</h2><p>{len(stress.cases)} stress cases, {len(scores)} variant × case scores "
+            f"(<code>litbench stress</code>).</p>{figures}<p>Per variant, its worst verdict and the case that gave it:</p>{summary}"
             f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")
 
 
-def report_html(folder, run, charts):
+def report_html(folder, run, charts, stress):
     title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
     return f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><title>{e(title)}</title>
@@ -726,7 +770,7 @@ def report_html(folder, run, charts):
 <h2>Summary</h2>
 {summary_table(run)}
 {chart_sections(folder, charts)}
-{stress_section(folder)}
+{stress_section(folder, stress, charts)}
 <h2>Images and heatmaps against the float64 reference</h2>
 {image_sections(folder, run)}
 <p id="image-check">image check not run (it needs JavaScript; the report does not)</p>
@@ -753,7 +797,10 @@ def report(folder):
     charts += precision_charts(run, charts_folder)
     for sweep in SWEEPS:
         charts += sweep_charts(run, charts_folder, sweep)
-    write_text(folder / "report.html", report_html(folder, run, charts))
+    stress = read_stress(folder)
+    if stress is not None:
+        charts += stress_chart(stress, charts_folder)
+    write_text(folder / "report.html", report_html(folder, run, charts, stress))
     print(f"wrote {len(charts)} charts (PNG and SVG) into {charts_folder}, and {folder / 'report.html'}")
 
 
