@@ -102,3 +102,14 @@ TEST(BadInput, ShaderThatFailsToCompile) {
     expect_input_error(out, {"--data " + root.string() + " render --variant specular/broken",
                              "fragment shader .* does not compile:\\n.*shaders/specular/broken\\.glsl:[34]: "});
 }
+
+TEST(BadInput, LightSpaceThatTheShadersDoNotUse) {
+    // World-space lights handed to eye-space stages would draw a wrong but plausible picture.
+    const auto variants = lt::temporary_folder("light-space");
+    std::ofstream(variants / "world-lights-eye-stages.toml")
+        << "family = \"space\"\nscenes = [\"perfragment\"]\nvertex = \"perfragment.vert\"\nfragment = \"perfragment.frag\"\n"
+           "[lights]\nspace = \"world\"\n";
+    const auto out = lt::temporary_folder("light-space-out");
+    expect_input_error(out, {"--variants " + variants.string() + " render --variant world-lights-eye-stages",
+                             "world-lights-eye-stages\\.toml: \\[lights\\] space = \"world\" but its shaders never read CameraPosition"});
+}

@@ -1,13 +1,32 @@
 #include "draw/scene_renderer.hpp"
 
+#include <fmt/core.h>
+
+#include "core/error.hpp"
+
 #include "draw/light_culling.hpp"
 #include "draw/uniforms.hpp"
 
 namespace litbench {
 
+namespace {
+
+// World-space lights only make sense to stages that subtract the camera, and
+// eye-space lights only to stages that do not: a mismatch would draw a
+// plausible but wrong picture.
+void require_matching_light_space(const ShaderProgram& program, const VariantSpec& variant) {
+    const bool reads_camera = program.uniform("CameraPosition").location >= 0;
+    if (reads_camera != variant.world_space)
+        throw InputError(fmt::format("{}: [lights] space = \"{}\" but its shaders {} CameraPosition", variant.file.string(),
+                                     variant.world_space ? "world" : "eye", reads_camera ? "read" : "never read"));
+}
+
+}  // namespace
+
 SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
                              const GlLimits& limits)
     : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, shader_lights(variant, scene), limits) {
+    require_matching_light_space(*program_, variant);
     for (const PlacedMesh& m : scene.meshes) {
         meshes_.emplace_back(m.mesh);
         if (variant.cull_lights.empty()) continue;
