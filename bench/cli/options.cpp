@@ -1,4 +1,3 @@
-#include <charconv>
 #include <ctime>
 
 #include <fmt/chrono.h>
@@ -6,6 +5,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/parse.hpp"
 
 namespace litbench::cli {
 
@@ -27,17 +27,10 @@ nlohmann::json device_context(const GlInfo& info) {
 }
 
 std::pair<int, int> parse_size(const std::string& text) {
-    const auto x = text.find('x');
-    int w = 0, h = 0;
-    const auto parse = [](std::string_view s, int& out) {
-        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-        return ec == std::errc() && end == s.data() + s.size();
-    };
-    if (x == std::string::npos || !parse(std::string_view(text).substr(0, x), w) ||
-        !parse(std::string_view(text).substr(x + 1), h))
-        throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
-    if (w <= 0 || h <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
-    return {w, h};
+    const auto size = litbench::parse_size(text);
+    if (!size) throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
+    if (size->first <= 0 || size->second <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
+    return *size;
 }
 
 std::pair<std::string, std::string> parse_assignment(const std::string& text) {

@@ -24,4 +24,15 @@ double parse_number(const std::string& what, const std::string& text) { return p
 
 int parse_integer(const std::string& what, const std::string& text) { return parse_whole<int>(what, text, "an integer"); }
 
+std::optional<std::pair<int, int>> parse_size(std::string_view text) {
+    const auto whole = [](std::string_view s, int& out) {
+        const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
+        return ec == std::errc() && end == s.data() + s.size();
+    };
+    const auto x = text.find('x');
+    int w = 0, h = 0;
+    if (x == std::string_view::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h)) return std::nullopt;
+    return std::pair{w, h};
+}
+
 }  // namespace litbench

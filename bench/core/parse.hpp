@@ -1,11 +1,18 @@
 #pragma once
 // Whole-string numbers from the command line and axis values: "8" and "0.5"
 // parse, "8x" and "" are InputErrors naming `what`.
+#include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 
 namespace litbench {
 
 double parse_number(const std::string& what, const std::string& text);
 int parse_integer(const std::string& what, const std::string& text);
+
+// "800x600" -> {800, 600}; nothing unless two whole integers stand either side
+// of one 'x'. The sides may be zero or negative: each caller words that error.
+std::optional<std::pair<int, int>> parse_size(std::string_view text);
 
 }  // namespace litbench

@@ -32,7 +32,7 @@ Defines variant_defines(const VariantSpec& variant, const ProgramCase& program_c
         const auto it = variant.params.find(name);
         if (it == variant.params.end())
             throw InputError(fmt::format("{}: variant '{}' has no parameter '{}' to set", variant.file.string(), variant.id, name));
-        if (value < it->second.min || value > it->second.max)
+        if (it->second.outside(value))
             throw InputError(fmt::format("{}: parameter '{}' must be within [{}, {}], got {}", variant.file.string(), name,
                                          it->second.min, it->second.max, value));
         params[name] = value;

@@ -164,7 +164,7 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
             // A zero normal (a degenerate mesh) has no direction: only ambient light reaches it.
             const dvec3 raw(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]);
             const bool flip = model.sides == "two" && g.normal[i * 4 + 3] < 0;
-            const dvec3 n = (flip ? -1.0 : 1.0) * (glm::dot(raw, raw) > 0 ? glm::normalize(raw) : dvec3(0));
+            const dvec3 n = (flip ? -1.0 : 1.0) * unit_or_zero(raw);
             const auto& mesh = scene.meshes[static_cast<std::size_t>(g.position[i * 4 + 3])];
             c = apply_fog(model, scene.spec.fog, shade(model, scene, mesh.material, p, n), p);
         }

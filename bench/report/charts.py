@@ -651,13 +651,16 @@ def summary_table(run):
             "<p><small>Shaded: noisier than the run's precision target (noisy). ★: on its group's Pareto front.</small></p>")
 
 
+def chart_figure(folder, c):
+    svg = href(folder, c.png.with_suffix(".svg"))
+    return (f'<figure class="chart"><a href="{svg}"><img src="{href(folder, c.png)}" alt="{e(c.caption)}"></a>'
+            f'<figcaption>{e(c.caption)} (<a href="{svg}">SVG</a>)</figcaption></figure>')
+
+
 def chart_sections(folder, charts):
     parts = []
     for kind, heading in SECTIONS:
-        figures = [f'<figure class="chart"><a href="{href(folder, c.png.with_suffix(".svg"))}">'
-                   f'<img src="{href(folder, c.png)}" alt="{e(c.caption)}"></a><figcaption>{e(c.caption)} '
-                   f'(<a href="{href(folder, c.png.with_suffix(".svg"))}">SVG</a>)</figcaption></figure>'
-                   for c in charts if c.kind == kind]
+        figures = [chart_figure(folder, c) for c in charts if c.kind == kind]
         if figures:
             parts.append(f"<h2>{e(heading)}</h2>" + "".join(figures))
     return "".join(parts)
@@ -697,7 +700,6 @@ def image_sections(folder, run):
 
 @dataclass
 class StressRun:
-    file: Path
     cases: list
     scores: list
     variants: list
@@ -710,7 +712,7 @@ def read_stress(folder):
         return None
     stress = read_json(file)
     where = str(file)
-    return StressRun(file, required(stress, "cases", "array", where), required(stress, "scores", "array", where),
+    return StressRun(required(stress, "cases", "array", where), required(stress, "scores", "array", where),
                      required(stress, "variants", "array", where))
 
 
@@ -746,13 +748,12 @@ def stress_chart(stress, folder):
 def stress_section(folder, stress, charts):
     if stress is None:
         return ""
-    variants, scores = stress.variants, stress.scores
+    scores = stress.scores
     summary = records_table([{k: v.get(k, "") for k in ("variant", "worst", "worst_case", "robust", "fragile", "broken", "skipped")}
-                             for v in variants])
+                             for v in stress.variants])
     keys = ("case", "variant", "verdict", "nan", "inf", "max_error", "p99_error", "jitter_changed_pixels", "jitter_off_edge_pixels", "reason")
     failing = [{k: s.get(k, "") for k in keys} for s in scores if s.get("verdict") not in ("robust", "skipped")]
-    figures = "".join(f'<figure class="chart"><a href="{href(folder, c.png.with_suffix(".svg"))}"><img src="{href(folder, c.png)}" '
-                      f'alt="{e(c.caption)}"></a><figcaption>{e(c.caption)}</figcaption></figure>' for c in charts if c.kind == "stress")
+    figures = "".join(chart_figure(folder, c) for c in charts if c.kind == "stress")
     return (f"<h2>Numerical stress</h2><p>{len(stress.cases)} stress cases, {len(scores)} variant × case scores "
             f"(<code>litbench stress</code>).</p>{figures}<p>Per variant, its worst verdict and the case that gave it:</p>{summary}"
             f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")

@@ -1,11 +1,12 @@
 #include "spec/stress_case.hpp"
 
 #include <algorithm>
-#include <charconv>
+#include <tuple>
 
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "spec/toml_reader.hpp"
 
 namespace litbench {
@@ -77,22 +78,11 @@ std::map<std::string, double> read_params(const TableReader& t, const Catalogue&
     return params;
 }
 
-std::optional<int> positive(std::string_view text) {
-    int value = 0;
-    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (error != std::errc() || end != text.data() + text.size() || value <= 0) return std::nullopt;
-    return value;
-}
-
 void read_size(const TableReader& t, StressCase& c) {
     if (!t.has("size")) return;
-    const std::string size = t.string("size");
-    const auto x = size.find('x');
-    const auto width = positive(std::string_view(size).substr(0, x));
-    const auto height = x == std::string::npos ? std::nullopt : positive(std::string_view(size).substr(x + 1));
-    if (!width || !height) t.fail("size", "expected \"WIDTHxHEIGHT\" with positive sides");
-    c.width = *width;
-    c.height = *height;
+    const auto size = parse_size(t.string("size"));
+    if (!size || size->first <= 0 || size->second <= 0) t.fail("size", "expected \"WIDTHxHEIGHT\" with positive sides");
+    std::tie(c.width, c.height) = *size;
 }
 
 void read_light_count(const TableReader& t, StressCase& c) {

@@ -99,7 +99,7 @@ std::string axis_value(const TableReader& t, const std::map<std::string, Variant
     const bool integral = axis == "lights" || axis == "tessellation";
     if (integral && (!value.is_integer() || number < (axis == "lights" ? 0 : 1)))
         t.fail_at(value, axis, fmt::format("{} values must be integers of at least {}", axis, axis == "lights" ? 0 : 1));
-    if (const auto param = params.find(axis); param != params.end() && (number < param->second.min || number > param->second.max))
+    if (const auto param = params.find(axis); param != params.end() && param->second.outside(number))
         t.fail_at(value, axis, fmt::format("{} must be within [{}, {}], got {}", axis, param->second.min, param->second.max, number));
     return value.is_integer() ? std::to_string(*value.value<std::int64_t>()) : fmt::format("{}", number);
 }
@@ -115,7 +115,7 @@ VariantParam read_param(const TableReader& t, const std::string& name) {
     p.value = bounded->number("value");
     p.min = bounded->number("min", p.min);
     p.max = bounded->number("max", p.max);
-    if (p.value < p.min || p.value > p.max) bounded->fail("value", fmt::format("must be within [{}, {}]", p.min, p.max));
+    if (p.outside(p.value)) bounded->fail("value", fmt::format("must be within [{}, {}]", p.min, p.max));
     bounded->finish();
     return p;
 }

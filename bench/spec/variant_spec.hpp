@@ -38,6 +38,8 @@ struct Relation {
 struct VariantParam {
     double value = 0;
     double min = -1e300, max = 1e300;
+
+    bool outside(double v) const { return v < min || v > max; }
 };
 
 struct VariantSpec {

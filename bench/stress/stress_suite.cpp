@@ -40,7 +40,7 @@ std::optional<std::string> case_params(const VariantSpec& v, const StressCase& c
     for (const auto& [name, value] : c.params) {
         const auto p = v.params.find(name);
         if (p == v.params.end()) continue;
-        if (value < p->second.min || value > p->second.max)
+        if (p->second.outside(value))
             return fmt::format("{} = {} is outside the variant's range [{}, {}]", name, value, p->second.min, p->second.max);
         out[name] = value;
     }
@@ -99,16 +99,9 @@ private:
     ReferenceCache references_;  // per case: its references are of no use to the next
 };
 
-}  // namespace
-
-void move_first_light_one_ulp(Scene& scene) {
-    if (scene.lights.empty()) return;
-    next_ulp(scene.lights.front().position);
-    next_ulp(scene.lights.front().world_position);
-}
-
-std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::string& filter) {
-    const std::regex pattern = filter_pattern("--filter", filter);
+// The variants a case drives: those that run on its base scene and can shade
+// it, plus any it names in `catches` or `holds`.
+std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::regex& pattern) {
     std::vector<const VariantSpec*> out;
     for (const VariantSpec& v : catalogue.variants()) {
         const bool named = named_in(c.catches, v.id) || named_in(c.holds, v.id);
@@ -117,6 +110,14 @@ std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, cons
         out.push_back(&v);
     }
     return out;
+}
+
+}  // namespace
+
+void move_first_light_one_ulp(Scene& scene) {
+    if (scene.lights.empty()) return;
+    next_ulp(scene.lights.front().position);
+    next_ulp(scene.lights.front().world_position);
 }
 
 std::vector<std::string> expectation_failures(const StressReport& report, const Catalogue& catalogue) {
@@ -170,10 +171,11 @@ StressReport run_stress(GlContext& context, const Catalogue& catalogue, const Da
 std::vector<StressPlanEntry> stress_plan(const Catalogue& catalogue, const std::vector<StressCase>& cases,
                                          const StressOptions& options) {
     const std::regex case_pattern = filter_pattern("--cases", options.case_filter);
+    const std::regex variant_pattern = filter_pattern("--filter", options.filter);
     std::vector<StressPlanEntry> plan;
     for (const StressCase& c : cases) {
         if (!std::regex_search(c.name, case_pattern)) continue;
-        std::vector<const VariantSpec*> variants = stress_variants(catalogue, c, options.filter);
+        std::vector<const VariantSpec*> variants = stress_variants(catalogue, c, variant_pattern);
         if (!variants.empty()) plan.push_back({&c, std::move(variants)});
     }
     return plan;

@@ -34,8 +34,9 @@ StressReport run_stress(GlContext& context, const Catalogue& catalogue, const Da
                         const std::vector<StressCase>& cases, const StressOptions& options,
                         const StressProgress& progress = {}, const StressCheckpoint& checkpoint = {});
 
-// Which variants each case will drive, before any GL work: empty when the
-// filters match nothing. InputError for a malformed filter.
+// Which variants each case will drive (those that run on its base scene and
+// can shade it, plus any it names in `catches` or `holds`), before any GL
+// work: empty when the filters match nothing. InputError for a malformed filter.
 struct StressPlanEntry {
     const StressCase* stress_case;
     std::vector<const VariantSpec*> variants;
@@ -47,11 +48,6 @@ std::vector<StressPlanEntry> stress_plan(const Catalogue& catalogue, const std::
 // robust = true that was not robust, a case's `catches` found robust, a
 // case's `holds` found not robust. Pairs the run filtered out are not judged.
 std::vector<std::string> expectation_failures(const StressReport& report, const Catalogue& catalogue);
-
-// The variants a case drives: those that run on its base scene and can shade
-// it, plus any it names in `catches` or `holds`.
-std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& stress_case,
-                                                const std::string& filter = {});
 
 // Moves the first light by one ULP in every coordinate of both its eye-space
 // and its world-space position: the smallest change of input each formulation

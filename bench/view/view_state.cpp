@@ -77,7 +77,7 @@ void step_param(ViewState& state, const Catalogue& catalogue, const std::string&
     if (it == variant.params.end()) throw InputError(fmt::format("variant '{}' has no {} parameter", variant.id, param));
     const auto set = state.params.find(param);
     const double value = (set != state.params.end() ? set->second : it->second.value) + step;
-    if (value < it->second.min || value > it->second.max)
+    if (it->second.outside(value))
         throw InputError(fmt::format("{} stays within {}..{} in variant '{}'", param, it->second.min, it->second.max, variant.id));
     state.params[param] = value;
 }
