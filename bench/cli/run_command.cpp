@@ -9,6 +9,7 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "core/filter_pattern.hpp"
 #include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
 
@@ -20,6 +21,8 @@ struct RunOptions {
     std::vector<std::string> axes, sets;
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
+    int visits = 1;
+    std::string aa;  // regex on baseline ids: their groups measure an A/A copy
     std::uint32_t seed = 1;
     bool resume = false, no_reference = false, images = false, no_chart = false, force = false;
     std::string cache = "results/.cache";
@@ -65,6 +68,7 @@ nlohmann::json run_context(const GlInfo& info, const RunOptions& o) {
                     {"settings",
                      {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s},
                       {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter},
+                      {"visits", o.visits}, {"aa", o.aa},
                       {"axes", o.axes}, {"sets", o.sets}, {"shard", o.shard}, {"reference", !o.no_reference}}}});
     return context;
 }
@@ -81,7 +85,7 @@ public:
         }
         const int width = 24;
         const int filled = total ? static_cast<int>(width * done / total) : width;
-        fmt::print(stderr, "\r\033[K[{:=<{}}{: <{}}] {}/{} cases  {:.0f}s  ETA {:.0f}s  {}", "", filled, "", width - filled, done,
+        fmt::print(stderr, "\r\033[K[{:=<{}}{: <{}}] {}/{} steps  {:.0f}s  ETA {:.0f}s  {}", "", filled, "", width - filled, done,
                    total, elapsed, eta, current);
         if (current.empty()) fmt::print(stderr, "\r\033[K");
     }
@@ -95,6 +99,14 @@ nlohmann::json timer_json(const TimerDecision& timer) {
     return {{"mode", to_string(timer.mode)}, {"agreement", timer.agreement}, {"reason", timer.reason}};
 }
 
+nlohmann::json anchor_json(const AnchorSummary& a) {
+    return {{"hash", a.hash}, {"median_ns", a.median_ns}, {"ci_low_ns", a.ci.low}, {"ci_high_ns", a.ci.high}};
+}
+
+nlohmann::json self_test_json(const SelfTest& t) {
+    return {{"pairs", t.pairs}, {"called_different", t.called_different}, {"worst", t.worst}};
+}
+
 void print_accounting(const RunAccounting& a) {
     const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
     fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
@@ -104,7 +116,9 @@ void print_accounting(const RunAccounting& a) {
 }
 
 int run(const CommonOptions& common, const RunOptions& o) {
-    if (o.max_noise <= 0 || o.timeout_s <= 0 || o.sample_ms <= 0) throw InputError("--max-noise, --timeout and --sample-ms must be positive");
+    if (!(o.max_noise > 0) || !(o.timeout_s > 0) || !(o.sample_ms > 0))
+        throw InputError("--max-noise, --timeout and --sample-ms must be positive");
+    const std::optional<std::regex> aa_groups = o.aa.empty() ? std::nullopt : std::optional(filter_pattern("--aa", o.aa));
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
     const SweepOptions sweep_opts = sweep_options(o);
@@ -132,6 +146,8 @@ int run(const CommonOptions& common, const RunOptions& o) {
     settings.sampling.stopping = {.max_noise = o.max_noise, .min_samples = o.min_samples, .timeout_s = o.timeout_s};
     settings.sampling.sample_target_s = o.sample_ms * 1e-3;
     settings.sampling.seed = o.seed;
+    settings.sampling.visits = o.visits;
+    settings.aa_groups = aa_groups;
     settings.cpu_min_time_s = o.cpu_min_time_s;
     settings.reference = !o.no_reference;
     if (o.images) settings.images = out / "images";
@@ -144,16 +160,24 @@ int run(const CommonOptions& common, const RunOptions& o) {
                 .group_finished = [&](const RunResults& so_far) {
                     RunResults snapshot = so_far;
                     snapshot.context["timer"] = timer_json(runner.timer());
+                    snapshot.context["anchor"] = anchor_json(runner.anchor());
+                    snapshot.context["self_test"] = self_test_json(self_test(snapshot.cases));
                     write_results(out, snapshot);
                 }});
     const RunAccounting& a = runner.accounting();
     results.context["timer"] = timer_json(runner.timer());
+    results.context["anchor"] = anchor_json(runner.anchor());
+    const SelfTest aa = self_test(results.cases);
+    results.context["self_test"] = self_test_json(aa);
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
                                      {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
     write_results(out, results);
     fmt::print("{}", summary_markdown(results));
     fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);
     print_accounting(a);
+    if (aa.pairs > 0)
+        fmt::print("A/A self-test: {} of {} identical pairs called different (95% CI excludes 1), worst |ratio - 1| {:.1f}%\n",
+                   aa.called_different, aa.pairs, 100 * aa.worst);
     fmt::print("results: {}\n", (out / "results.json").string());
     if (o.no_chart) return 0;
     const int charted = run_python_script(chart_script(paths), {out.string()});
@@ -176,6 +200,11 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--sample-ms", o->sample_ms, "target duration of one sample (a batch of frames)")->capture_default_str();
     sub->add_option("--cpu-min-time", o->cpu_min_time_s, "Google Benchmark's minimum time per case, seconds")->capture_default_str();
     sub->add_option("--seed", o->seed, "seed of the interleaving shuffle")->capture_default_str();
+    sub->add_option("--visits", o->visits, "measure each group in this many visits spread over the run")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 100));
+    sub->add_option("--aa", o->aa,
+                    "A/A self-test: groups whose baseline id matches this regex also measure a byte-identical copy of it");
     sub->add_option("--shard", o->shard, "run share i of n (1-based), e.g. 2/4")->capture_default_str();
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");

@@ -1,12 +1,15 @@
 #include "measure/group_sampler.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <random>
 
 #include "draw/render_case.hpp"
+#include "measure/statistics.hpp"
 #include "measure/timer_query_ring.hpp"
 
 namespace litbench {
@@ -20,39 +23,154 @@ constexpr double stable_within = 1.15;
 constexpr double slow_frame_ns = 100e6;
 constexpr std::size_t ring_size = 4;
 
-struct Member {
+// One member during one visit: its renderer, its pending timer queries, and
+// the values its steering statistic has seen.
+struct VisitMember {
     const CaseRenderer* renderer;
-    StoppingRule rule;
-    MemberSamples out;
+    MemberSamples* out;
     std::unique_ptr<TimerQueryRing> ring;
-    bool active = true;
+    SortedSamples* pooled;  // the steering statistic over every visit so far
+    SortedSamples visit_values;  // the same, this visit only
+    double visit_measuring_s = 0;
 };
 
-void add_sample(Member& m, double batch_ns) {
-    m.out.measuring_s += batch_ns * 1e-9;
-    m.out.decision = m.rule.add(batch_ns / m.out.frames_per_sample, m.out.measuring_s);
-    if (m.out.decision.reason != StopReason::none) m.active = false;
+void add_sample(VisitMember& m, double batch_ns, int visit) {
+    m.out->ns_per_frame.push_back(batch_ns / m.out->frames_per_sample);
+    m.out->visit_of.push_back(visit);
+    m.out->measuring_s += batch_ns * 1e-9;
+    m.visit_measuring_s += batch_ns * 1e-9;
 }
 
-void take_batch(Member& m, TimerMode mode) {
+void take_batch(VisitMember& m, TimerMode mode, int visit) {
     if (mode == TimerMode::wall) {
         const auto start = steady::now();
-        m.renderer->draw_batch(m.out.frames_per_sample);
+        m.renderer->draw_batch(m.out->frames_per_sample);
         glFinish();
-        add_sample(m, seconds_since(start) * 1e9);
+        add_sample(m, seconds_since(start) * 1e9, visit);
         return;
     }
     m.ring->begin();
-    draw_timed_batch([&](int frames) { m.renderer->draw_batch(frames); }, m.out.frames_per_sample, mode);
+    draw_timed_batch([&](int frames) { m.renderer->draw_batch(frames); }, m.out->frames_per_sample, mode);
     m.ring->end();
 }
 
-void collect(Member& m) {
-    for (const std::uint64_t ns : m.ring->poll())
-        if (m.active) add_sample(m, static_cast<double>(ns));
+void collect(VisitMember& m, int visit, bool wait) {
+    if (!m.ring) return;
+    for (const std::uint64_t ns : wait ? m.ring->drain() : m.ring->poll()) add_sample(m, static_cast<double>(ns), visit);
 }
 
 }  // namespace
+
+StoppingSettings visit_stopping(const SamplingSettings& settings) {
+    const auto visits = static_cast<double>(std::max(1, settings.visits));
+    const StoppingSettings& s = settings.stopping;
+    return {.max_noise = s.max_noise * std::sqrt(visits),
+            .min_samples = std::max(median_ci_min_samples(),
+                                    static_cast<std::size_t>(std::ceil(static_cast<double>(s.min_samples) / visits))),
+            .timeout_s = s.timeout_s / visits};
+}
+
+BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& reference) {
+    assert(member.ns_per_frame.size() == reference.ns_per_frame.size());
+    BlockRatios out;
+    const auto& a = member.ns_per_frame;
+    const auto& b = reference.ns_per_frame;
+    for (std::size_t i = 0; i + 1 < a.size();) {
+        if (member.visit_of[i] != member.visit_of[i + 1]) {  // an odd round closes a visit
+            ++i;
+            continue;
+        }
+        out.ratios.push_back((a[i] + a[i + 1]) / (b[i] + b[i + 1]));
+        out.visit_of.push_back(member.visit_of[i]);
+        i += 2;
+    }
+    return out;
+}
+
+GroupSampler::GroupSampler(std::size_t members, std::size_t compared, std::size_t baseline, SamplingSettings settings)
+    : compared_(compared), baseline_(baseline), settings_(settings) {
+    assert(compared >= 1 && compared <= members && baseline < compared);
+    samples_.members.resize(members);
+    pooled_.resize(members);
+}
+
+void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode) {
+    assert(renderers.size() == samples_.members.size());
+    const int visit = visits_done();
+    std::vector<VisitMember> members;
+    for (std::size_t i = 0; i < renderers.size(); ++i) {
+        MemberSamples& out = samples_.members[i];
+        const auto warm_start = steady::now();
+        const std::vector<double> warm = warm_up(*renderers[i], settings_);
+        out.warmup_s += seconds_since(warm_start);
+        out.warmup_batches += static_cast<int>(warm.size());
+        if (out.frames_per_sample == 0) {
+            const double frame_ns = *std::ranges::min_element(warm);
+            out.frames_per_sample = std::max(1, static_cast<int>(std::ceil(settings_.sample_target_s * 1e9 / frame_ns)));
+        }
+        members.push_back({renderers[i], &out, mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size),
+                           &pooled_[i], {}, 0});
+    }
+    const std::size_t visit_start = samples_.members.front().ns_per_frame.size();
+    StoppingRule rule(visit_stopping(settings_));
+    std::mt19937 shuffle(settings_.seed * 2654435761u + static_cast<std::uint32_t>(visit));
+    std::vector<std::size_t> order(members.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto complete_rounds = [&] {
+        std::size_t n = SIZE_MAX;
+        for (const auto& m : members) n = std::min(n, m.out->ns_per_frame.size() - visit_start);
+        return n;
+    };
+    std::size_t blocks = 0;
+    StopDecision decision;
+    glFinish();
+    const auto start = steady::now();
+    while (decision.reason == StopReason::none) {
+        std::shuffle(order.begin(), order.end(), shuffle);
+        for (std::size_t i : order) take_batch(members[i], mode, visit);
+        for (auto i = order.rbegin(); i != order.rend(); ++i) take_batch(members[*i], mode, visit);
+        for (VisitMember& m : members) collect(m, visit, false);
+        while (decision.reason == StopReason::none && complete_rounds() >= 2 * (blocks + 1)) {
+            const std::size_t first = visit_start + 2 * blocks++;
+            double group_noise = 0, measuring_s = 0;
+            for (std::size_t i = 0; i < members.size(); ++i) {
+                VisitMember& m = members[i];
+                for (const double value : steering_values(i, first)) {
+                    m.visit_values.add(value);
+                    m.pooled->add(value);
+                }
+                m.out->noise_history.emplace_back(m.out->measuring_s, m.pooled->noise());
+                if (i >= compared_) continue;
+                if (compared_ == 1 || i != baseline_) group_noise = std::max(group_noise, m.visit_values.noise());
+                measuring_s += m.visit_measuring_s / static_cast<double>(compared_);
+            }
+            decision = rule.add_noise(group_noise, measuring_s);
+        }
+    }
+    for (VisitMember& m : members) {
+        collect(m, visit, true);  // batches still in flight belong to this visit
+        if (m.ring) m.out->query_stalls += m.ring->stalls();
+    }
+    glFinish();
+    samples_.wall_s += seconds_since(start);
+    // Every member keeps the same rounds, so that rounds stay paired.
+    const std::size_t rounds = visit_start + complete_rounds();
+    for (VisitMember& m : members) {
+        m.out->ns_per_frame.resize(rounds);
+        m.out->visit_of.resize(rounds);
+        samples_.busy_s += m.visit_measuring_s;
+    }
+    samples_.visit_decisions.push_back(decision);
+}
+
+// What steers member i in the block starting at round `first`: its ratio to
+// the baseline, or for the baseline of a group (and the anchor) its two batch times.
+std::vector<double> GroupSampler::steering_values(std::size_t i, std::size_t first) const {
+    const auto& x = samples_.members[i].ns_per_frame;
+    if (compared_ == 1 || i == baseline_ || i >= compared_) return {x[first], x[first + 1]};
+    const auto& b = samples_.members[baseline_].ns_per_frame;
+    return {(x[first] + x[first + 1]) / (b[first] + b[first + 1])};
+}
 
 bool warmed_up(const std::vector<double>& frame_ns) {
     // A frame of 100 ms or more dwarfs first-use costs: two agreeing frames
@@ -75,48 +193,6 @@ std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings
         frame_ns.push_back(seconds_since(t0) * 1e9);
     }
     return frame_ns;
-}
-
-GroupSamples sample_group(const std::vector<const CaseRenderer*>& renderers, TimerMode mode, const SamplingSettings& settings) {
-    std::vector<Member> members;
-    for (const CaseRenderer* r : renderers) {
-        Member m{r, StoppingRule(settings.stopping), {}, mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size)};
-        const auto warm_start = steady::now();
-        const std::vector<double> warm = warm_up(*r, settings);
-        m.out.warmup_s = seconds_since(warm_start);
-        m.out.warmup_batches = static_cast<int>(warm.size());
-        const double frame_ns = *std::ranges::min_element(warm);
-        m.out.frames_per_sample = std::max(1, static_cast<int>(std::ceil(settings.sample_target_s * 1e9 / frame_ns)));
-        members.push_back(std::move(m));
-    }
-    std::mt19937 shuffle(settings.seed);
-    std::vector<std::size_t> order(members.size());
-    glFinish();
-    const auto start = steady::now();
-    while (std::ranges::any_of(members, [](const Member& m) { return m.active; })) {
-        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-        std::shuffle(order.begin(), order.end(), shuffle);
-        for (std::size_t i : order)
-            if (members[i].active) take_batch(members[i], mode);
-        if (mode != TimerMode::wall)
-            for (Member& m : members) collect(m);
-    }
-    glFinish();
-    GroupSamples out;
-    out.wall_s = seconds_since(start);
-    double busy = 0;
-    for (Member& m : members) {
-        if (m.ring) {
-            m.ring->drain();  // batches taken after the member stopped
-            m.out.query_stalls = m.ring->stalls();
-        }
-        m.out.ns_per_frame = m.rule.samples();
-        m.out.noise_history = m.rule.noise_history();
-        busy += m.out.measuring_s;
-        out.members.push_back(std::move(m.out));
-    }
-    out.busy_fraction = out.wall_s > 0 ? busy / out.wall_s : 0;
-    return out;
 }
 
 }  // namespace litbench

@@ -1,12 +1,20 @@
 #pragma once
-// Samples the variants of one comparison group interleaved, in a shuffled
-// order each round, so machine drift hits them alike. Each sample is a batch
-// of K back-to-back frames, K calibrated after warm-up so a sample is well
-// above timer resolution and per-sample overhead; each member stops on its
-// own precision (StoppingRule).
+// Samples the members of one comparison group in paired rounds. A round takes
+// one batch of every member; two rounds make a block, the second in the
+// reverse order of the first (ABBA), each block's order shuffled, so no member
+// is always first or always after the same neighbour. A member's ratio to the
+// baseline is the median of its per-block ratios (sum of its two batches over
+// the baseline's two, milliseconds apart), so drift slower than a block
+// cancels. The group stops together: no member ever samples alone.
+//
+// A group is measured in one or more visits spread over the run; each visit
+// gets freshly allocated renderers (buffers, targets), warms them up, and
+// samples until its own rule stops. Members past `compared` (the anchor) are
+// sampled in every round but do not steer the rule.
 #include <cstdint>
 #include <vector>
 
+#include "measure/statistics.hpp"
 #include "measure/stopping_rule.hpp"
 #include "measure/timer_mode.hpp"
 
@@ -15,18 +23,25 @@ namespace litbench {
 class CaseRenderer;
 
 struct SamplingSettings {
-    StoppingSettings stopping;
+    StoppingSettings stopping;  // for the whole measurement; split over the visits
     double sample_target_s = 0.01;  // one batch lasts at least this long
     double warmup_max_s = 2.0;
     int warmup_max_batches = 30;
     std::uint32_t seed = 1;  // the shuffle: reproducible orders
+    int visits = 1;
 };
 
+// What one visit of a group may spend and must reach: the precision target is
+// max_noise * sqrt(visits), so that the visits together reach about
+// max_noise; the timeout and the minimum count are split evenly, the minimum
+// never below what a 95% order-statistic interval needs.
+StoppingSettings visit_stopping(const SamplingSettings& settings);
+
 struct MemberSamples {
-    std::vector<double> ns_per_frame;                  // in the order they were taken
-    std::vector<std::pair<double, double>> noise_history;  // (measuring s, relative CI half-width)
-    StopDecision decision;
-    int frames_per_sample = 1;
+    std::vector<double> ns_per_frame;  // one per round, in the order taken
+    std::vector<int> visit_of;         // the visit (0-based) of each sample
+    std::vector<std::pair<double, double>> noise_history;  // (measuring s, noise of its steering statistic)
+    int frames_per_sample = 0;         // calibrated in the first visit, kept after
     int warmup_batches = 0;
     double warmup_s = 0;
     double measuring_s = 0;  // time inside measured batches
@@ -35,11 +50,37 @@ struct MemberSamples {
 
 struct GroupSamples {
     std::vector<MemberSamples> members;
-    double wall_s = 0;          // the interleaved loop, start to glFinish
-    double busy_fraction = 0;   // summed sample time over wall_s: the wall-clock cross-check
+    std::vector<StopDecision> visit_decisions;
+    double wall_s = 0;  // the sampling loops, start to glFinish
+    double busy_s = 0;  // summed batch time: busy_s / wall_s is the wall-clock cross-check
 };
 
-GroupSamples sample_group(const std::vector<const CaseRenderer*>& members, TimerMode mode, const SamplingSettings& settings);
+// Per-block ratios of a member to a reference member, with the visit of each
+// block: rounds 2k and 2k+1 of a visit form block k; an odd last round is left out.
+struct BlockRatios {
+    std::vector<double> ratios;
+    std::vector<int> visit_of;
+};
+BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& reference);
+
+class GroupSampler {
+public:
+    // `compared` members steer the rule (the group); `baseline` indexes them.
+    GroupSampler(std::size_t members, std::size_t compared, std::size_t baseline, SamplingSettings settings);
+
+    // One visit with freshly made renderers, one per member, in member order.
+    void visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode);
+    const GroupSamples& samples() const { return samples_; }
+    int visits_done() const { return static_cast<int>(samples_.visit_decisions.size()); }
+
+private:
+    std::vector<double> steering_values(std::size_t member, std::size_t first_round) const;
+
+    std::size_t compared_, baseline_;
+    SamplingSettings settings_;
+    GroupSamples samples_;
+    std::vector<SortedSamples> pooled_;
+};
 
 // Warm-up until first-use effects are gone: single frames, fenced by
 // glFinish, until the last two are within 15% of the fastest seen (at least

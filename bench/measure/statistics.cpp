@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include <fmt/core.h>
+
 #include "core/error.hpp"
 
 namespace litbench {
@@ -157,6 +159,15 @@ double relative_half_width(const Interval& ci, double median) {
     return (ci.high - ci.low) / 2.0 / std::abs(median);
 }
 
+void SortedSamples::add(double sample) {
+    if (!std::isfinite(sample)) throw InputError("sorted samples: a sample is not a finite number");
+    sorted_.insert(std::upper_bound(sorted_.begin(), sorted_.end(), sample), sample);
+}
+
+double SortedSamples::noise(double confidence) const {
+    return relative_half_width(median_confidence_interval_of_sorted(sorted_, confidence), median());
+}
+
 std::vector<std::size_t> mad_outliers(std::span<const double> samples, double k) {
     check_samples(samples, "outliers");
     if (!(k > 0.0)) {
@@ -189,38 +200,102 @@ double drift(std::span<const double> samples_in_order) {
     return median(samples_in_order.last(half)) / first - 1.0;
 }
 
-Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence) {
-    check_samples(a, "median ratio");
-    check_samples(b, "median ratio");
-    check_confidence(confidence, "median ratio");
-    const double b_median = median(b);
-    if (b_median == 0.0) {
-        throw InputError("median ratio: the second set's median is 0");
+namespace {
+
+constexpr int bootstrap_resamples = 2000;
+
+void check_clusters(const Clusters& clusters, const char* what) {
+    if (clusters.empty()) throw InputError(std::string(what) + ": no samples");
+    for (const auto& c : clusters) check_samples(c, what);
+}
+
+// Draws one two-level resample of `clusters` into `scratch` and returns its
+// median. Not std::uniform_int_distribution: its algorithm differs between
+// standard libraries, and the bias of a modulo of 64 bits is negligible.
+class ClusterResampler {
+public:
+    explicit ClusterResampler(const Clusters& clusters) : clusters_(&clusters) {
+        std::size_t n = 0;
+        for (const auto& c : clusters) n += c.size();
+        scratch_.reserve(n);
     }
-    constexpr int resamples = 2000;
-    // Fixed so that a report can be regenerated bit for bit.
-    std::mt19937_64 random(0x6c6974'62656e6368ULL);
-    // Not std::uniform_int_distribution: its algorithm differs between
-    // standard libraries, and the bias of a modulo of 64 bits is negligible.
-    const auto resampled_median = [&random](std::span<const double> from, std::vector<double>& scratch) {
-        for (double& x : scratch) {
-            x = from[random() % from.size()];
+    double operator()(std::mt19937_64& random) {
+        scratch_.clear();
+        for (std::size_t i = 0; i < clusters_->size(); ++i) {
+            const auto& cluster = (*clusters_)[random() % clusters_->size()];
+            for (std::size_t j = 0; j < cluster.size(); ++j) scratch_.push_back(cluster[random() % cluster.size()]);
         }
-        return median_in_place(scratch);
-    };
-    std::vector<double> a_scratch(a.size()), b_scratch(b.size()), ratios;
-    ratios.reserve(resamples);
-    for (int i = 0; i < resamples; ++i) {
-        // Two statements: within one expression the order of the draws would be the compiler's.
-        const double numerator = resampled_median(a, a_scratch);
-        ratios.push_back(numerator / resampled_median(b, b_scratch));
+        return median_in_place(scratch_);
     }
-    std::sort(ratios.begin(), ratios.end());
+
+private:
+    const Clusters* clusters_;
+    std::vector<double> scratch_;
+};
+
+std::vector<double> pooled(const Clusters& clusters) {
+    std::vector<double> all;
+    for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
+    return all;
+}
+
+Interval percentile_interval(std::vector<double>& resampled, double confidence) {
+    std::sort(resampled.begin(), resampled.end());
     const double tail = (1.0 - confidence) / 2.0;
-    return Ratio{
-        .value = median(a) / b_median,
-        .ci = {.low = quantile_of_sorted(ratios, tail), .high = quantile_of_sorted(ratios, 1.0 - tail)},
-    };
+    return {.low = quantile_of_sorted(resampled, tail), .high = quantile_of_sorted(resampled, 1.0 - tail)};
+}
+
+// Fixed so that a report can be regenerated bit for bit.
+std::mt19937_64 bootstrap_random() { return std::mt19937_64(0x6c6974'62656e6368ULL); }
+
+}  // namespace
+
+Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of) {
+    if (values.size() != cluster_of.size())
+        throw InputError(fmt::format("clusters: {} samples but {} cluster labels", values.size(), cluster_of.size()));
+    Clusters clusters;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        if (cluster_of[i] < 0) throw InputError(fmt::format("clusters: negative cluster label {}", cluster_of[i]));
+        const auto c = static_cast<std::size_t>(cluster_of[i]);
+        if (clusters.size() <= c) clusters.resize(c + 1);
+        clusters[c].push_back(values[i]);
+    }
+    std::erase_if(clusters, [](const auto& c) { return c.empty(); });
+    return clusters;
+}
+
+Estimate clustered_median(const Clusters& clusters, double confidence) {
+    check_clusters(clusters, "clustered median");
+    check_confidence(confidence, "clustered median");
+    std::vector<double> all = pooled(clusters);
+    if (clusters.size() == 1) return {median(all), median_confidence_interval(all, confidence)};
+    std::mt19937_64 random = bootstrap_random();
+    ClusterResampler resample(clusters);
+    std::vector<double> medians(bootstrap_resamples);
+    for (double& m : medians) m = resample(random);
+    return {median_in_place(all), percentile_interval(medians, confidence)};
+}
+
+Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence) {
+    check_clusters(a, "median ratio");
+    check_clusters(b, "median ratio");
+    check_confidence(confidence, "median ratio");
+    std::vector<double> a_all = pooled(a), b_all = pooled(b);
+    const double b_median = median_in_place(b_all);
+    if (b_median == 0.0) throw InputError("median ratio: the second set's median is 0");
+    std::mt19937_64 random = bootstrap_random();
+    ClusterResampler resample_a(a), resample_b(b);
+    std::vector<double> ratios(bootstrap_resamples);
+    for (double& r : ratios) {
+        // Two statements: within one expression the order of the draws would be the compiler's.
+        const double numerator = resample_a(random);
+        r = numerator / resample_b(random);
+    }
+    return Ratio{.value = median_in_place(a_all) / b_median, .ci = percentile_interval(ratios, confidence)};
+}
+
+Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence) {
+    return clustered_median_ratio(Clusters{{a.begin(), a.end()}}, Clusters{{b.begin(), b.end()}}, confidence);
 }
 
 RankTest mann_whitney_u(std::span<const double> a, std::span<const double> b) {

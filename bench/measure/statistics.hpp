@@ -44,6 +44,22 @@ std::size_t median_ci_min_samples(double confidence = 0.95);
 // relative precision can be claimed then.
 double relative_half_width(const Interval& ci, double median);
 
+// Samples kept sorted as they arrive, for a rule that asks for the precision
+// of their median after every one: adding costs O(n), with no sort.
+class SortedSamples {
+public:
+    // InputError on a non-finite sample.
+    void add(double sample);
+    std::size_t size() const { return sorted_.size(); }
+    double median() const { return median_of_sorted(sorted_); }
+    // The relative half-width of the median's interval (from {min, max}
+    // below median_ci_min_samples(confidence), as median_confidence_interval).
+    double noise(double confidence = 0.95) const;
+
+private:
+    std::vector<double> sorted_;
+};
+
 // Indices of samples with |x - median| > k * 1.4826 * MAD (1.4826 scales the
 // MAD to a standard deviation for normal data). When more than half of the
 // samples are equal the MAD is 0 and every sample that differs is reported:
@@ -66,6 +82,32 @@ struct Ratio {
     Interval ci;
 };
 Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence = 0.95);
+
+// Samples taken in clusters: the visits of one run, each a stretch of rounds
+// measured at a different time with freshly allocated GL objects. Samples
+// within a cluster share its conditions, so they are not independent, and a
+// confidence interval must resample the clusters first (Kalibera and Jones,
+// "Rigorous benchmarking in reasonable time", ISMM 2013).
+using Clusters = std::vector<std::vector<double>>;
+
+// `values` split by `cluster_of` (0-based, any order); empty clusters dropped.
+Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of);
+
+// The median of all samples with a 95% interval: with one cluster, the
+// distribution-free order-statistic interval above; with several, a two-level
+// percentile bootstrap (clusters with replacement, then samples with
+// replacement within each chosen cluster; 2000 resamples, fixed seed). With
+// few clusters the bootstrap interval is wide where the clusters disagree,
+// which is the point: drift over the run is part of the uncertainty.
+struct Estimate {
+    double value = 0;
+    Interval ci;
+};
+Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
+
+// median(a) / median(b) for two independent clustered sets (two runs), each
+// resampled at both levels on its own.
+Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence = 0.95);
 
 // Two-sided Mann-Whitney U test, normal approximation with tie and continuity
 // corrections; matches scipy.stats.mannwhitneyu(a, b, method="asymptotic",

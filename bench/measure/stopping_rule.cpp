@@ -37,18 +37,18 @@ StoppingRule::StoppingRule(StoppingSettings settings) : settings_(settings) {
 }
 
 StopDecision StoppingRule::add(double sample, double elapsed_s) {
-    assert(noise_history_.empty() || elapsed_s >= noise_history_.back().first);
     if (!std::isfinite(sample)) {
         throw InputError("stopping rule: a sample is not a finite number");
     }
     samples_.push_back(sample);
-    sorted_.insert(std::upper_bound(sorted_.begin(), sorted_.end(), sample), sample);
+    sorted_.add(sample);
+    return add_noise(sorted_.noise(noise_confidence), elapsed_s);
+}
 
-    const double noise = relative_half_width(median_confidence_interval_of_sorted(sorted_, noise_confidence),
-                                             median_of_sorted(sorted_));
+StopDecision StoppingRule::add_noise(double noise, double elapsed_s) {
+    assert(noise_history_.empty() || elapsed_s >= noise_history_.back().first);
     noise_history_.emplace_back(elapsed_s, noise);
-
-    if (samples_.size() >= settings_.min_samples && noise <= settings_.max_noise) {
+    if (noise_history_.size() >= settings_.min_samples && noise <= settings_.max_noise) {
         return {StopReason::converged, noise};
     }
     if (settled()) {
@@ -61,7 +61,7 @@ StopDecision StoppingRule::add(double sample, double elapsed_s) {
 }
 
 bool StoppingRule::settled() const {
-    const std::size_t n = samples_.size();
+    const std::size_t n = noise_history_.size();
     const double current = noise_history_.back().second;
     if (n < 4 * settings_.min_samples || !std::isfinite(current) || current <= settings_.max_noise) {
         return false;

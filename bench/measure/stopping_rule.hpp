@@ -30,6 +30,8 @@
 #include <utility>
 #include <vector>
 
+#include "measure/statistics.hpp"
+
 namespace litbench {
 
 struct StoppingSettings {
@@ -53,6 +55,9 @@ public:
     // elapsed_s: the measuring time spent so far, including this sample; it
     // must not decrease. Adding costs O(n): the samples are kept sorted.
     StopDecision add(double sample, double elapsed_s);
+    // The same rule for a statistic computed elsewhere (the paired ratios of
+    // a group): `noise` after the n-th observation, one call per observation.
+    StopDecision add_noise(double noise, double elapsed_s);
 
     // In arrival order.
     const std::vector<double>& samples() const { return samples_; }
@@ -64,7 +69,7 @@ private:
 
     StoppingSettings settings_;
     std::vector<double> samples_;
-    std::vector<double> sorted_;
+    SortedSamples sorted_;
     std::vector<std::pair<double, double>> noise_history_;
 };
 

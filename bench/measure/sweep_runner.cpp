@@ -4,9 +4,11 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <map>
 #include <fstream>
+#include <map>
 #include <memory>
+#include <numeric>
+#include <random>
 
 #include <fmt/chrono.h>
 #include <fmt/core.h>
@@ -35,27 +37,40 @@ const char* to_string(StopReason reason) {
     return "running";
 }
 
+// Converged only when every visit converged; otherwise why the first that did not stopped.
+StopReason combined(const std::vector<StopDecision>& visits) {
+    for (const StopDecision& d : visits)
+        if (d.reason != StopReason::converged) return d.reason;
+    return StopReason::converged;
+}
+
 std::string now_iso8601() {
     const std::time_t t = std::time(nullptr);
     return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(t));
 }
 
-struct GroupMember {
-    const SweepCase* sweep_case;
-    std::unique_ptr<PreparedCase> prepared;
-    std::unique_ptr<CaseRenderer> renderer;
-    double compile_s = 0;
-};
+std::string source_hash(const ProgramSources& sources) {
+    return fmt::format("{:016x}", fnv1a_64(sources.vertex.text + '\x1f' + sources.fragment.text));
+}
 
-void fill_statistics(CaseResult& r, const MemberSamples& m, const StoppingSettings& stopping) {
+// "family/v@scene/axes" -> "family/v~aa@scene/axes": the copy is a case of its own.
+std::string copy_id(const std::string& id) {
+    const auto at = id.find('@');
+    return id.substr(0, at) + "~aa" + (at == std::string::npos ? "" : id.substr(at));
+}
+
+Estimate clustered(const std::vector<double>& values, const std::vector<int>& visits) {
+    return clustered_median(split_by_cluster(values, visits));
+}
+
+void fill_statistics(CaseResult& r, const MemberSamples& m) {
     const Summary s = summarize(m.ns_per_frame);
-    const Interval ci = median_confidence_interval(m.ns_per_frame);
+    const Estimate median = clustered(m.ns_per_frame, m.visit_of);
     r.samples_ns = m.ns_per_frame;
+    r.sample_visits = m.visit_of;
     r.noise_history = m.noise_history;
-    r.median_ns = s.median, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = ci.low, r.ci_high_ns = ci.high;
-    r.noise = m.decision.noise;
-    r.stop_reason = to_string(m.decision.reason);
-    r.noisy = r.noise > stopping.max_noise;
+    r.median_ns = s.median, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = median.ci.low, r.ci_high_ns = median.ci.high;
+    r.noise = relative_half_width(median.ci, median.value);
     r.outliers = mad_outliers(m.ns_per_frame).size();
     r.drift = m.ns_per_frame.size() >= 2 ? drift(m.ns_per_frame) : 0;
     r.frames_per_sample = m.frames_per_sample;
@@ -64,21 +79,20 @@ void fill_statistics(CaseResult& r, const MemberSamples& m, const StoppingSettin
     r.warmup_s = m.warmup_s;
 }
 
-CaseResult describe(const GroupMember& m, const std::string& group, const std::string& baseline, TimerMode mode) {
-    CaseResult r;
-    r.id = m.sweep_case->id;
-    r.variant = m.sweep_case->variant->id;
-    r.family = m.sweep_case->variant->family;
-    r.scene = m.prepared->request.scene;
-    r.group = group;
-    r.baseline = baseline;
-    r.axes = m.sweep_case->axes;
-    r.width = m.prepared->request.width;
-    r.height = m.prepared->request.height;
-    r.clock = to_string(mode);
-    r.compile_s = m.compile_s;
-    r.measured_at = now_iso8601();
-    return r;
+void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* baseline, const MemberSamples& anchor) {
+    const BlockRatios to_anchor = block_ratios(m, anchor);
+    r.anchor_blocks = to_anchor.ratios;
+    r.block_visits = to_anchor.visit_of;
+    if (!to_anchor.ratios.empty()) {
+        const Estimate a = clustered(to_anchor.ratios, to_anchor.visit_of);
+        r.anchor_ratio = a.value, r.anchor_low = a.ci.low, r.anchor_high = a.ci.high;
+    }
+    if (!baseline) return;
+    r.ratio_blocks = block_ratios(m, *baseline).ratios;
+    if (r.ratio_blocks.empty()) return;
+    const Estimate e = clustered(r.ratio_blocks, r.block_visits);
+    r.ratio = e.value, r.ratio_low = e.ci.low, r.ratio_high = e.ci.high;
+    r.ratio_noise = relative_half_width(e.ci, e.value);
 }
 
 // The reference is double; the heatmap compares in float, which is far finer
@@ -94,14 +108,39 @@ void write_reference_heatmap(const std::filesystem::path& folder, const std::str
 
 }  // namespace
 
+struct GroupMember {
+    SweepCase sweep_case;  // a copy: the A/A copy is in no sweep
+    std::unique_ptr<PreparedCase> prepared;
+    std::unique_ptr<CaseRenderer> renderer;  // this visit's
+    std::string key;
+    double compile_s = 0;
+    bool aa_copy = false;
+};
+
+struct SweepRunner::Group {
+    std::string id;
+    std::vector<GroupMember> members;
+    std::size_t baseline = 0;
+    std::unique_ptr<CaseRenderer> anchor;  // this visit's
+    std::unique_ptr<GroupSampler> sampler;
+};
+
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
-    : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(settings) {
+    : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(std::move(settings)), anchor_spec_(load_anchor(paths)) {
     if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
+    const std::string driver = context_->info().renderer + "|" + context_->info().version;
+    programs_ = std::make_unique<ProgramCache>(settings_.cache.empty() ? ProgramCache() : ProgramCache(settings_.cache / "programs", driver));
+    copy_programs_ = std::make_unique<ProgramCache>();  // in memory: a copy gets programs of its own
+    references_ = std::make_unique<ReferenceCache>(*context_, *paths_);
+    cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
 }
+
+SweepRunner::~SweepRunner() = default;
 
 std::string SweepRunner::cache_key_of(const PreparedCase& p, const std::string& id) const {
     std::ifstream scene(p.scene.spec.file, std::ios::binary);
-    const StoppingSettings& s = settings_.sampling.stopping;
+    const SamplingSettings& sampling = settings_.sampling;
+    const StoppingSettings& s = sampling.stopping;
     return cache_key({.vertex_source = p.sources.vertex.text,
                       .fragment_source = p.sources.fragment.text,
                       .scene_text = std::string(std::istreambuf_iterator<char>(scene), {}),
@@ -109,9 +148,9 @@ std::string SweepRunner::cache_key_of(const PreparedCase& p, const std::string& 
                       .width = p.request.width,
                       .height = p.request.height,
                       .device = context_->info().renderer + "|" + context_->info().version,
-                      .settings = fmt::format("{}|{}|{}|{}|{}|{}|{}", s.max_noise, s.min_samples, s.timeout_s,
-                                              settings_.sampling.sample_target_s, settings_.sampling.seed,
-                                              settings_.cpu_min_time_s, settings_.reference)});
+                      .settings = fmt::format("{}|{}|{}|{}|{}|{}|{}|visits {}|{}|anchor {}", s.max_noise, s.min_samples, s.timeout_s,
+                                              sampling.sample_target_s, sampling.seed, settings_.cpu_min_time_s,
+                                              settings_.reference, sampling.visits, to_string(timer_.mode), anchor_hash_)});
 }
 
 std::optional<std::vector<CaseResult>> SweepRunner::cached_group(const std::vector<std::string>& keys) const {
@@ -125,108 +164,191 @@ std::optional<std::vector<CaseResult>> SweepRunner::cached_group(const std::vect
     return found;
 }
 
+void SweepRunner::decide_timer(int width, int height) {
+    const auto check_start = steady::now();
+    anchor_ = std::make_unique<PreparedCase>(prepare_case(anchor_spec_.variant, anchor_spec_.scene, *paths_, context_->info().limits,
+                                                          {.scene = "anchor", .width = width, .height = height}));
+    std::ifstream scene(anchor_spec_.scene.file, std::ios::binary);
+    anchor_hash_ = fmt::format("{:016x}", fnv1a_64(fmt::format("{}\x1f{}x{}\x1f{}", source_hash(anchor_->sources), width, height,
+                                                               std::string(std::istreambuf_iterator<char>(scene), {}))));
+    const CaseRenderer anchor(*context_, *anchor_, programs_.get());
+    const std::vector<double> warm = warm_up(anchor, settings_.sampling);
+    const double frame_ns = *std::ranges::min_element(warm);
+    const int frames = std::max(1, static_cast<int>(std::ceil(settings_.sampling.sample_target_s * 1e9 / frame_ns)));
+    timer_ = decide_timer_mode(run_timer_trials([&](int n) { anchor.draw_batch(n); }, frames, 3));
+    timer_decided_ = true;
+    accounting_.timer_check_s += seconds_since(check_start);
+}
+
+void SweepRunner::visit(Group& group) {
+    const bool first = group.sampler->visits_done() == 0;
+    for (GroupMember& m : group.members) {
+        const auto start = steady::now();
+        m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, m.aa_copy ? copy_programs_.get() : programs_.get());
+        m.renderer->draw_batch(1);
+        glFinish();  // drivers compile lazily, on the first draw
+        if (first) m.compile_s = seconds_since(start);
+        accounting_.compile_s += seconds_since(start);
+    }
+    group.anchor = std::make_unique<CaseRenderer>(*context_, *anchor_, programs_.get());
+    std::vector<const CaseRenderer*> renderers;
+    for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
+    renderers.push_back(group.anchor.get());
+    group.sampler->visit(renderers, timer_.mode);
+    const MemberSamples& anchor = group.sampler->samples().members.back();
+    std::vector<double> visit_samples;
+    for (std::size_t i = 0; i < anchor.ns_per_frame.size(); ++i)
+        if (anchor.visit_of[i] == group.sampler->visits_done() - 1) visit_samples.push_back(anchor.ns_per_frame[i]);
+    if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
+}
+
+std::vector<CaseResult> SweepRunner::finish(Group& group) {
+    const GroupSamples& samples = group.sampler->samples();
+    for (const MemberSamples& s : samples.members) {
+        accounting_.warmup_s += s.warmup_s;
+        accounting_.measured_s += s.measuring_s;
+    }
+    const std::string& baseline = group.members[group.baseline].sweep_case.id;
+    const StopReason stop = combined(samples.visit_decisions);
+    const double max_noise = settings_.sampling.stopping.max_noise;
+    std::vector<CaseResult> out;
+    for (std::size_t i = 0; i < group.members.size(); ++i) {
+        const GroupMember& m = group.members[i];
+        CaseResult r;
+        r.id = m.sweep_case.id;
+        r.variant = m.sweep_case.variant->id + (m.aa_copy ? "~aa" : "");
+        r.family = m.sweep_case.variant->family;
+        r.scene = m.prepared->request.scene;
+        r.group = group.id;
+        r.baseline = baseline;
+        r.axes = m.sweep_case.axes;
+        r.width = m.prepared->request.width;
+        r.height = m.prepared->request.height;
+        r.clock = to_string(timer_.mode);
+        r.compile_s = m.compile_s;
+        r.measured_at = now_iso8601();
+        r.visits = group.sampler->visits_done();
+        r.source_hash = source_hash(m.prepared->sources);
+        r.aa_copy = m.aa_copy;
+        r.stop_reason = to_string(stop);
+        fill_statistics(r, samples.members[i]);
+        const bool is_baseline = i == group.baseline;
+        fill_ratios(r, samples.members[i], is_baseline ? nullptr : &samples.members[group.baseline], samples.members.back());
+        // The statistic that steered sampling is the one held to --max-noise.
+        r.noisy = (is_baseline || group.members.size() == 1 ? r.noise : r.ratio_noise) > max_noise;
+
+        const CpuTiming cpu = cpu_clock_->measure(r.id, *m.renderer);
+        accounting_.measured_s += cpu.elapsed_s;
+        r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
+        r.cpu_iterations = cpu.iterations;
+        r.cpu_bound = is_cpu_bound(timer_.mode, r.submit_ns, r.median_ns);
+
+        if (settings_.reference || !settings_.images.empty()) {
+            const auto reference_start = steady::now();
+            m.renderer->draw_batch(1);
+            const Image image = m.renderer->read();
+            if (settings_.reference) {
+                const ReferenceImage& reference = references_->reference(*m.prepared);
+                const ReferenceError e = reference_error(image, reference);
+                r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+                if (!settings_.images.empty()) write_reference_heatmap(settings_.images, r.id, image, reference, e.max_abs);
+            }
+            if (!settings_.images.empty()) {
+                write_image(settings_.images / (case_file_stem(r.id) + ".png"), image);
+                write_image(settings_.images / (case_file_stem(r.id) + ".exr"), image);
+            }
+            accounting_.reference_s += seconds_since(reference_start);
+        }
+        out.push_back(std::move(r));
+    }
+    mark_pareto_front(out);
+    if (cache_)
+        for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);
+    return out;
+}
+
 void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& events) {
     const auto start = steady::now();
     std::set<std::string> done;
     for (const auto& c : results.cases) done.insert(c.id);
-    std::map<std::string, std::vector<const SweepCase*>> groups;
+    std::map<std::string, std::vector<const SweepCase*>> by_group;
     for (const SweepCase& c : sweep.cases)
-        if (!done.contains(c.id)) groups[c.group].push_back(&c);
-    const CpuClock cpu_clock(settings_.cpu_min_time_s);
-    ReferenceCache references(*context_, *paths_);
-    ProgramCache programs = settings_.cache.empty()
-                                ? ProgramCache()
-                                : ProgramCache(settings_.cache / "programs", context_->info().renderer + "|" + context_->info().version);
-    std::size_t finished = done.size();
-    const std::size_t total = done.size() + [&] { std::size_t n = 0; for (auto& [g, m] : groups) n += m.size(); return n; }();
+        if (!done.contains(c.id)) by_group[c.group].push_back(&c);
+    if (by_group.empty()) return;
+    if (!timer_decided_) decide_timer(sweep.cases.front().request.width, sweep.cases.front().request.height);
 
-    for (const auto& [group_id, cases] : groups) {
-        if (events.progress) events.progress(finished, total, group_id);
-        std::vector<GroupMember> members;
-        std::vector<std::string> keys;
+    std::vector<Group> groups;
+    std::size_t finished = done.size(), total = done.size();
+    for (const auto& [group_id, cases] : by_group) {
+        Group g{.id = group_id};
+        const std::string baseline = baseline_of(cases);
         for (const SweepCase* c : cases) {
-            members.push_back({c, std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request)), nullptr});
-            keys.push_back(cache_key_of(*members.back().prepared, c->id));
+            auto prepared = std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request));
+            const std::string key = cache_key_of(*prepared, c->id);
+            if (c->id == baseline) g.baseline = g.members.size();
+            g.members.push_back({*c, std::move(prepared), nullptr, key});
         }
-        // A group is reused whole or measured whole: its ratios come from one interleaved sampling.
+        if (settings_.aa_groups && std::regex_search(baseline, *settings_.aa_groups)) {
+            SweepCase copy = g.members[g.baseline].sweep_case;
+            copy.id = copy_id(copy.id);
+            auto prepared = std::make_unique<PreparedCase>(*g.members[g.baseline].prepared);
+            const std::string key = cache_key_of(*prepared, copy.id);
+            g.members.push_back({std::move(copy), std::move(prepared), nullptr, key, 0, true});
+        }
+        std::vector<std::string> keys;
+        for (const GroupMember& m : g.members) keys.push_back(m.key);
+        // A group is reused whole or measured whole: its ratios come from one paired sampling.
         if (auto cached = cached_group(keys)) {
             for (CaseResult& r : *cached) r.reused = true;
             results.cases.insert(results.cases.end(), cached->begin(), cached->end());
-            finished += cached->size();
+            finished += cached->size(), total += cached->size();
             if (events.group_finished) events.group_finished(results);
             continue;
         }
-        for (GroupMember& m : members) {
-            const auto compile_start = steady::now();
-            m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, &programs);
-            m.renderer->draw_batch(1);
-            glFinish();  // drivers compile lazily, on the first draw
-            m.compile_s = seconds_since(compile_start);
-            accounting_.compile_s += m.compile_s;
-        }
-        if (!timer_decided_) {
-            const auto check_start = steady::now();
-            const std::vector<double> warm = warm_up(*members.front().renderer, settings_.sampling);
-            const double frame_ns = *std::ranges::min_element(warm);
-            const int frames = std::max(1, static_cast<int>(std::ceil(settings_.sampling.sample_target_s * 1e9 / frame_ns)));
-            // Three trials per mode, one when a frame is slow enough that three would dominate the run.
-            const CaseRenderer& first = *members.front().renderer;
-            timer_ = decide_timer_mode(run_timer_trials([&](int n) { first.draw_batch(n); }, frames, frame_ns < 50e6 ? 3 : 1));
-            timer_decided_ = true;
-            accounting_.timer_check_s += seconds_since(check_start);
-        }
-        std::vector<const CaseRenderer*> renderers;
-        for (const auto& m : members) renderers.push_back(m.renderer.get());
-        const GroupSamples samples = sample_group(renderers, timer_.mode, settings_.sampling);
-        for (const auto& s : samples.members) {
-            accounting_.warmup_s += s.warmup_s;
-            accounting_.measured_s += s.measuring_s;
-        }
+        total += g.members.size();
+        SamplingSettings sampling = settings_.sampling;
+        sampling.seed ^= static_cast<std::uint32_t>(fnv1a_64(group_id));  // each group its own orders
+        g.sampler = std::make_unique<GroupSampler>(g.members.size() + 1, g.members.size(), g.baseline, sampling);
+        groups.push_back(std::move(g));
+    }
 
-        const std::string baseline = baseline_of(cases);
-        std::size_t baseline_index = 0;
-        for (std::size_t i = 0; i < cases.size(); ++i)
-            if (cases[i]->id == baseline) baseline_index = i;
-        std::vector<CaseResult> group_results;
-        for (std::size_t i = 0; i < members.size(); ++i) {
-            CaseResult r = describe(members[i], group_id, baseline, timer_.mode);
-            fill_statistics(r, samples.members[i], settings_.sampling.stopping);
-            const Ratio ratio = median_ratio(samples.members[i].ns_per_frame, samples.members[baseline_index].ns_per_frame);
-            r.ratio = ratio.value, r.ratio_low = ratio.ci.low, r.ratio_high = ratio.ci.high;
-
-            const CpuTiming cpu = cpu_clock.measure(r.id, *members[i].renderer);
-            accounting_.measured_s += cpu.elapsed_s;
-            r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
-            r.cpu_iterations = cpu.iterations;
-
-            if (settings_.reference || !settings_.images.empty()) {
-                const auto reference_start = steady::now();
-                members[i].renderer->draw_batch(1);
-                const Image image = members[i].renderer->read();
-                if (settings_.reference) {
-                    const ReferenceImage& reference = references.reference(*members[i].prepared);
-                    const ReferenceError e = reference_error(image, reference);
-                    r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
-                    if (!settings_.images.empty()) write_reference_heatmap(settings_.images, r.id, image, reference, e.max_abs);
-                }
-                if (!settings_.images.empty()) {
-                    write_image(settings_.images / (case_file_stem(r.id) + ".png"), image);
-                    write_image(settings_.images / (case_file_stem(r.id) + ".exr"), image);
-                }
-                accounting_.reference_s += seconds_since(reference_start);
+    // Progress counts member visits: every visit of every member is one step.
+    const auto visits = static_cast<std::size_t>(std::max(1, settings_.sampling.visits));
+    std::size_t steps = finished * visits;
+    const std::size_t total_steps = total * visits;
+    std::mt19937 shuffle(settings_.sampling.seed);
+    std::vector<std::size_t> order(groups.size());
+    std::iota(order.begin(), order.end(), 0);
+    for (std::size_t v = 0; v < visits; ++v) {
+        std::shuffle(order.begin(), order.end(), shuffle);
+        for (const std::size_t gi : order) {
+            Group& g = groups[gi];
+            if (events.progress) events.progress(steps, total_steps, visits > 1 ? fmt::format("{} (visit {}/{})", g.id, v + 1, visits) : g.id);
+            visit(g);
+            steps += g.members.size();
+            if (v + 1 < visits) {
+                for (GroupMember& m : g.members) m.renderer.reset();  // the next visit allocates afresh
+                g.anchor.reset();
+                continue;
             }
-            group_results.push_back(std::move(r));
+            std::vector<CaseResult> measured = finish(g);
+            results.cases.insert(results.cases.end(), measured.begin(), measured.end());
+            finished += measured.size();
+            g = Group{};  // its GL objects and prepared data are no longer needed
+            accounting_.total_s = seconds_since(start);
+            if (events.group_finished) events.group_finished(results);
         }
-        mark_pareto_front(group_results);
-        if (cache_)
-            for (std::size_t i = 0; i < group_results.size(); ++i) cache_->store(keys[i], group_results[i]);
-        results.cases.insert(results.cases.end(), group_results.begin(), group_results.end());
-        finished += members.size();
-        accounting_.total_s = seconds_since(start);
-        if (events.group_finished) events.group_finished(results);
     }
     accounting_.total_s = seconds_since(start);
-    if (events.progress) events.progress(finished, total, "");
+    if (events.progress) events.progress(total_steps, total_steps, "");
+}
+
+AnchorSummary SweepRunner::anchor() const {
+    AnchorSummary a{.hash = anchor_hash_};
+    if (anchor_samples_.empty()) return a;
+    const Estimate e = clustered_median(anchor_samples_);
+    a.median_ns = e.value, a.ci = e.ci;
+    return a;
 }
 
 void mark_pareto_front(std::vector<CaseResult>& cases) {

@@ -1,12 +1,16 @@
 #pragma once
-// Runs a sweep group by group: compile, warm up, sample the group
-// interleaved on the validated clock, time each member again with Google
-// Benchmark, score one frame against the float64 reference, and hand each
-// finished group to the caller (who writes it out at once, so an
-// interrupted run keeps it).
+// Runs a sweep: validate the clock once per device, then measure every group
+// in paired rounds (group_sampler.hpp) over `visits` visits spread over the
+// whole run, each visit a fresh shuffle of the groups (randomised multiple
+// interleaved trials, Abedi and Brecht, ICPE 2017) with freshly allocated GL
+// objects, the anchor workload sampled in every round. After a group's last
+// visit: Google Benchmark times each member again, one frame is scored
+// against the float64 reference, and the group goes to the caller (who
+// writes it out at once, so an interrupted run keeps it).
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <regex>
 #include <set>
 #include <string>
 
@@ -20,6 +24,9 @@
 
 namespace litbench {
 
+class CpuClock;
+class ReferenceCache;
+
 struct RunSettings {
     SamplingSettings sampling;
     double cpu_min_time_s = 0.05;  // Google Benchmark's loop per case
@@ -27,6 +34,9 @@ struct RunSettings {
     std::filesystem::path images;  // non-empty: each case's PNG, EXR and reference heatmap go here
     std::filesystem::path cache;   // non-empty: reuse measurements whose inputs are unchanged
     bool force = false;            // measure again even when the cache has the case
+    // Set: groups whose baseline id matches also measure a byte-identical
+    // copy of the baseline, the A/A self-test.
+    std::optional<std::regex> aa_groups;
 };
 
 // Where the wall time went: the harness must spend it drawing measured frames.
@@ -40,19 +50,32 @@ struct RunEvents {
     std::function<void(const RunResults&)> group_finished;  // results so far, after each group
 };
 
+// The anchor as the results record it: what it is, and its time over the run.
+struct AnchorSummary {
+    std::string hash;  // of its GLSL, scene file and size: anchors compare only when equal
+    double median_ns = 0;
+    Interval ci;
+};
+
 class SweepRunner {
 public:
     SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings);
+    ~SweepRunner();
 
     // Cases whose id is in `results` already (resumed) are not measured again.
     void run(const Sweep& sweep, RunResults& results, const RunEvents& events);
 
     const TimerDecision& timer() const { return timer_; }
     const RunAccounting& accounting() const { return accounting_; }
+    AnchorSummary anchor() const;
 
 private:
+    struct Group;
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
+    void decide_timer(int width, int height);
+    void visit(Group& group);
+    std::vector<CaseResult> finish(Group& group);
 
     GlContext* context_;
     const Catalogue* catalogue_;
@@ -62,6 +85,13 @@ private:
     bool timer_decided_ = false;
     RunAccounting accounting_;
     std::optional<ResultCache> cache_;
+    AnchorSpec anchor_spec_;
+    std::unique_ptr<PreparedCase> anchor_;
+    std::string anchor_hash_;
+    Clusters anchor_samples_;  // per group visit
+    std::unique_ptr<ProgramCache> programs_, copy_programs_;
+    std::unique_ptr<ReferenceCache> references_;
+    std::unique_ptr<CpuClock> cpu_clock_;
 };
 
 // Per group: mark the cases no other case beats on both time and reference error.

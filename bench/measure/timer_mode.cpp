@@ -53,6 +53,11 @@ TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
     return d;
 }
 
+bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame) {
+    constexpr double submission_share = 0.5;
+    return mode != TimerMode::wall && submit_ns >= submission_share * timed_ns_per_frame;
+}
+
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode) {
     if (mode != TimerMode::flush_each_frame) {
         draw(frames);

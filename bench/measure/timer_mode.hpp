@@ -41,6 +41,14 @@ struct TimerDecision {
 // flush_each_frame wins.
 TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials);
 
+// A case is CPU-bound under a GPU timer when submitting its frame (the draw
+// calls alone) costs at least half of what the timer measured per frame: by
+// the GL spec, GL_TIME_ELAPSED also counts the time the GPU waits for
+// commands, so such a time is mostly the CPU's submission, not shader cost.
+// Under the wall clock the question does not arise (submission is part of
+// the frame either way).
+bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame);
+
 // Draws a batch the way `mode` brackets it (the caller begins and ends the query).
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode);
 

@@ -42,6 +42,18 @@ const Field<int> int_fields[] = {
 };
 const Field<bool> bool_fields[] = {{"noisy", &CaseResult::noisy}, {"pareto", &CaseResult::pareto}, {"reused", &CaseResult::reused}};
 
+// Written since litbench measured in visits with an anchor; older results
+// files lack them and read as one visit without anchor or paired blocks.
+const Field<double> paired_number_fields[] = {
+    {"ratio_noise", &CaseResult::ratio_noise}, {"anchor_ratio", &CaseResult::anchor_ratio},
+    {"anchor_low", &CaseResult::anchor_low},   {"anchor_high", &CaseResult::anchor_high},
+};
+const Field<std::vector<double>> paired_series_fields[] = {
+    {"ratio_blocks", &CaseResult::ratio_blocks}, {"anchor_blocks", &CaseResult::anchor_blocks}};
+const Field<std::vector<int>> paired_label_fields[] = {
+    {"sample_visits", &CaseResult::sample_visits}, {"block_visits", &CaseResult::block_visits}};
+const Field<bool> paired_bool_fields[] = {{"aa_copy", &CaseResult::aa_copy}, {"cpu_bound", &CaseResult::cpu_bound}};
+
 // JSON has no infinity: a perfect PSNR is written as null and read back as inf.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -59,6 +71,12 @@ json aggregate_entry(const CaseResult& c) {
     for (const auto& f : number_fields) e[f.key] = finite_or_null(c.*f.member);
     for (const auto& f : int_fields) e[f.key] = c.*f.member;
     for (const auto& f : bool_fields) e[f.key] = c.*f.member;
+    e["visits"] = c.visits;
+    e["source_hash"] = c.source_hash;
+    for (const auto& f : paired_number_fields) e[f.key] = finite_or_null(c.*f.member);
+    for (const auto& f : paired_series_fields) e[f.key] = c.*f.member;
+    for (const auto& f : paired_label_fields) e[f.key] = c.*f.member;
+    for (const auto& f : paired_bool_fields) e[f.key] = c.*f.member;
     return e;
 }
 
@@ -90,6 +108,14 @@ CaseResult case_from(const json& e, const std::string& where) {
     for (const auto& f : number_fields) c.*f.member = number_or_inf(e, f.key, where);
     for (const auto& f : int_fields) c.*f.member = field<int>(e, f.key, where);
     for (const auto& f : bool_fields) c.*f.member = field<bool>(e, f.key, where);
+    if (e.contains("visits")) {
+        c.visits = field<int>(e, "visits", where);
+        c.source_hash = field<std::string>(e, "source_hash", where);
+        for (const auto& f : paired_number_fields) c.*f.member = number_or_inf(e, f.key, where);
+        for (const auto& f : paired_series_fields) c.*f.member = field<std::vector<double>>(e, f.key, where);
+        for (const auto& f : paired_label_fields) c.*f.member = field<std::vector<int>>(e, f.key, where);
+        for (const auto& f : paired_bool_fields) c.*f.member = field<bool>(e, f.key, where);
+    }
     return c;
 }
 
@@ -184,6 +210,17 @@ std::string summary_markdown(const RunResults& results) {
                           scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-", c.pareto ? "*" : "");
     }
     return md;
+}
+
+SelfTest self_test(const std::vector<CaseResult>& cases) {
+    SelfTest t;
+    for (const CaseResult& c : cases) {
+        if (!c.aa_copy) continue;
+        ++t.pairs;
+        if (c.ratio_low > 1 || c.ratio_high < 1) ++t.called_different;
+        t.worst = std::max(t.worst, std::abs(c.ratio - 1));
+    }
+    return t;
 }
 
 }  // namespace litbench

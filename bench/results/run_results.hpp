@@ -34,8 +34,23 @@ struct CaseResult {
     double cpu_wall_ns = 0, cpu_time_ns = 0, submit_ns = 0;
     std::int64_t cpu_iterations = 0;
 
-    // Against the group's baseline (1 for the baseline itself).
+    // Against the group's baseline (1 for the baseline itself): the median of
+    // the per-block ratios of paired rounds, its CI resampling the visits.
     double ratio = 1, ratio_low = 1, ratio_high = 1;
+    double ratio_noise = 0;  // relative half-width of the ratio's CI
+
+    // Visits: the group was measured in this many stretches spread over the run.
+    int visits = 1;
+    std::vector<int> sample_visits;  // the visit of each of samples_ns
+    // Per block of two paired rounds, with the visit of each block: the ratio
+    // to the group's baseline (empty for the baseline) and to the anchor.
+    std::vector<double> ratio_blocks, anchor_blocks;
+    std::vector<int> block_visits;
+    // Time relative to the anchor workload measured in the same rounds.
+    double anchor_ratio = 0, anchor_low = 0, anchor_high = 0;
+    std::string source_hash;  // of the assembled GLSL: tells compare whether a baseline changed
+    bool aa_copy = false;     // a byte-identical copy of the group's baseline (run --aa)
+    bool cpu_bound = false;   // submitting a frame costs most of what the GPU timer measured
 
     // Against the float64 reference.
     double ref_max_abs = 0, ref_p99_abs = 0, ref_mean_abs = 0, ref_psnr_db = 0;
@@ -59,5 +74,13 @@ RunResults read_results(const std::filesystem::path& file_or_folder);
 void write_results(const std::filesystem::path& folder, const RunResults& results);
 
 std::string summary_markdown(const RunResults& results);
+
+// The A/A self-test: how many byte-identical copies (run --aa) came out with a
+// ratio CI that excludes 1, and the worst |ratio - 1| among them.
+struct SelfTest {
+    std::size_t pairs = 0, called_different = 0;
+    double worst = 0;
+};
+SelfTest self_test(const std::vector<CaseResult>& cases);
 
 }  // namespace litbench

@@ -81,7 +81,7 @@ Catalogue load_catalogue(const DataPaths& paths, const std::vector<fs::path>& ex
     std::vector<SceneSpec> scenes;
     for (const auto& file : toml_files(paths.scenes())) scenes.push_back(load_scene(file));
     std::vector<VariantSpec> variants;
-    for (const auto& file : toml_files(paths.variants(), {paths.scenes(), paths.stress_cases()}))
+    for (const auto& file : toml_files(paths.variants(), {paths.scenes(), paths.stress_cases(), paths.anchor()}))
         variants.push_back(load_variant(file, paths.variants(), paths.shaders()));
     for (const auto& dir : extra_variant_dirs)
         for (const auto& file : toml_files(dir)) variants.push_back(load_variant(file, dir, paths.shaders()));
@@ -95,6 +95,10 @@ Catalogue load_catalogue(const DataPaths& paths, const std::vector<fs::path>& ex
     for (const auto& s : catalogue.scenes())
         if (!s.variant.empty()) (void)catalogue.variant(s.variant);
     return catalogue;
+}
+
+AnchorSpec load_anchor(const DataPaths& paths) {
+    return {load_variant(paths.anchor() / "variant.toml", paths.variants(), paths.shaders()), load_scene(paths.anchor() / "scene.toml")};
 }
 
 std::optional<std::string> why_not_applicable(const VariantSpec& variant, const SceneSpec& scene) {

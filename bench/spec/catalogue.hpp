@@ -17,6 +17,7 @@ struct DataPaths {
     std::filesystem::path variants() const { return root / "variants"; }
     std::filesystem::path scenes() const { return root / "variants" / "scenes"; }
     std::filesystem::path stress_cases() const { return root / "variants" / "stress"; }
+    std::filesystem::path anchor() const { return root / "variants" / "anchor"; }
 };
 
 // --data, else $LITBENCH_DATA, else the source tree litbench was built from.
@@ -45,6 +46,14 @@ std::vector<std::filesystem::path> toml_files(const std::filesystem::path& folde
 // variants/**/*.toml (outside variants/scenes and variants/stress) and variants/scenes/*.toml;
 // `extra_variant_dirs` add user folders whose files get ids relative to them.
 Catalogue load_catalogue(const DataPaths& paths, const std::vector<std::filesystem::path>& extra_variant_dirs = {});
+
+// The anchor workload (variants/anchor/variant.toml and scene.toml): measured
+// beside every group, never a case of the catalogue.
+struct AnchorSpec {
+    VariantSpec variant;
+    SceneSpec scene;
+};
+AnchorSpec load_anchor(const DataPaths& paths);
 
 // Why `variant` cannot draw `scene` (a spot variant on a scene without a spot
 // light), or nothing when it can.

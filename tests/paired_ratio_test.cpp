@@ -1,0 +1,158 @@
+// The paired-round design, tested by simulation: a clock that drifts while a
+// group is sampled, batches timed in the sampler's order (a shuffled round,
+// then the same round reversed), and the true ratio known. No GL, no time
+// measured: every batch time is computed.
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "measure/group_sampler.hpp"
+#include "measure/statistics.hpp"
+
+using namespace litbench;
+
+namespace {
+
+// A machine whose speed drifts linearly by `drift` over `duration` batches,
+// with log-normal batch noise: the batch of a member costing `cost` taken as
+// batch number t lasts cost * (1 + drift * t / duration) * noise.
+class DriftingClock {
+public:
+    DriftingClock(unsigned seed, double drift, double duration, double sigma)
+        : random_(seed), noise_(0.0, sigma), drift_(drift), duration_(duration) {}
+    double batch(double cost) { return cost * (1.0 + drift_ * static_cast<double>(t_++) / duration_) * noise_(random_); }
+    std::mt19937& random() { return random_; }
+
+private:
+    std::mt19937 random_;
+    std::lognormal_distribution<double> noise_;
+    double drift_, duration_;
+    std::size_t t_ = 0;
+};
+
+// `blocks` blocks of paired rounds over members with `costs`, as the sampler
+// orders them, all in visit `visit`.
+void sample_blocks(DriftingClock& clock, const std::vector<double>& costs, std::size_t blocks, int visit,
+                   std::vector<MemberSamples>& members) {
+    members.resize(costs.size());
+    std::vector<std::size_t> order(costs.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto take = [&](std::size_t i) {
+        members[i].ns_per_frame.push_back(clock.batch(costs[i]));
+        members[i].visit_of.push_back(visit);
+    };
+    for (std::size_t b = 0; b < blocks; ++b) {
+        std::shuffle(order.begin(), order.end(), clock.random());
+        for (std::size_t i : order) take(i);
+        for (auto i = order.rbegin(); i != order.rend(); ++i) take(*i);
+    }
+}
+
+bool covers(const Interval& ci, double truth) { return ci.low <= truth && truth <= ci.high; }
+
+constexpr int simulated_runs = 1000;
+constexpr double true_ratio = 1.05;
+constexpr double drift_over_run = 0.10;
+constexpr double batch_sigma = 0.05;
+
+}  // namespace
+
+TEST(PairedRatio, CoversTheTrueRatioUnderA10PercentDrift) {
+    int covered = 0;
+    for (int run = 0; run < simulated_runs; ++run) {
+        const std::size_t blocks = 20;
+        DriftingClock clock(1000 + run, drift_over_run, 2.0 * 2 * blocks, batch_sigma);
+        std::vector<MemberSamples> members;
+        sample_blocks(clock, {1e6, true_ratio * 1e6}, blocks, 0, members);
+        const BlockRatios ratios = block_ratios(members[1], members[0]);
+        ASSERT_EQ(ratios.ratios.size(), blocks);
+        covered += covers(clustered_median(split_by_cluster(ratios.ratios, ratios.visit_of)).ci, true_ratio);
+    }
+    EXPECT_GE(covered, 0.93 * simulated_runs) << covered << " of " << simulated_runs;
+}
+
+// The old design under the same drift: members sampled interleaved until each
+// stopped on its own, so one stopped after 10 batches and the other went on
+// alone to 88, its tail measured on a slower machine; the ratio came from two
+// independently resampled sets. Its interval misses the truth far too often.
+TEST(PairedRatio, TheUnpairedMethodFailsTheSameTest) {
+    constexpr int runs = simulated_runs / 5;  // each interval is a 2000-fold bootstrap
+    int covered = 0;
+    for (int run = 0; run < runs; ++run) {
+        DriftingClock clock(1000 + run, drift_over_run, 10 * 2 + 78, batch_sigma);
+        std::vector<double> baseline, member;
+        for (int i = 0; i < 88; ++i) {
+            if (i < 10) baseline.push_back(clock.batch(1e6));
+            member.push_back(clock.batch(true_ratio * 1e6));
+        }
+        covered += covers(median_ratio(member, baseline).ci, true_ratio);
+    }
+    EXPECT_LT(covered, 0.80 * runs) << covered << " of " << runs;
+}
+
+// Identical code under drift: the paired interval calls it different about as
+// often as its confidence allows, and no more.
+TEST(PairedRatio, IdenticalMembersAreCalledDifferentAtTheNominalRate) {
+    int different = 0;
+    for (int run = 0; run < simulated_runs; ++run) {
+        DriftingClock clock(5000 + run, drift_over_run, 3.0 * 2 * 15, 0.2);
+        std::vector<MemberSamples> members;
+        sample_blocks(clock, {1e6, 1e6, 2e6}, 15, 0, members);
+        const BlockRatios ratios = block_ratios(members[1], members[0]);
+        different += !covers(clustered_median(split_by_cluster(ratios.ratios, ratios.visit_of)).ci, 1.0);
+    }
+    EXPECT_LE(different, 0.07 * simulated_runs) << different << " of " << simulated_runs;
+}
+
+// Visits that disagree (a layout bias drawn afresh per visit) widen the
+// clustered interval beyond the one that pools the blocks as if independent.
+TEST(PairedRatio, DisagreeingVisitsWidenTheInterval) {
+    DriftingClock clock(7, 0.0, 1.0, 0.01);
+    std::vector<MemberSamples> members;
+    const double biases[] = {0.97, 1.03, 1.00};
+    for (int v = 0; v < 3; ++v) sample_blocks(clock, {1e6, biases[v] * 1e6}, 12, v, members);
+    const BlockRatios ratios = block_ratios(members[1], members[0]);
+    ASSERT_EQ(ratios.ratios.size(), 36u);
+    const Interval pooled = median_confidence_interval(ratios.ratios);
+    const Interval clustered = clustered_median(split_by_cluster(ratios.ratios, ratios.visit_of)).ci;
+    EXPECT_GT(clustered.high - clustered.low, 1.5 * (pooled.high - pooled.low));
+    EXPECT_LE(clustered.low, 0.985);
+    EXPECT_GE(clustered.high, 1.015);
+}
+
+TEST(PairedRatio, BlocksNeverSpanTwoVisits) {
+    MemberSamples a, b;
+    a.ns_per_frame = {1, 1, 1, 2, 2}, a.visit_of = {0, 0, 0, 1, 1};
+    b.ns_per_frame = {1, 1, 1, 1, 1}, b.visit_of = a.visit_of;
+    const BlockRatios r = block_ratios(a, b);
+    ASSERT_EQ(r.ratios.size(), 2u);  // rounds 0-1, then the odd round 2 is left out, then 3-4
+    EXPECT_DOUBLE_EQ(r.ratios[0], 1.0);
+    EXPECT_DOUBLE_EQ(r.ratios[1], 2.0);
+    EXPECT_EQ(r.visit_of, (std::vector<int>{0, 1}));
+}
+
+TEST(PairedRatio, EachVisitGetsItsShareOfTheBudget) {
+    SamplingSettings s;
+    s.stopping = {.max_noise = 0.02, .min_samples = 10, .timeout_s = 1.2};
+    s.visits = 4;
+    const StoppingSettings v = visit_stopping(s);
+    EXPECT_DOUBLE_EQ(v.max_noise, 0.04);
+    EXPECT_DOUBLE_EQ(v.timeout_s, 0.3);
+    EXPECT_EQ(v.min_samples, median_ci_min_samples());  // 10 / 4 rounds up to 3, below what an interval needs
+    s.visits = 1;
+    EXPECT_EQ(visit_stopping(s).min_samples, 10u);
+}
+
+TEST(ClusteredStatistics, MalformedClustersAreInputErrors) {
+    const std::vector<double> values{1, 2, 3};
+    EXPECT_THROW(split_by_cluster(values, std::vector<int>{0, 1}), InputError);
+    EXPECT_THROW(split_by_cluster(values, std::vector<int>{0, -1, 0}), InputError);
+    EXPECT_THROW(clustered_median(Clusters{}), InputError);
+    EXPECT_THROW(clustered_median_ratio(Clusters{{1, 2}}, Clusters{{0, 0}}), InputError);
+    EXPECT_EQ(split_by_cluster(values, std::vector<int>{2, 0, 2}).size(), 2u);  // the empty cluster 1 is dropped
+}
