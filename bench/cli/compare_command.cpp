@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "report/python_script.hpp"
 #include "results/compare_runs.hpp"
@@ -28,6 +30,38 @@ int chart_comparison(const CommonOptions& common, const std::string& before, con
     return code;
 }
 
+// Judging on ratios cancels the machine; its movement is still worth knowing.
+void print_machine_movement(const RunComparison& cmp) {
+    if (cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) {
+        fmt::print("basis: baseline = ratio to the group's baseline, anchor = relative to the anchor workload, time = absolute\n");
+        return;
+    }
+    fmt::print("machine: the anchor took {:.3f} ms before and {:.3f} ms after (x{:.3f}){}\n", cmp.anchor_before_ns * 1e-6,
+               cmp.anchor_after_ns * 1e-6, cmp.anchor_after_ns / cmp.anchor_before_ns,
+               cmp.anchors_match ? "" : "; the anchors differ, so no verdict used them");
+}
+
+void write_comparison_json(const std::string& path, const RunComparison& cmp) {
+    nlohmann::json benchmarks = nlohmann::json::array();
+    for (const auto& c : cmp.common)
+        benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
+                              {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
+                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}});
+    const nlohmann::json j = {{"benchmarks", benchmarks},
+                              {"only_before", cmp.only_before},
+                              {"only_after", cmp.only_after},
+                              {"anchor", {{"before_ns", cmp.anchor_before_ns}, {"after_ns", cmp.anchor_after_ns}, {"match", cmp.anchors_match}}}};
+    if (path == "-") {
+        fmt::print("{}\n", j.dump(1));
+        return;
+    }
+    write_atomically(path, [&](const std::filesystem::path& temporary) {
+        std::ofstream out(temporary);
+        out << j.dump(1) << '\n';
+        if (!out.flush()) throw InputError(fmt::format("{}: cannot write", path));
+    });
+}
+
 }  // namespace
 
 Command add_compare(CLI::App& app, const CommonOptions& common) {
@@ -36,12 +70,14 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
         std::string before, after;
         CompareSettings settings;
         bool chart = false;
+        std::string json;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("BEFORE", o->before, "results folder or results.json")->required();
     sub->add_option("AFTER", o->after, "results folder or results.json")->required();
     sub->add_option("--floor", o->settings.effect_floor, "smallest relative change worth a verdict")->capture_default_str();
     sub->add_option("--alpha", o->settings.alpha, "significance level of the rank test")->capture_default_str();
+    sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
     sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");
     return {sub, [o, &common] {
                 const RunResults before = read_results(o->before), after = read_results(o->after);
@@ -50,17 +86,19 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                                after.context.value("gl_renderer", "?"));
                 const RunComparison cmp = compare_runs(before, after, o->settings);
                 if (cmp.common.empty()) throw InputError("the two runs share no benchmark");
-                Table table({"benchmark", "before ms", "after ms", "ratio", "95% CI", "U-test p", "verdict"});
+                Table table({"benchmark", "before ms", "after ms", "basis", "ratio", "95% CI", "U-test p", "verdict"});
                 bool slower = false;
                 for (const auto& c : cmp.common) {
-                    table.add({c.id, fmt::format("{:.3f}", c.before_ns * 1e-6), fmt::format("{:.3f}", c.after_ns * 1e-6),
+                    table.add({c.id, fmt::format("{:.3f}", c.before_ns * 1e-6), fmt::format("{:.3f}", c.after_ns * 1e-6), to_string(c.basis),
                                fmt::format("{:.3f}", c.ratio.value), fmt::format("[{:.3f}, {:.3f}]", c.ratio.ci.low, c.ratio.ci.high),
                                fmt::format("{:.3g}", c.test.p_value), to_string(c.verdict)});
                     slower |= c.verdict == Verdict::slower;
                 }
                 table.print();
+                print_machine_movement(cmp);
                 for (const auto& id : cmp.only_before) fmt::print("only in {}: {}\n", o->before, id);
                 for (const auto& id : cmp.only_after) fmt::print("only in {}: {}\n", o->after, id);
+                if (!o->json.empty()) write_comparison_json(o->json, cmp);
                 const int verdict = slower ? 1 : 0;
                 return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after)) : verdict;
             }};

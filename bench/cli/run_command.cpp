@@ -122,7 +122,7 @@ int run(const CommonOptions& common, const RunOptions& o) {
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
     const SweepOptions sweep_opts = sweep_options(o);
-    GlContext context({.device = common.device});
+    GlContext context({.device = common.device, .synchronous_debug_output = false});
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
     if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --axis and --shard");

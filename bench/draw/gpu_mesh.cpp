@@ -23,9 +23,10 @@ GpuMesh::GpuMesh(const Mesh& mesh)
     glBindVertexArray(0);
 }
 
-void GpuMesh::draw() const {
+void GpuMesh::draw(int instances) const {
     glBindVertexArray(vao_.id());
-    glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    if (instances == 1) glDrawElements(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr);
+    else glDrawElementsInstanced(GL_TRIANGLES, index_count_, GL_UNSIGNED_INT, nullptr, instances);
 }
 
 }  // namespace litbench

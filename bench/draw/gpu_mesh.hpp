@@ -9,7 +9,9 @@ namespace litbench {
 class GpuMesh {
 public:
     explicit GpuMesh(const Mesh& mesh);
-    void draw() const;
+    // `instances` > 1 draws the mesh that many times in one call, each copy on
+    // the same pixels: GPU work grows, submission does not.
+    void draw(int instances = 1) const;
 
 private:
     GlVertexArray vao_;

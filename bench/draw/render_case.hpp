@@ -52,6 +52,8 @@ public:
     void draw_frame() const { renderer_->draw_frame(); }
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;
+    void set_draws_per_frame(int draws) { renderer_->set_draws_per_frame(draws); }
+    int draws_per_frame() const { return renderer_->draws_per_frame(); }
     const PreparedCase& prepared() const { return *prepared_; }
     std::size_t dropped_lights() const { return renderer_->dropped_lights(); }
     Image read() const;  // also turns pending GL errors into a DeviceError

@@ -58,13 +58,14 @@ void SceneRenderer::draw_frame() const {
     const glm::vec3 c = scene_->spec.clear_color;
     glClearColor(c.r, c.g, c.b, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDepthFunc(draws_per_frame_ > 1 ? GL_LEQUAL : GL_LESS);
     glUseProgram(program_->id());
     if (program_->constants_owner() != this) set_constants();
     lights_.bind();
     for (std::size_t i = 0; i < meshes_.size(); ++i) {
         if (!mesh_lights_.empty()) mesh_lights_[i].bind();
         set_mesh_uniforms(*program_, scene_->meshes[i]);
-        meshes_[i].draw();
+        meshes_[i].draw(draws_per_frame_);
     }
 }
 

@@ -18,6 +18,11 @@ public:
 
     // Clears and draws every mesh; no synchronisation (the caller times it).
     void draw_frame() const;
+    // Each mesh drawn `draws` times per frame, the copies on the same depth
+    // (GL_LEQUAL), so the image is unchanged: how a CPU-bound case is made
+    // GPU-bound under a GPU timer.
+    void set_draws_per_frame(int draws) { draws_per_frame_ = draws; }
+    int draws_per_frame() const { return draws_per_frame_; }
     const ShaderProgram& program() const { return *program_; }
     // Lights culled over all draws of a frame (variants with [lights] cull = true).
     std::size_t dropped_lights() const { return dropped_lights_; }
@@ -30,6 +35,7 @@ private:
     LightUpload lights_;
     std::vector<LightUpload> mesh_lights_;  // per draw, when culling
     std::size_t dropped_lights_ = 0;
+    int draws_per_frame_ = 1;
 };
 
 }  // namespace litbench

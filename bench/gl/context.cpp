@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <mutex>
 #include <optional>
 
 #include <epoxy/egl.h>
@@ -71,14 +72,21 @@ std::string gl_string(GLenum name) {
     return text ? text : "";
 }
 
+// Asynchronous debug output may call back from a driver thread.
+struct PendingErrors {
+    std::mutex mutex;
+    std::vector<std::string> messages;
+};
+
 void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint, GLenum, GLsizei, const GLchar* message,
                                  const void* user) {
     // Compile errors are reported by ShaderProgram against the original files.
     if (type != GL_DEBUG_TYPE_ERROR || source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     // Mesa and NVIDIA both name the offending entry point in the message.
     fmt::print(stderr, "GL error: {}\n", message);
-    auto* pending = static_cast<std::vector<std::string>*>(const_cast<void*>(user));
-    pending->emplace_back(message);
+    auto* pending = static_cast<PendingErrors*>(const_cast<void*>(user));
+    const std::lock_guard lock(pending->mutex);
+    pending->messages.emplace_back(message);
 }
 
 }  // namespace
@@ -86,7 +94,7 @@ void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint, GLenum, GLs
 struct GlContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
-    std::vector<std::string> pending_errors;
+    PendingErrors pending_errors;
     // An adopted context outlives this object: the callback must not keep
     // pointing at pending_errors once it is gone.
     bool adopted_with_callback = false;
@@ -154,10 +162,13 @@ struct GlContext::Impl {
             throw DeviceError(fmt::format("eglMakeCurrent without a surface failed (EGL error 0x{:x})", eglGetError()));
     }
 
-    void enable_debug_output() {
+    void enable_debug_output(bool synchronous) {
         glEnable(GL_DEBUG_OUTPUT);
-        // Synchronous, so the message is printed while the offending call is on the stack.
-        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        // Synchronous, the message is printed while the offending call is on
+        // the stack; but a driver may turn off its threading for it, so the
+        // measuring context leaves it off.
+        if (synchronous) glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+        else glDisable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
         glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_FALSE);
         glDebugMessageControl(GL_DONT_CARE, GL_DEBUG_TYPE_ERROR, GL_DONT_CARE, 0, nullptr, GL_TRUE);
         glDebugMessageCallback(on_debug_message, &pending_errors);
@@ -225,7 +236,7 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
         info_.device_name = "surfaceless";
     }
     impl_->create_context(options.debug_output);
-    if (options.debug_output) impl_->enable_debug_output();
+    if (options.debug_output) impl_->enable_debug_output(options.synchronous_debug_output);
     read_info();
     throw_pending_errors("context creation");
 }
@@ -243,7 +254,7 @@ GlContext::GlContext(Adopt, const std::string& platform, bool debug_output) : im
         throw InputError(fmt::format("no OpenGL 4.3+ core context from {}; it gave OpenGL {} ({})", platform,
                                      info_.version, info_.renderer));
     if (debug_output) {
-        impl_->enable_debug_output();
+        impl_->enable_debug_output(true);
         impl_->adopted_with_callback = true;
     }
     throw_pending_errors("adopting the " + platform + " context");
@@ -265,10 +276,12 @@ void GlContext::read_info() {
 GlContext::~GlContext() = default;
 
 void GlContext::throw_pending_errors(const std::string& stage) {
-    if (impl_->pending_errors.empty()) return;
+    const std::lock_guard lock(impl_->pending_errors.mutex);
+    auto& pending = impl_->pending_errors.messages;
+    if (pending.empty()) return;
     std::string all;
-    for (const auto& e : impl_->pending_errors) all += "\n  " + e;
-    impl_->pending_errors.clear();
+    for (const auto& e : pending) all += "\n  " + e;
+    pending.clear();
     throw DeviceError(fmt::format("GL errors during {}:{}", stage, all));
 }
 

@@ -46,6 +46,7 @@ struct ContextOptions {
     // renderer.
     std::string device;
     bool debug_output = true;
+    bool synchronous_debug_output = true;  // run turns it off: see enable_debug_output
 };
 
 class GlContext {

@@ -46,6 +46,9 @@ void write_image(const std::filesystem::path& file, const Image& image) {
     buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
     buffer.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
     buffer.specmod().attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
+    // zlib's fastest level: a run writes three images per case, and the
+    // default level took 0.2 s per 800x600 PNG for files only 29% smaller.
+    if (ext == ".png") buffer.specmod().attribute("png:compressionLevel", 1);
     write_atomically(file, [&](const std::filesystem::path& temporary) {
         if (!buffer.write(temporary.string()))
             throw InputError(fmt::format("{}: cannot write image: {}", file.string(), buffer.geterror()));

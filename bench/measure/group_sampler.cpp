@@ -99,17 +99,12 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     const int visit = visits_done();
     std::vector<VisitMember> members;
     for (std::size_t i = 0; i < renderers.size(); ++i) {
-        MemberSamples& out = samples_.members[i];
-        const auto warm_start = steady::now();
-        const std::vector<double> warm = warm_up(*renderers[i], settings_);
-        out.warmup_s += seconds_since(warm_start);
-        out.warmup_batches += static_cast<int>(warm.size());
-        if (out.frames_per_sample == 0) {
-            const double frame_ns = *std::ranges::min_element(warm);
-            out.frames_per_sample = std::max(1, static_cast<int>(std::ceil(settings_.sample_target_s * 1e9 / frame_ns)));
-        }
-        members.push_back({renderers[i], &out, mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size),
-                           &pooled_[i], {}, 0});
+        // Later visits do not warm up: their renderers are new, but the
+        // program's first-use costs were paid in the first visit, and the
+        // caller's first frame on the fresh buffers and targets faulted them in.
+        if (samples_.members[i].frames_per_sample == 0) calibrate(i, *renderers[i]);
+        members.push_back({renderers[i], &samples_.members[i],
+                           mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size), &pooled_[i], {}, 0});
     }
     const std::size_t visit_start = samples_.members.front().ns_per_frame.size();
     StoppingRule rule(visit_stopping(settings_));
@@ -163,6 +158,18 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     samples_.visit_decisions.push_back(decision);
 }
 
+// Warms member i up and sizes its batches to the sample target; the anchor
+// only normalises, and half-length batches halve what it costs the group.
+void GroupSampler::calibrate(std::size_t i, const CaseRenderer& renderer) {
+    MemberSamples& out = samples_.members[i];
+    const auto start = steady::now();
+    const std::vector<double> warm = warm_up(renderer, settings_);
+    out.warmup_s += seconds_since(start);
+    out.warmup_batches += static_cast<int>(warm.size());
+    const double target_s = settings_.sample_target_s * (i < compared_ ? 1.0 : 0.5);
+    out.frames_per_sample = std::max(1, static_cast<int>(std::ceil(target_s * 1e9 / *std::ranges::min_element(warm))));
+}
+
 // What steers member i in the block starting at round `first`: its ratio to
 // the baseline, or for the baseline of a group (and the anchor) its two batch times.
 std::vector<double> GroupSampler::steering_values(std::size_t i, std::size_t first) const {
@@ -181,17 +188,24 @@ bool warmed_up(const std::vector<double>& frame_ns) {
     return frame_ns[frame_ns.size() - 1] <= stable_within * fastest && frame_ns[frame_ns.size() - 2] <= stable_within * fastest;
 }
 
+namespace {
+
+double fenced_frame_ns(const CaseRenderer& renderer) {
+    glFinish();
+    const auto start = steady::now();
+    renderer.draw_batch(1);
+    glFinish();
+    return seconds_since(start) * 1e9;
+}
+
+}  // namespace
+
 std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings& settings) {
     std::vector<double> frame_ns;
     const auto start = steady::now();
     while (!warmed_up(frame_ns) && static_cast<int>(frame_ns.size()) < settings.warmup_max_batches &&
-           seconds_since(start) < settings.warmup_max_s) {
-        glFinish();
-        const auto t0 = steady::now();
-        renderer.draw_batch(1);
-        glFinish();
-        frame_ns.push_back(seconds_since(t0) * 1e9);
-    }
+           seconds_since(start) < settings.warmup_max_s)
+        frame_ns.push_back(fenced_frame_ns(renderer));
     return frame_ns;
 }
 

@@ -25,8 +25,10 @@ class CaseRenderer;
 struct SamplingSettings {
     StoppingSettings stopping;  // for the whole measurement; split over the visits
     double sample_target_s = 0.01;  // one batch lasts at least this long
-    double warmup_max_s = 2.0;
-    int warmup_max_batches = 30;
+    // Warm-up caps: the paired rounds' medians shrug off a slow first block,
+    // so warming up need not chase every last first-use cost.
+    double warmup_max_s = 0.5;
+    int warmup_max_batches = 10;
     std::uint32_t seed = 1;  // the shuffle: reproducible orders
     int visits = 1;
 };
@@ -74,6 +76,7 @@ public:
     int visits_done() const { return static_cast<int>(samples_.visit_decisions.size()); }
 
 private:
+    void calibrate(std::size_t member, const CaseRenderer& renderer);
     std::vector<double> steering_values(std::size_t member, std::size_t first_round) const;
 
     std::size_t compared_, baseline_;

@@ -18,6 +18,7 @@
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
 #include "measure/statistics.hpp"
+#include "measure/timer_calibration.hpp"
 #include "reference/reference_cache.hpp"
 
 namespace litbench {
@@ -61,6 +62,12 @@ std::string copy_id(const std::string& id) {
 
 Estimate clustered(const std::vector<double>& values, const std::vector<int>& visits) {
     return clustered_median(split_by_cluster(values, visits));
+}
+
+// Times per frame of `draws` scene draws, as times per scene draw.
+MemberSamples per_scene_draw(MemberSamples m, int draws) {
+    for (double& x : m.ns_per_frame) x /= draws;
+    return m;
 }
 
 void fill_statistics(CaseResult& r, const MemberSamples& m) {
@@ -121,6 +128,8 @@ struct SweepRunner::Group {
     std::string id;
     std::vector<GroupMember> members;
     std::size_t baseline = 0;
+    TimerDecision clock;  // decided on its first visit
+    int draws_per_frame = 1;
     std::unique_ptr<CaseRenderer> anchor;  // this visit's
     std::unique_ptr<GroupSampler> sampler;
 };
@@ -171,13 +180,26 @@ void SweepRunner::decide_timer(int width, int height) {
     std::ifstream scene(anchor_spec_.scene.file, std::ios::binary);
     anchor_hash_ = fmt::format("{:016x}", fnv1a_64(fmt::format("{}\x1f{}x{}\x1f{}", source_hash(anchor_->sources), width, height,
                                                                std::string(std::istreambuf_iterator<char>(scene), {}))));
-    const CaseRenderer anchor(*context_, *anchor_, programs_.get());
-    const std::vector<double> warm = warm_up(anchor, settings_.sampling);
-    const double frame_ns = *std::ranges::min_element(warm);
-    const int frames = std::max(1, static_cast<int>(std::ceil(settings_.sampling.sample_target_s * 1e9 / frame_ns)));
-    timer_ = decide_timer_mode(run_timer_trials([&](int n) { anchor.draw_batch(n); }, frames, 3));
+    timer_ = calibrate_timer(*paths_, width, height, settings_.sampling.sample_target_s).decision;
     timer_decided_ = true;
     accounting_.timer_check_s += seconds_since(check_start);
+}
+
+// On a group's first visit under a GPU timer: every member's own frame must
+// agree with it, and a CPU-bound member makes the whole group draw each mesh
+// several times per frame (the same for all, so the ratios stay comparable).
+void SweepRunner::decide_group_clock(Group& group) const {
+    group.clock = timer_;
+    if (timer_.mode == TimerMode::wall) return;
+    std::vector<std::vector<TimerTrial>> trials;
+    std::vector<MemberTiming> timings;
+    for (const GroupMember& m : group.members) {
+        timings.push_back(time_member(*m.renderer, timer_.mode, settings_.sampling.sample_target_s));
+        trials.push_back(timings.back().trials);
+    }
+    group.clock = group_clock(timer_, trials);
+    for (const MemberTiming& t : timings)
+        group.draws_per_frame = std::max(group.draws_per_frame, draws_per_frame_for(group.clock.mode, t.submit_ns, t.timed_ns_per_frame()));
 }
 
 void SweepRunner::visit(Group& group) {
@@ -190,11 +212,17 @@ void SweepRunner::visit(Group& group) {
         if (first) m.compile_s = seconds_since(start);
         accounting_.compile_s += seconds_since(start);
     }
+    if (first) {
+        const auto check_start = steady::now();
+        decide_group_clock(group);
+        accounting_.timer_check_s += seconds_since(check_start);
+    }
+    for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.draws_per_frame);
     group.anchor = std::make_unique<CaseRenderer>(*context_, *anchor_, programs_.get());
     std::vector<const CaseRenderer*> renderers;
     for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
     renderers.push_back(group.anchor.get());
-    group.sampler->visit(renderers, timer_.mode);
+    group.sampler->visit(renderers, group.clock.mode);
     const MemberSamples& anchor = group.sampler->samples().members.back();
     std::vector<double> visit_samples;
     for (std::size_t i = 0; i < anchor.ns_per_frame.size(); ++i)
@@ -224,16 +252,19 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.axes = m.sweep_case.axes;
         r.width = m.prepared->request.width;
         r.height = m.prepared->request.height;
-        r.clock = to_string(timer_.mode);
+        r.clock = to_string(group.clock.mode);
+        r.draws_per_frame = group.draws_per_frame;
         r.compile_s = m.compile_s;
         r.measured_at = now_iso8601();
         r.visits = group.sampler->visits_done();
         r.source_hash = source_hash(m.prepared->sources);
         r.aa_copy = m.aa_copy;
         r.stop_reason = to_string(stop);
-        fill_statistics(r, samples.members[i]);
+        const MemberSamples member = per_scene_draw(samples.members[i], group.draws_per_frame);
+        fill_statistics(r, member);
         const bool is_baseline = i == group.baseline;
-        fill_ratios(r, samples.members[i], is_baseline ? nullptr : &samples.members[group.baseline], samples.members.back());
+        const MemberSamples baseline_member = per_scene_draw(samples.members[group.baseline], group.draws_per_frame);
+        fill_ratios(r, member, is_baseline ? nullptr : &baseline_member, samples.members.back());
         // The statistic that steered sampling is the one held to --max-noise.
         r.noisy = (is_baseline || group.members.size() == 1 ? r.noise : r.ratio_noise) > max_noise;
 
@@ -241,7 +272,7 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         accounting_.measured_s += cpu.elapsed_s;
         r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
         r.cpu_iterations = cpu.iterations;
-        r.cpu_bound = is_cpu_bound(timer_.mode, r.submit_ns, r.median_ns);
+        r.cpu_bound = is_cpu_bound(group.clock.mode, r.submit_ns, r.median_ns);
 
         if (settings_.reference || !settings_.images.empty()) {
             const auto reference_start = steady::now();

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "measure/group_sampler.hpp"
+#include "measure/statistics.hpp"
 #include "measure/timer_mode.hpp"
 #include "results/result_cache.hpp"
 #include "results/run_results.hpp"
@@ -74,6 +75,7 @@ private:
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
+    void decide_group_clock(Group& group) const;
     void visit(Group& group);
     std::vector<CaseResult> finish(Group& group);
 

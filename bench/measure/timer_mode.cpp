@@ -70,7 +70,7 @@ void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode) {
     }
 }
 
-std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats) {
+std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats, const std::vector<TimerMode>& modes) {
     using clock = std::chrono::steady_clock;
     std::vector<TimerTrial> trials;
     const GlQuery query = generate<GlQuery>(glGenQueries);
@@ -81,7 +81,7 @@ std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int
     GLuint64 discarded = 0;
     glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &discarded);
     for (int r = 0; r < repeats; ++r)
-        for (TimerMode mode : timed_modes) {
+        for (TimerMode mode : modes) {
             glFinish();
             const auto start = clock::now();
             glBeginQuery(GL_TIME_ELAPSED, query.id());

@@ -1,7 +1,7 @@
 #pragma once
 // Which bracketing makes GL_TIME_ELAPSED agree with the wall clock on this
 // device. llvmpipe defers rasterisation to glFlush, so a plain query around
-// the draws reports about 1/250 of the real time (REFERENCE.md section 1);
+// the draws reports about 1/250 of the real time (docs/driver-behaviour.md);
 // tiled GPUs defer the same way. A timer is only trusted after it agreed.
 #include <functional>
 #include <string>
@@ -53,6 +53,8 @@ bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame);
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode);
 
 // `repeats` batches of `frames` frames per mode, each fenced by glFinish.
-std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats);
+std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats,
+                                         const std::vector<TimerMode>& modes = {TimerMode::plain, TimerMode::flush,
+                                                                                TimerMode::flush_each_frame});
 
 }  // namespace litbench

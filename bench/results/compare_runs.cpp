@@ -26,23 +26,90 @@ Verdict judge(const Ratio& ratio, const RankTest& test, const CompareSettings& s
     return small && tight ? Verdict::same : Verdict::unsure;
 }
 
+namespace {
+
+struct RunView {
+    const RunResults* run;
+    std::map<std::string, const CaseResult*> by_id;
+    explicit RunView(const RunResults& r) : run(&r) {
+        for (const auto& c : r.cases) by_id[c.id] = &c;
+    }
+    const CaseResult* find(const std::string& id) const {
+        const auto it = by_id.find(id);
+        return it == by_id.end() ? nullptr : it->second;
+    }
+};
+
+std::string anchor_hash(const RunResults& r) {
+    const auto& a = r.context.value("anchor", nlohmann::json::object());
+    return a.is_object() ? a.value("hash", "") : "";
+}
+
+double anchor_median(const RunResults& r) {
+    const auto& a = r.context.value("anchor", nlohmann::json::object());
+    return a.is_object() ? a.value("median_ns", 0.0) : 0.0;
+}
+
+bool baseline_unchanged(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
+    if (a.id == a.baseline || a.baseline != b.baseline || a.ratio_blocks.empty() || b.ratio_blocks.empty()) return false;
+    const CaseResult* base_before = before.find(b.baseline);
+    const CaseResult* base_after = after.find(a.baseline);
+    return base_before && base_after && !base_before->source_hash.empty() && base_before->source_hash == base_after->source_hash;
+}
+
+Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after, bool anchors_match) {
+    if (baseline_unchanged(b, a, before, after)) return Basis::baseline;
+    if (anchors_match && !a.anchor_blocks.empty() && !b.anchor_blocks.empty()) return Basis::anchor;
+    return Basis::time;
+}
+
+// A case's series on `basis`, split by visit (one cluster for older results without visits).
+Clusters series(const CaseResult& c, Basis basis) {
+    const auto& values = basis == Basis::baseline ? c.ratio_blocks : basis == Basis::anchor ? c.anchor_blocks : c.samples_ns;
+    const auto& visits = basis == Basis::time ? c.sample_visits : c.block_visits;
+    if (visits.size() != values.size()) return {values};
+    return split_by_cluster(values, visits);
+}
+
+std::vector<double> pooled(const Clusters& clusters) {
+    std::vector<double> all;
+    for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
+    return all;
+}
+
+}  // namespace
+
+const char* to_string(Basis basis) {
+    switch (basis) {
+        case Basis::baseline: return "baseline";
+        case Basis::anchor: return "anchor";
+        case Basis::time: return "time";
+    }
+    return "?";
+}
+
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings) {
-    std::map<std::string, const CaseResult*> earlier;
-    for (const auto& c : before.cases) earlier[c.id] = &c;
+    const RunView earlier(before), later(after);
     RunComparison out;
+    out.anchor_before_ns = anchor_median(before);
+    out.anchor_after_ns = anchor_median(after);
+    out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
     for (const auto& c : after.cases) {
-        const auto it = earlier.find(c.id);
-        if (it == earlier.end()) {
+        const CaseResult* b = earlier.find(c.id);
+        if (!b) {
             out.only_after.push_back(c.id);
             continue;
         }
-        const CaseResult& b = *it->second;
-        BenchmarkComparison cmp{c.id, b.median_ns, c.median_ns, median_ratio(c.samples_ns, b.samples_ns), mann_whitney_u(c.samples_ns, b.samples_ns)};
+        BenchmarkComparison cmp{.id = c.id, .before_ns = b->median_ns, .after_ns = c.median_ns};
+        cmp.basis = basis_of(*b, c, earlier, later, out.anchors_match);
+        const Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
+        cmp.ratio = clustered_median_ratio(a_series, b_series);
+        cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         cmp.verdict = judge(cmp.ratio, cmp.test, settings);
         out.common.push_back(cmp);
-        earlier.erase(it);
     }
-    for (const auto& [id, c] : earlier) out.only_before.push_back(id);
+    for (const auto& c : before.cases)
+        if (!later.find(c.id)) out.only_before.push_back(c.id);
     return out;
 }
 

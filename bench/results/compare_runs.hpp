@@ -1,8 +1,18 @@
 #pragma once
 // Two runs, benchmark by benchmark: the ratio of medians with a bootstrap CI,
-// a Mann-Whitney U test on the samples, and a verdict that needs both
-// significance and an effect above the floor (nvbench's compare has no test;
-// Google Benchmark's has no effect size).
+// a Mann-Whitney U test, and a verdict that needs both significance and an
+// effect above the floor (nvbench's compare has no test; Google Benchmark's
+// has no effect size).
+//
+// Absolute times move between runs on a shared machine (7% to 55% here,
+// every member of a group together), so a case is judged on the steadiest
+// basis both runs support, in this order:
+//   baseline  its ratio to its group's baseline, when the baseline's GLSL is
+//             unchanged between the runs: paired rounds cancel the machine;
+//   anchor    its time relative to the anchor workload measured in the same
+//             rounds, when both runs have byte-identical anchors;
+//   time      its absolute time (older results, or anchors that differ).
+// Each series is resampled over its visits, then its blocks (clustered_median_ratio).
 #include <string>
 #include <vector>
 
@@ -14,6 +24,9 @@ namespace litbench {
 enum class Verdict { same, faster, slower, unsure };
 const char* to_string(Verdict verdict);
 
+enum class Basis { baseline, anchor, time };
+const char* to_string(Basis basis);
+
 struct CompareSettings {
     double effect_floor = 0.02;  // changes under 2% are never FASTER or SLOWER
     double alpha = 0.05;
@@ -22,14 +35,19 @@ struct CompareSettings {
 struct BenchmarkComparison {
     std::string id;
     double before_ns = 0, after_ns = 0;
-    Ratio ratio;  // after / before
+    Ratio ratio;  // after / before, on `basis`
     RankTest test;
+    Basis basis = Basis::time;
     Verdict verdict = Verdict::unsure;
 };
 
 struct RunComparison {
     std::vector<BenchmarkComparison> common;
     std::vector<std::string> only_before, only_after;
+    // How far the machine itself moved: the anchor's median time in each run
+    // (0 where a run has none), and whether the anchors are the same workload.
+    double anchor_before_ns = 0, anchor_after_ns = 0;
+    bool anchors_match = false;
 };
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);

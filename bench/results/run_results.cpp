@@ -72,6 +72,7 @@ json aggregate_entry(const CaseResult& c) {
     for (const auto& f : int_fields) e[f.key] = c.*f.member;
     for (const auto& f : bool_fields) e[f.key] = c.*f.member;
     e["visits"] = c.visits;
+    e["draws_per_frame"] = c.draws_per_frame;
     e["source_hash"] = c.source_hash;
     for (const auto& f : paired_number_fields) e[f.key] = finite_or_null(c.*f.member);
     for (const auto& f : paired_series_fields) e[f.key] = c.*f.member;
@@ -110,6 +111,7 @@ CaseResult case_from(const json& e, const std::string& where) {
     for (const auto& f : bool_fields) c.*f.member = field<bool>(e, f.key, where);
     if (e.contains("visits")) {
         c.visits = field<int>(e, "visits", where);
+        c.draws_per_frame = field<int>(e, "draws_per_frame", where);
         c.source_hash = field<std::string>(e, "source_hash", where);
         for (const auto& f : paired_number_fields) c.*f.member = number_or_inf(e, f.key, where);
         for (const auto& f : paired_series_fields) c.*f.member = field<std::vector<double>>(e, f.key, where);

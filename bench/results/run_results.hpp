@@ -51,6 +51,7 @@ struct CaseResult {
     std::string source_hash;  // of the assembled GLSL: tells compare whether a baseline changed
     bool aa_copy = false;     // a byte-identical copy of the group's baseline (run --aa)
     bool cpu_bound = false;   // submitting a frame costs most of what the GPU timer measured
+    int draws_per_frame = 1;  // each mesh drawn this many times per frame to make the GPU's work dominate; times are per draw
 
     // Against the float64 reference.
     double ref_max_abs = 0, ref_p99_abs = 0, ref_mean_abs = 0, ref_psnr_db = 0;

@@ -1,0 +1,132 @@
+#include "measure/timer_calibration.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/core.h>
+
+#include "draw/render_case.hpp"
+#include "measure/statistics.hpp"
+#include "program/program.hpp"
+#include "target/render_target.hpp"
+
+namespace litbench {
+namespace {
+
+using steady = std::chrono::steady_clock;
+
+double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
+
+constexpr double agree_low = 0.85, agree_high = 1.10;
+constexpr int max_iterations = 1 << 20;
+constexpr double ramp_s = 1.0;
+constexpr int max_draws_per_frame = 16;
+
+// A full-screen triangle whose fragment shader loops `iterations` times.
+class CalibrationPass {
+public:
+    CalibrationPass(const DataPaths& paths, int width, int height)
+        : program_({assemble_source(paths.shaders(), "present.vert", {}, {}), assemble_source(paths.shaders(), "calibration.frag", {}, {})}),
+          target_(width, height),
+          vertex_array_(generate<GlVertexArray>(glGenVertexArrays)) {}
+
+    void set_iterations(int n) const { glProgramUniform1i(program_.id(), program_.uniform("Iterations").location, n); }
+    void draw(int frames) const {
+        target_.bind();
+        glDisable(GL_DEPTH_TEST);
+        glUseProgram(program_.id());
+        glBindVertexArray(vertex_array_.id());
+        for (int i = 0; i < frames; ++i) glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    double fenced_frame_ns() const {
+        glFinish();
+        const auto start = steady::now();
+        draw(1);
+        glFinish();
+        return seconds_since(start) * 1e9;
+    }
+
+private:
+    ShaderProgram program_;
+    RenderTarget target_;
+    GlVertexArray vertex_array_;
+};
+
+double median_agreement(const std::vector<TimerTrial>& trials) {
+    std::vector<double> ratios;
+    for (const TimerTrial& t : trials)
+        if (t.wall_ns > 0) ratios.push_back(t.gpu_ns / t.wall_ns);
+    return ratios.empty() ? 0 : median(ratios);
+}
+
+}  // namespace
+
+bool grew_with_cost(double wall_ns, double doubled_wall_ns) {
+    constexpr double least_growth = 1.6, least_wall_ns = 1e6;
+    return wall_ns >= least_wall_ns && doubled_wall_ns >= least_growth * wall_ns;
+}
+
+TimerCalibration calibrate_timer(const DataPaths& paths, int width, int height, double sample_target_s) {
+    const auto start = steady::now();
+    const CalibrationPass pass(paths, width, height);
+    TimerCalibration out;
+    int n = 8;
+    pass.set_iterations(n);
+    double wall = pass.fenced_frame_ns();
+    while (n < max_iterations) {
+        pass.set_iterations(2 * n);
+        const double doubled = pass.fenced_frame_ns();
+        n *= 2;
+        const bool grew = grew_with_cost(wall, doubled);
+        wall = doubled;
+        if (grew) break;
+    }
+    out.iterations = n;
+    out.frame_ns = wall;
+    while (seconds_since(start) < ramp_s) pass.draw(1), glFinish();
+    out.ramp_s = seconds_since(start);
+    const int frames = std::max(1, static_cast<int>(std::ceil(sample_target_s * 1e9 / wall)));
+    out.decision = decide_timer_mode(run_timer_trials([&](int f) { pass.draw(f); }, frames, 3));
+    out.decision.reason += fmt::format("; on a pass GPU-bound by construction ({} iterations per pixel, {:.2f} ms a frame)", n, wall * 1e-6);
+    return out;
+}
+
+TimerDecision group_clock(const TimerDecision& device, const std::vector<std::vector<TimerTrial>>& member_trials) {
+    if (device.mode == TimerMode::wall) return device;
+    for (const auto& trials : member_trials) {
+        const double agreement = median_agreement(trials);
+        if (agreement < agree_low || agreement > agree_high)
+            return {.mode = TimerMode::wall,
+                    .agreement = 1,
+                    .reason = fmt::format("the device's timer ({}) covers {:.3f} of a member's frame; this group is timed on the wall clock",
+                                          to_string(device.mode), agreement)};
+    }
+    return device;
+}
+
+int draws_per_frame_for(TimerMode mode, double submit_ns, double timed_ns_per_frame) {
+    if (!is_cpu_bound(mode, submit_ns, timed_ns_per_frame) || !(timed_ns_per_frame > 0)) return 1;
+    return std::min(max_draws_per_frame, static_cast<int>(std::ceil(2 * submit_ns / timed_ns_per_frame)));
+}
+
+double MemberTiming::timed_ns_per_frame() const {
+    std::vector<double> per_frame;
+    for (const TimerTrial& t : trials) per_frame.push_back(t.gpu_ns / frames);
+    return per_frame.empty() ? 0 : median(per_frame);
+}
+
+MemberTiming time_member(const CaseRenderer& renderer, TimerMode mode, double sample_target_s) {
+    MemberTiming out;
+    glFinish();
+    auto start = steady::now();
+    renderer.draw_batch(1);
+    out.submit_ns = seconds_since(start) * 1e9;
+    glFinish();
+    const double frame_ns = std::max(1.0, seconds_since(start) * 1e9);
+    out.frames = std::max(1, static_cast<int>(std::ceil(sample_target_s * 1e9 / frame_ns)));
+    out.trials = run_timer_trials([&](int f) { renderer.draw_batch(f); }, out.frames, 3, {mode});
+    return out;
+}
+
+}  // namespace litbench

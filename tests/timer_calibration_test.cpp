@@ -1,0 +1,80 @@
+// The clock decisions, on what drivers would report: no GPU is needed to
+// test what litbench does with a validated timer, a deferring driver like
+// llvmpipe, a broken timer, or a CPU-bound case.
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "measure/timer_calibration.hpp"
+#include "measure/timer_mode.hpp"
+#include "draw/render_case.hpp"
+#include "test_support.hpp"
+
+using namespace litbench;
+
+namespace {
+
+std::vector<TimerTrial> trials(TimerMode mode, double gpu_ns, double wall_ns) {
+    return {{mode, gpu_ns, wall_ns}, {mode, gpu_ns * 1.01, wall_ns}, {mode, gpu_ns * 0.99, wall_ns}};
+}
+
+// A discrete GPU: the plain timer agrees on the calibration pass.
+TimerDecision validated_device() { return decide_timer_mode(trials(TimerMode::plain, 9.5e6, 10e6)); }
+
+}  // namespace
+
+TEST(TimerCalibration, ACostThatDoublesWallTimeIsGpuBound) {
+    EXPECT_TRUE(grew_with_cost(2e6, 3.9e6));
+    EXPECT_FALSE(grew_with_cost(2e6, 2.4e6));   // submission and latency, not GPU work
+    EXPECT_FALSE(grew_with_cost(0.2e6, 0.4e6));  // too short to tell from timer resolution
+}
+
+TEST(TimerCalibration, AValidatedDeviceTimesGroupsWhoseMembersAgree) {
+    const TimerDecision device = validated_device();
+    ASSERT_EQ(device.mode, TimerMode::plain);
+    const TimerDecision group = group_clock(device, {trials(TimerMode::plain, 4.8e6, 5e6), trials(TimerMode::plain, 2.9e6, 3e6)});
+    EXPECT_EQ(group.mode, TimerMode::plain);
+}
+
+// llvmpipe-like: the timer covers the rasteriser threads only, so a member
+// whose vertex work runs on the calling thread reads far below its wall time.
+TEST(TimerCalibration, AMemberTheTimerDoesNotCoverPutsItsGroupOnTheWallClock) {
+    const TimerDecision group = group_clock(validated_device(), {trials(TimerMode::plain, 4.8e6, 5e6), trials(TimerMode::plain, 1e6, 5e6)});
+    EXPECT_EQ(group.mode, TimerMode::wall);
+    EXPECT_NE(group.reason.find("0.200"), std::string::npos) << group.reason;
+}
+
+TEST(TimerCalibration, ABrokenTimerIsNeverTrusted) {
+    const TimerDecision device = decide_timer_mode(trials(TimerMode::plain, 0, 10e6));
+    EXPECT_EQ(device.mode, TimerMode::wall);
+    EXPECT_EQ(group_clock(device, {trials(TimerMode::plain, 5e6, 5e6)}).mode, TimerMode::wall);
+}
+
+// Under a GPU timer that counts the GPU's wait for commands, a case whose
+// submission is most of its frame would report the CPU's cost as shader
+// cost: it gets several draws per frame instead.
+TEST(TimerCalibration, ACpuBoundCaseIsMadeGpuBound) {
+    EXPECT_TRUE(is_cpu_bound(TimerMode::plain, 0.9e6, 1e6));
+    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.9e6, 1e6), 2);
+    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 3e6, 1e6), 6);
+    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 1e9, 1e6), 16);  // capped
+    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.1e6, 1e6), 1);
+    // The wall clock holds submission either way: nothing to correct.
+    EXPECT_FALSE(is_cpu_bound(TimerMode::wall, 0.9e6, 1e6));
+    EXPECT_EQ(draws_per_frame_for(TimerMode::wall, 0.9e6, 1e6), 1);
+}
+
+// Several draws per frame repeat each mesh on the same depth: the GPU does
+// more work and the picture does not change by one bit.
+TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
+    const PreparedCase prepared = prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
+                                               {.scene = "perfragment", .width = 160, .height = 120});
+    CaseRenderer renderer(litbench::testing::context(), prepared);
+    renderer.draw_batch(1);
+    const Image once = renderer.read();
+    renderer.set_draws_per_frame(3);
+    renderer.draw_batch(1);
+    const Image thrice = renderer.read();
+    ASSERT_EQ(once.pixels.size(), thrice.pixels.size());
+    EXPECT_EQ(once.pixels, thrice.pixels);
+}
