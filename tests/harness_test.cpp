@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -147,6 +148,49 @@ TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto ours = lt::run_litbench("compare " + out.string() + " " + out.string());
     EXPECT_EQ(ours.exit_code, 0) << ours.output;
     EXPECT_EQ(ours.output.find("SLOWER"), std::string::npos) << ours.output;
+}
+
+// Paired rounds over visits, with the anchor and an A/A copy: every member of
+// the group keeps the same rounds, blocks and visits, the copy's GLSL is the
+// baseline's byte for byte, and the run records its anchor and self-test.
+TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
+    const auto out = lt::temporary_folder("run-aa");
+    const auto result = lt::run_litbench("run --filter '^specular/(blinn|phong)@' --max-noise 0.02 --size 160x120 --visits 3 --aa . "
+                                         "--timeout 0.6 --cpu-min-time 0.01 --no-chart --no-reference --cache '' --out " + out.string());
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    EXPECT_NE(result.output.find("A/A self-test:"), std::string::npos) << result.output;
+    const RunResults r = read_results(out);
+    ASSERT_EQ(r.cases.size(), 3u);
+    const CaseResult* copy = nullptr;
+    const CaseResult* baseline = nullptr;
+    for (const auto& c : r.cases) {
+        if (c.aa_copy) copy = &c;
+        if (c.id == c.baseline) baseline = &c;
+        EXPECT_EQ(c.visits, 3);
+        EXPECT_EQ(c.samples_ns.size(), r.cases.front().samples_ns.size()) << "members sampled alone";
+        EXPECT_EQ(c.sample_visits, r.cases.front().sample_visits);
+        EXPECT_EQ(*std::max_element(c.sample_visits.begin(), c.sample_visits.end()), 2);
+        EXPECT_EQ(c.anchor_blocks.size(), c.block_visits.size());
+        EXPECT_GT(c.anchor_ratio, 0);
+        EXPECT_LE(c.anchor_low, c.anchor_ratio);
+        EXPECT_GE(c.anchor_high, c.anchor_ratio);
+        if (c.id != c.baseline) {
+            EXPECT_EQ(c.ratio_blocks.size(), c.block_visits.size());
+            EXPECT_LE(c.ratio_low, c.ratio);
+            EXPECT_GE(c.ratio_high, c.ratio);
+        }
+    }
+    ASSERT_TRUE(copy && baseline);
+    EXPECT_EQ(copy->source_hash, baseline->source_hash);
+    EXPECT_EQ(copy->variant, baseline->variant + "~aa");
+    EXPECT_FALSE(r.context["anchor"]["hash"].get<std::string>().empty());
+    EXPECT_GT(r.context["anchor"]["median_ns"].get<double>(), 0);
+    EXPECT_EQ(r.context["self_test"]["pairs"].get<int>(), 1);
+    // Identical runs are identical on every basis.
+    const auto same = lt::run_litbench("compare " + out.string() + " " + out.string() + " --json -");
+    EXPECT_EQ(same.exit_code, 0) << same.output;
+    EXPECT_NE(same.output.find("\"basis\": \"baseline\""), std::string::npos) << same.output;
+    EXPECT_NE(same.output.find("\"basis\": \"anchor\""), std::string::npos) << same.output;
 }
 
 // Kill a run after its first group is written, then resume it.

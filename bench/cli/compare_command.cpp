@@ -21,11 +21,15 @@ std::filesystem::path results_folder(const std::string& folder_or_file) {
     return folder.has_filename() ? folder : folder.parent_path();
 }
 
-// AFTER/compare-vs-<BEFORE's folder name>.png and .svg; returns the script's exit code.
-int chart_comparison(const CommonOptions& common, const std::string& before, const std::string& after) {
+void write_comparison_json(const std::string& path, const RunComparison& cmp, const std::string& before, const std::string& after);
+
+// AFTER/compare-vs-<BEFORE's folder name>.png and .svg, drawn from the
+// verdicts written beside them as .json; returns the script's exit code.
+int chart_comparison(const CommonOptions& common, const std::string& before, const std::string& after, const RunComparison& cmp) {
     const auto stem = results_folder(after) / ("compare-vs-" + results_folder(before).filename().string());
-    const int code = run_python_script(chart_script(data_paths(common.data_root)),
-                                       {"--compare", results_folder(before).string(), results_folder(after).string(), "--out", stem.string()});
+    const std::string verdicts = stem.string() + ".json";
+    write_comparison_json(verdicts, cmp, before, after);
+    const int code = run_python_script(chart_script(data_paths(common.data_root)), {"--compare", verdicts, "--out", stem.string()});
     if (code == 0) fmt::print("chart: {}.png\n", stem.string());
     return code;
 }
@@ -41,13 +45,15 @@ void print_machine_movement(const RunComparison& cmp) {
                cmp.anchors_match ? "" : "; the anchors differ, so no verdict used them");
 }
 
-void write_comparison_json(const std::string& path, const RunComparison& cmp) {
+void write_comparison_json(const std::string& path, const RunComparison& cmp, const std::string& before, const std::string& after) {
     nlohmann::json benchmarks = nlohmann::json::array();
     for (const auto& c : cmp.common)
         benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
                               {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
                               {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}});
-    const nlohmann::json j = {{"benchmarks", benchmarks},
+    const nlohmann::json j = {{"before", results_folder(before).string()},
+                              {"after", results_folder(after).string()},
+                              {"benchmarks", benchmarks},
                               {"only_before", cmp.only_before},
                               {"only_after", cmp.only_after},
                               {"anchor", {{"before_ns", cmp.anchor_before_ns}, {"after_ns", cmp.anchor_after_ns}, {"match", cmp.anchors_match}}}};
@@ -98,9 +104,9 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 print_machine_movement(cmp);
                 for (const auto& id : cmp.only_before) fmt::print("only in {}: {}\n", o->before, id);
                 for (const auto& id : cmp.only_after) fmt::print("only in {}: {}\n", o->after, id);
-                if (!o->json.empty()) write_comparison_json(o->json, cmp);
+                if (!o->json.empty()) write_comparison_json(o->json, cmp, o->before, o->after);
                 const int verdict = slower ? 1 : 0;
-                return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after)) : verdict;
+                return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after, cmp)) : verdict;
             }};
 }
 

@@ -2,7 +2,7 @@
 """Charts and an HTML report of one litbench run, or a chart of two runs compared.
 
     charts.py DIR                                   DIR/charts/*.png|svg and DIR/report.html
-    charts.py --compare BEFORE AFTER --out STEM     STEM.png and STEM.svg
+    charts.py --compare VERDICTS --out STEM         STEM.png and STEM.svg from `litbench compare --json`
 
 Everything comes from results.json (Google Benchmark's schema with litbench's
 fields on each "<id>_median" aggregate) and, for the report's image grid,
@@ -41,8 +41,6 @@ SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None}}
 
 EXIT_INPUT_ERROR = 2
 ERROR_FLOOR = 1e-9  # a zero error has no place on a log axis; it is drawn here and labelled so
-BOOTSTRAP_RESAMPLES = 2000
-BOOTSTRAP_SEED = 1  # fixed: the same two runs always give the same whiskers
 
 
 class ResultsError(Exception):
@@ -78,6 +76,8 @@ class Case:
     ref_p99_abs: float
     pareto: bool
     samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
+    anchor_ratio: float = 0.0  # time relative to the anchor workload (0: results older than the anchor)
+    visits: int = 1
 
     @property
     def is_baseline(self):
@@ -135,6 +135,8 @@ CASE_KEYS = {
     "ref_p99_abs": ("ref_p99_abs", "number"),
     "pareto": ("pareto", "boolean"),
 }
+# Written since litbench measured in visits with an anchor; older results lack them.
+PAIRED_KEYS = {"anchor_ratio": ("anchor_ratio", "number"), "visits": ("visits", "integer")}
 CONTEXT_KEYS = ("gl_renderer", "gl_version", "size")  # every chart title needs them
 
 
@@ -174,6 +176,8 @@ def read_json(file):
 
 def case_from(entry, where):
     values = {attr: required(entry, key, kind, where) for key, (attr, kind) in CASE_KEYS.items()}
+    if "visits" in entry:
+        values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
     for name, value in values["axes"].items():
         if not isinstance(value, str):
             raise ResultsError(f"{where}: key 'axes.{name}' should be a string")
@@ -628,7 +632,8 @@ def percent(c):
     return 100 * (c.ci_high_ns - c.ci_low_ns) / 2 / c.median_ns if c.median_ns else math.nan
 
 
-SUMMARY_HEAD = ["variant", "scene", "axes", "ms/frame", "±CI %", "ratio [95% CI]", "samples", "stop", "ref max", "pareto"]
+SUMMARY_HEAD = ["variant", "scene", "axes", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop",
+                "ref max", "pareto"]
 
 
 def summary_row(c):
@@ -636,7 +641,8 @@ def summary_row(c):
     baseline = " <small>(baseline)</small>" if c.is_baseline else ""
     return [(e(c.variant) + baseline, False), (e(c.scene), False), (e(c.axes_text), False),
             (f"{ms(c.median_ns):.3f}", True), (f"{percent(c):.1f}", True),
-            (f"{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", True), (str(c.sample_count), True),
+            (f"{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", True),
+            (f"{c.anchor_ratio:.3f}" if c.anchor_ratio else "-", True), (str(c.sample_count), True), (str(c.visits), True),
             (e(c.stop_reason), False), (f"{c.ref_max_abs:.2e}", True), ("★" if c.pareto else "", False)]
 
 
@@ -759,6 +765,17 @@ def stress_section(folder, stress, charts):
             f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")
 
 
+def self_test_paragraph(context):
+    """The run's own honesty, measured: byte-identical copies it called different (run --aa)."""
+    t = context.get("self_test")
+    if not isinstance(t, dict) or not t.get("pairs"):
+        return ("<p class=\"self-test\">No A/A self-test in this run (<code>run --aa</code> measures byte-identical copies "
+                "of baselines): its false-positive rate on this machine is unknown.</p>")
+    return (f'<p class="self-test"><strong>Measured on this machine: {t["called_different"]} of {t["pairs"]} identical pairs '
+            f'called different</strong> (95% CI of the ratio excludes 1; worst |ratio − 1| {100 * t["worst"]:.1f}%). '
+            "At 95% confidence about 1 in 20 would be by chance.</p>")
+
+
 def report_html(folder, run, charts, stress):
     title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
     return f"""<!DOCTYPE html>
@@ -766,6 +783,7 @@ def report_html(folder, run, charts, stress):
 <style>{STYLE}</style><script>{IMAGE_CHECK}</script></head>
 <body>
 <h1>{e(title)}</h1>
+{self_test_paragraph(run.context)}
 <h2>Device and settings</h2>
 {device_and_settings(run.context)}
 <h2>Summary</h2>
@@ -808,49 +826,36 @@ def report(folder):
 # ---------------------------------------------------------------- compare mode
 
 
-def bootstrap_ratio(before, after, rng):
-    """Median ratio after/before and a 95% percentile-bootstrap interval from the samples."""
-    before, after = np.asarray(before, dtype=float), np.asarray(after, dtype=float)
-    ratio = np.median(after) / np.median(before)
-    b = np.median(rng.choice(before, (BOOTSTRAP_RESAMPLES, before.size)), axis=1)
-    a = np.median(rng.choice(after, (BOOTSTRAP_RESAMPLES, after.size)), axis=1)
-    low, high = np.percentile(a / b, [2.5, 97.5])
-    return ratio, low, high
-
-
-def compared_ratios(before, after):
-    """[(id, ratio, low, high)] for benchmarks in both runs, in AFTER's order."""
-    rng = np.random.default_rng(BOOTSTRAP_SEED)
-    old = {c.id: c for c in before.cases}
+def compared_ratios(verdicts):
+    """[(id, ratio, low, high, basis)] from `litbench compare --json`, in its order."""
+    where = verdicts.get("source", "compare JSON")
     rows = []
-    for c in after.cases:
-        if c.id not in old:
-            continue
-        b = old[c.id]
-        if b.samples_ns and c.samples_ns:
-            rows.append((c.id, *bootstrap_ratio(b.samples_ns, c.samples_ns, rng)))
-        else:  # no iteration entries: the medians still give a ratio, just no interval
-            r = c.median_ns / b.median_ns
-            rows.append((c.id, r, r, r))
+    for i, b in enumerate(verdicts.get("benchmarks", [])):
+        for key, kind in (("id", "string"), ("ratio", "number"), ("ci_low", "number"), ("ci_high", "number"), ("basis", "string")):
+            required(b, key, kind, f"{where}: benchmarks[{i}]")
+        rows.append((b["id"], b["ratio"], b["ci_low"], b["ci_high"], b["basis"]))
     return rows
 
 
-def compare(before_path, after_path, out_stem):
-    before, after = read_run(before_path), read_run(after_path)
-    rows = compared_ratios(before, after)
+def compare(verdicts_path, out_stem):
+    """The verdicts `litbench compare` computed, drawn: this script recomputes nothing."""
+    verdicts = read_json(Path(verdicts_path))
+    verdicts["source"] = verdicts_path
+    before, after = read_run(verdicts["before"]), read_run(verdicts["after"])
+    rows = compared_ratios(verdicts)
     if not rows:
         raise ResultsError(f"{before.source} and {after.source}: the two runs share no benchmark (key 'run_name')")
     fig, ax = plt.subplots(figsize=(9, 1.6 + 0.32 * len(rows)))
     y = np.arange(len(rows))
     # Colour says whether the interval leaves 1: slower, faster, or no difference shown.
-    colours = ["#c0392b" if lo > 1 else "#27ae60" if hi < 1 else "#7f8c8d" for _, _, lo, hi in rows]
-    for yi, (_, r, lo, hi), colour in zip(y, rows, colours):
+    colours = ["#c0392b" if lo > 1 else "#27ae60" if hi < 1 else "#7f8c8d" for _, _, lo, hi, _ in rows]
+    for yi, (_, r, lo, hi, basis), colour in zip(y, rows, colours):
         ax.errorbar([r], [yi], xerr=[[max(0.0, r - lo)], [max(0.0, hi - r)]], fmt="o", color=colour, capsize=3)
-        ax.annotate(f"×{r:.3f} [{lo:.3f}, {hi:.3f}]", (r, yi), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=7)
+        ax.annotate(f"×{r:.3f} [{lo:.3f}, {hi:.3f}] on {basis}", (r, yi), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=7)
     ax.axvline(1, color="black", linewidth=0.8)
     ax.set_yticks(y, [i for i, *_ in rows], fontsize=7)
     ax.invert_yaxis()
-    ax.set_xlabel(f"after / before, median time per frame (95% bootstrap CI, {BOOTSTRAP_RESAMPLES} resamples)")
+    ax.set_xlabel("after / before on the basis `litbench compare` judged (ratio to the baseline, to the anchor, or time), 95% CI")
     ax.grid(True, axis="x", alpha=0.3)
     device = after.device if after.device == before.device else f"{before.device} → {after.device}"
     ax.set_title(f"{after.source.parent.name} against {before.source.parent.name}: red slower, green faster\n"
@@ -866,11 +871,11 @@ def compare(before_path, after_path, out_stem):
 def parse_arguments(argv):
     parser = argparse.ArgumentParser(description="charts and an HTML report of litbench results")
     parser.add_argument("folder", nargs="?", help="results folder: writes FOLDER/charts/ and FOLDER/report.html")
-    parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="chart AFTER's times against BEFORE's")
+    parser.add_argument("--compare", metavar="VERDICTS", help="chart the verdicts of `litbench compare --json`")
     parser.add_argument("--out", help="file stem of the --compare chart (writes STEM.png and STEM.svg)")
     args = parser.parse_args(argv)
     if bool(args.compare) == bool(args.folder):
-        parser.error("give either a results folder or --compare BEFORE AFTER --out STEM")
+        parser.error("give either a results folder or --compare VERDICTS --out STEM")
     if args.compare and not args.out:
         parser.error("--compare needs --out STEM")
     return args
@@ -880,7 +885,7 @@ def main(argv):
     args = parse_arguments(argv)  # argparse exits 2 on a usage error, as litbench does
     try:
         if args.compare:
-            compare(*args.compare, args.out)
+            compare(args.compare, args.out)
         else:
             report(args.folder)
     except ResultsError as error:

@@ -195,21 +195,27 @@ void write_results(const std::filesystem::path& folder, const RunResults& result
 
 std::string summary_markdown(const RunResults& results) {
     std::string md;
+    if (const SelfTest t = self_test(results.cases); t.pairs > 0)
+        md += fmt::format("\nA/A self-test, measured on this machine: {} of {} identical pairs called different (95% CI excludes 1); "
+                          "worst |ratio - 1| {:.1f}%.\n",
+                          t.called_different, t.pairs, 100 * t.worst);
     std::string group;
     for (const CaseResult& c : results.cases) {
         if (c.group != group) {
             group = c.group;
-            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | samples | stop | ref max | ref p99 | front |\n"
-                              "|---|---:|---:|---:|---:|---|---:|---:|:-:|\n",
+            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front |\n"
+                              "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|\n",
                               group, c.baseline.substr(0, c.baseline.find('@')));
         }
         const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
         // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
         const bool scored = c.ref_psnr_db != 0;
-        md += fmt::format("| {} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {}{} | {} | {} | {} |\n", c.variant,
-                          c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low, c.ratio_high, c.samples_ns.size(),
-                          c.stop_reason, c.reused ? " (reused)" : "", scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-",
-                          scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-", c.pareto ? "*" : "");
+        const std::string anchor = c.anchor_ratio > 0 ? fmt::format("{:.3f}", c.anchor_ratio) : "-";
+        md += fmt::format("| {}{} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} |\n", c.variant,
+                          c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low,
+                          c.ratio_high, anchor, c.samples_ns.size(), c.visits, c.stop_reason, c.reused ? " (reused)" : "",
+                          scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
+                          c.pareto ? "*" : "");
     }
     return md;
 }

@@ -1,0 +1,85 @@
+// compare's choice of basis and its verdicts on it, from synthetic results:
+// what two runs would hold, with the truth known.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "results/compare_runs.hpp"
+
+using namespace litbench;
+
+namespace {
+
+// A run whose machine ran `speed` times slower than usual: every absolute
+// time moves, the ratios to the baseline and to the anchor do not.
+RunResults run(double speed, double member_cost, const std::string& baseline_hash, const std::string& anchor_hash, unsigned seed) {
+    std::mt19937 random(seed);
+    std::lognormal_distribution<double> noise(0.0, 0.03);
+    RunResults r;
+    r.context = {{"anchor", {{"hash", anchor_hash}, {"median_ns", 5e6 * speed}}}};
+    for (const auto& [id, cost, hash] : {std::tuple{"f/base@s", 1.0, baseline_hash}, std::tuple{"f/member@s", member_cost, std::string("m")}}) {
+        CaseResult c;
+        c.id = id, c.baseline = "f/base@s", c.source_hash = hash, c.visits = 2;
+        for (int i = 0; i < 40; ++i) {
+            c.samples_ns.push_back(10e6 * cost * speed * noise(random));
+            c.sample_visits.push_back(i / 20);
+        }
+        for (int i = 0; i < 20; ++i) {
+            if (c.id != c.baseline) c.ratio_blocks.push_back(cost * noise(random));
+            c.anchor_blocks.push_back(2 * cost * noise(random));
+            c.block_visits.push_back(i / 10);
+        }
+        c.median_ns = 10e6 * cost * speed;
+        r.cases.push_back(c);
+    }
+    return r;
+}
+
+const BenchmarkComparison& find(const RunComparison& cmp, const std::string& id) {
+    for (const auto& c : cmp.common)
+        if (c.id == id) return c;
+    throw std::runtime_error("no " + id);
+}
+
+}  // namespace
+
+// The machine ran 30% slower in the second run: no verdict may say so.
+TEST(CompareBasis, AMachineThatMovedIsNotACodeChange) {
+    const RunComparison cmp = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.3, 1.0, "b", "a", 2), {});
+    EXPECT_TRUE(cmp.anchors_match);
+    EXPECT_DOUBLE_EQ(cmp.anchor_after_ns / cmp.anchor_before_ns, 1.3);
+    EXPECT_EQ(find(cmp, "f/member@s").basis, Basis::baseline);
+    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::anchor);  // a baseline has no ratio to itself
+    for (const auto& c : cmp.common) EXPECT_NE(c.verdict, Verdict::slower) << c.id;
+}
+
+TEST(CompareBasis, ARealSlowdownIsSeenOnTheRatioToTheBaseline) {
+    const RunComparison cmp = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.2, 1.08, "b", "a", 2), {});
+    const BenchmarkComparison& member = find(cmp, "f/member@s");
+    EXPECT_EQ(member.basis, Basis::baseline);
+    EXPECT_EQ(member.verdict, Verdict::slower);
+    EXPECT_NEAR(member.ratio.value, 1.08, 0.03);
+}
+
+TEST(CompareBasis, AChangedBaselineFallsBackToTheAnchorAndDifferentAnchorsToTime) {
+    const RunComparison changed = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.0, 1.0, "b2", "a", 2), {});
+    EXPECT_EQ(find(changed, "f/member@s").basis, Basis::anchor);
+    const RunComparison other_anchor = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.0, 1.0, "b2", "a2", 2), {});
+    EXPECT_FALSE(other_anchor.anchors_match);
+    EXPECT_EQ(find(other_anchor, "f/member@s").basis, Basis::time);
+    EXPECT_EQ(find(other_anchor, "f/base@s").basis, Basis::time);
+}
+
+// Results written before visits and anchors: one cluster, on absolute time.
+TEST(CompareBasis, OlderResultsAreComparedOnTime) {
+    RunResults before = run(1.0, 1.0, "", "", 1), after = run(1.0, 1.0, "", "", 2);
+    for (RunResults* r : {&before, &after}) {
+        r->context = nlohmann::json::object();
+        for (CaseResult& c : r->cases) c.sample_visits.clear(), c.ratio_blocks.clear(), c.anchor_blocks.clear(), c.block_visits.clear();
+    }
+    const RunComparison cmp = compare_runs(before, after, {});
+    for (const auto& c : cmp.common) {
+        EXPECT_EQ(c.basis, Basis::time);
+        EXPECT_NE(c.verdict, Verdict::slower);
+    }
+}
