@@ -30,6 +30,10 @@ TEST(Shaders, EveryFileCompilesInSomeVariant) {
                                            assemble_source(lt::data().shaders(), "present.frag", {}, {})}));
     for (const char* stage : {"present.vert", "present.frag"})
         compiled.insert(std::filesystem::weakly_canonical(lt::data().shaders() / stage));
+    // And the timer's calibration pass (measure/timer_calibration.cpp).
+    ASSERT_NO_THROW(ShaderProgram calibration({assemble_source(lt::data().shaders(), "present.vert", {}, {}),
+                                               assemble_source(lt::data().shaders(), "calibration.frag", {}, {})}));
+    compiled.insert(std::filesystem::weakly_canonical(lt::data().shaders() / "calibration.frag"));
     for (const auto& entry : std::filesystem::recursive_directory_iterator(lt::data().shaders())) {
         const auto ext = entry.path().extension();
         if (ext != ".glsl" && ext != ".vert" && ext != ".frag") continue;
