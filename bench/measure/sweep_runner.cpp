@@ -137,14 +137,16 @@ struct SweepRunner::Group {
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
     : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(std::move(settings)), anchor_spec_(load_anchor(paths)) {
     if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
-    const std::string driver = context_->info().renderer + "|" + context_->info().version;
-    programs_ = std::make_unique<ProgramCache>(settings_.cache.empty() ? ProgramCache() : ProgramCache(settings_.cache / "programs", driver));
-    copy_programs_ = std::make_unique<ProgramCache>();  // in memory: a copy gets programs of its own
     references_ = std::make_unique<ReferenceCache>(*context_, *paths_);
     cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
 }
 
 SweepRunner::~SweepRunner() = default;
+
+std::unique_ptr<ProgramCache> SweepRunner::program_cache() const {
+    if (settings_.cache.empty()) return std::make_unique<ProgramCache>();
+    return std::make_unique<ProgramCache>(settings_.cache / "programs", context_->info().renderer + "|" + context_->info().version);
+}
 
 std::string SweepRunner::cache_key_of(const PreparedCase& p, const std::string& id) const {
     std::ifstream scene(p.scene.spec.file, std::ios::binary);
@@ -204,9 +206,13 @@ void SweepRunner::decide_group_clock(Group& group) const {
 
 void SweepRunner::visit(Group& group) {
     const bool first = group.sampler->visits_done() == 0;
+    // Programs are made afresh per visit too (from the binaries on disk when
+    // there is a cache), so each visit runs newly JIT-compiled code: where a
+    // driver puts a shader's machine code moves its speed by several per cent.
+    const std::unique_ptr<ProgramCache> programs = program_cache(), copies = program_cache();
     for (GroupMember& m : group.members) {
         const auto start = steady::now();
-        m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, m.aa_copy ? copy_programs_.get() : programs_.get());
+        m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, m.aa_copy ? copies.get() : programs.get());
         m.renderer->draw_batch(1);
         glFinish();  // drivers compile lazily, on the first draw
         if (first) m.compile_s = seconds_since(start);
@@ -218,7 +224,7 @@ void SweepRunner::visit(Group& group) {
         accounting_.timer_check_s += seconds_since(check_start);
     }
     for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.draws_per_frame);
-    group.anchor = std::make_unique<CaseRenderer>(*context_, *anchor_, programs_.get());
+    group.anchor = std::make_unique<CaseRenderer>(*context_, *anchor_, programs.get());
     std::vector<const CaseRenderer*> renderers;
     for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
     renderers.push_back(group.anchor.get());

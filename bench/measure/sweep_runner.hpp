@@ -91,7 +91,7 @@ private:
     std::unique_ptr<PreparedCase> anchor_;
     std::string anchor_hash_;
     Clusters anchor_samples_;  // per group visit
-    std::unique_ptr<ProgramCache> programs_, copy_programs_;
+    std::unique_ptr<ProgramCache> program_cache() const;  // a visit's: programs afresh, binaries from disk
     std::unique_ptr<ReferenceCache> references_;
     std::unique_ptr<CpuClock> cpu_clock_;
 };
