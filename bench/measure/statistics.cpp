@@ -268,6 +268,8 @@ Estimate clustered_median(const Clusters& clusters, double confidence) {
     check_clusters(clusters, "clustered median");
     check_confidence(confidence, "clustered median");
     std::vector<double> all = pooled(clusters);
+    // Too few values for any interval at this confidence: claim none.
+    if (all.size() < median_ci_min_samples(confidence)) return {median(all), {0.0, std::numeric_limits<double>::infinity()}};
     if (clusters.size() == 1) return {median(all), median_confidence_interval(all, confidence)};
     std::mt19937_64 random = bootstrap_random();
     ClusterResampler resample(clusters);
@@ -283,6 +285,9 @@ Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confid
     std::vector<double> a_all = pooled(a), b_all = pooled(b);
     const double b_median = median_in_place(b_all);
     if (b_median == 0.0) throw InputError("median ratio: the second set's median is 0");
+    const std::size_t least = median_ci_min_samples(confidence);
+    if (a_all.size() < least || b_all.size() < least)
+        return Ratio{.value = median_in_place(a_all) / b_median, .ci = {0.0, std::numeric_limits<double>::infinity()}};
     std::mt19937_64 random = bootstrap_random();
     ClusterResampler resample_a(a), resample_b(b);
     std::vector<double> ratios(bootstrap_resamples);

@@ -98,7 +98,9 @@ Clusters split_by_cluster(std::span<const double> values, std::span<const int> c
 // percentile bootstrap (clusters with replacement, then samples with
 // replacement within each chosen cluster; 2000 resamples, fixed seed). With
 // few clusters the bootstrap interval is wide where the clusters disagree,
-// which is the point: drift over the run is part of the uncertainty.
+// which is the point: drift over the run is part of the uncertainty. Below
+// median_ci_min_samples(confidence) values in all there is no interval:
+// [0, infinity] (a case that timed out after a few slow frames).
 struct Estimate {
     double value = 0;
     Interval ci;
@@ -106,7 +108,8 @@ struct Estimate {
 Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
 
 // median(a) / median(b) for two independent clustered sets (two runs), each
-// resampled at both levels on its own.
+// resampled at both levels on its own; [0, infinity] when either set has too
+// few values for an interval.
 Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence = 0.95);
 
 // Two-sided Mann-Whitney U test, normal approximation with tie and continuity

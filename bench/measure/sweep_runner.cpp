@@ -28,6 +28,8 @@ using steady = std::chrono::steady_clock;
 
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
 
+constexpr std::uint32_t max_padding_bytes = 1 << 20;
+
 const char* to_string(StopReason reason) {
     switch (reason) {
         case StopReason::converged: return "converged";
@@ -131,11 +133,17 @@ struct SweepRunner::Group {
     TimerDecision clock;  // decided on its first visit
     int draws_per_frame = 1;
     std::unique_ptr<CaseRenderer> anchor;  // this visit's
+    std::vector<std::string> padding;      // this visit's, between its allocations
     std::unique_ptr<GroupSampler> sampler;
 };
 
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
-    : context_(&context), catalogue_(&catalogue), paths_(&paths), settings_(std::move(settings)), anchor_spec_(load_anchor(paths)) {
+    : context_(&context),
+      catalogue_(&catalogue),
+      paths_(&paths),
+      settings_(std::move(settings)),
+      anchor_spec_(load_anchor(paths)),
+      layout_random_(settings_.sampling.seed) {
     if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
     references_ = std::make_unique<ReferenceCache>(*context_, *paths_);
     cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
@@ -210,12 +218,23 @@ void SweepRunner::visit(Group& group) {
     // there is a cache), so each visit runs newly JIT-compiled code: where a
     // driver puts a shader's machine code moves its speed by several per cent.
     const std::unique_ptr<ProgramCache> programs = program_cache(), copies = program_cache();
-    for (GroupMember& m : group.members) {
+    // Allocated in a shuffled order with random padding between, so that no
+    // member lands at the same place relative to the others in every visit
+    // (the same sequence of allocations would give the same layout each time).
+    std::vector<std::size_t> order(group.members.size() + 1);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), layout_random_);
+    group.padding.clear();
+    for (const std::size_t i : order) {
+        group.padding.emplace_back(layout_random_() % max_padding_bytes, '\1');
         const auto start = steady::now();
-        m.renderer = std::make_unique<CaseRenderer>(*context_, *m.prepared, m.aa_copy ? copies.get() : programs.get());
-        m.renderer->draw_batch(1);
-        glFinish();  // drivers compile lazily, on the first draw
-        if (first) m.compile_s = seconds_since(start);
+        const bool anchor = i == group.members.size();
+        std::unique_ptr<CaseRenderer>& renderer = anchor ? group.anchor : group.members[i].renderer;
+        renderer = std::make_unique<CaseRenderer>(*context_, anchor ? *anchor_ : *group.members[i].prepared,
+                                                  !anchor && group.members[i].aa_copy ? copies.get() : programs.get());
+        renderer->draw_batch(1);
+        glFinish();  // drivers compile lazily, on the first draw; and the fresh buffers are touched
+        if (first && !anchor) group.members[i].compile_s = seconds_since(start);
         accounting_.compile_s += seconds_since(start);
     }
     if (first) {
@@ -224,7 +243,6 @@ void SweepRunner::visit(Group& group) {
         accounting_.timer_check_s += seconds_since(check_start);
     }
     for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.draws_per_frame);
-    group.anchor = std::make_unique<CaseRenderer>(*context_, *anchor_, programs.get());
     std::vector<const CaseRenderer*> renderers;
     for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
     renderers.push_back(group.anchor.get());
@@ -366,6 +384,7 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             if (v + 1 < visits) {
                 for (GroupMember& m : g.members) m.renderer.reset();  // the next visit allocates afresh
                 g.anchor.reset();
+                g.padding.clear();
                 continue;
             }
             std::vector<CaseResult> measured = finish(g);

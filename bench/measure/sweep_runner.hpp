@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <random>
 #include <regex>
 #include <set>
 #include <string>
@@ -94,6 +95,7 @@ private:
     std::unique_ptr<ProgramCache> program_cache() const;  // a visit's: programs afresh, binaries from disk
     std::unique_ptr<ReferenceCache> references_;
     std::unique_ptr<CpuClock> cpu_clock_;
+    std::mt19937 layout_random_;  // allocation orders and padding
 };
 
 // Per group: mark the cases no other case beats on both time and reference error.

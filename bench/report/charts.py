@@ -176,6 +176,8 @@ def read_json(file):
 
 def case_from(entry, where):
     values = {attr: required(entry, key, kind, where) for key, (attr, kind) in CASE_KEYS.items()}
+    # litbench writes infinity as null: an interval too few samples could give, or a perfect PSNR.
+    values.update({attr: math.inf for key, (attr, kind) in CASE_KEYS.items() if kind == "number" and values[attr] is None})
     if "visits" in entry:
         values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
     for name, value in values["axes"].items():
@@ -263,7 +265,10 @@ def ms(ns):
 def ci_whiskers(cases):
     """Lengths below and above each median in ms, as errorbar wants them; never negative,
     which matplotlib refuses, should a CI not contain its median."""
-    return [[max(0.0, ms(c.median_ns - c.ci_low_ns)) for c in cases], [max(0.0, ms(c.ci_high_ns - c.median_ns)) for c in cases]]
+    # A case with too few samples for an interval has [0, inf]: no whisker is drawn for it.
+    def whisker(ns):
+        return max(0.0, ms(ns)) if math.isfinite(ns) else 0.0
+    return [[whisker(c.median_ns - c.ci_low_ns) for c in cases], [whisker(c.ci_high_ns - c.median_ns) for c in cases]]
 
 
 class PlainLogFormatter(ticker.LogFormatter):
@@ -301,9 +306,9 @@ def group_chart(run, group, cases, folder):
     ax.barh(y, times, xerr=ci_whiskers(cases), color=colours, capsize=3, error_kw={"elinewidth": 1})
     ax.set_yticks(y, [c.variant + (" (baseline)" if c.is_baseline else "") for c in cases], fontsize=8)
     ax.invert_yaxis()  # fastest on top
-    right = max(ms(c.ci_high_ns) for c in cases)
+    right = max(ms(c.ci_high_ns if math.isfinite(c.ci_high_ns) else c.median_ns) for c in cases)
     for yi, c in zip(y, cases):
-        ax.text(ms(c.ci_high_ns) + 0.02 * right, yi, f"×{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", va="center", fontsize=7)
+        ax.text(ms(c.ci_high_ns if math.isfinite(c.ci_high_ns) else c.median_ns) + 0.02 * right, yi, f"×{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", va="center", fontsize=7)
     ax.set_xlim(0, right * 1.45)  # room for the ratio text
     ax.set_xlabel("ms per frame (median, 95% CI)")
     set_title(ax, run, f"{group}: time per variant, ratio against the baseline", cases)
@@ -833,7 +838,8 @@ def compared_ratios(verdicts):
     for i, b in enumerate(verdicts.get("benchmarks", [])):
         for key, kind in (("id", "string"), ("ratio", "number"), ("ci_low", "number"), ("ci_high", "number"), ("basis", "string")):
             required(b, key, kind, f"{where}: benchmarks[{i}]")
-        rows.append((b["id"], b["ratio"], b["ci_low"], b["ci_high"], b["basis"]))
+        high = math.inf if b["ci_high"] is None else b["ci_high"]  # JSON's null: no interval
+        rows.append((b["id"], b["ratio"], b["ci_low"], high, b["basis"]))
     return rows
 
 
