@@ -3,7 +3,7 @@
 // the origin, so they get p = WorldPosition - CameraPosition and lights
 // relative to the float camera: differences of nearby floats are exact
 // (Sterbenz), so the error is exactly that of float world coordinates, which
-// grows with the distance from the origin (REFERENCE.md section 7). Lighting
+// grows with the distance from the origin (docs/shading.md, Numerical pitfalls). Lighting
 // is rotation invariant, so world axes shade like eye axes; z-based fog is not
 // (only distance-based fog slots fit this stage).
 in vec3 WorldPosition;

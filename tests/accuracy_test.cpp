@@ -128,7 +128,7 @@ TEST(Accuracy, PlantedDifferenceFailsIdentical) {
     EXPECT_FALSE(check_identical(a, c, {}).pass) << "a NaN must never compare equal";
 }
 
-// REFERENCE.md section 6: OIIO 2.4's compare() forces a NaN pixel's error to 0.
+// docs/shading.md, Image comparison: OIIO 2.4's compare() forces a NaN pixel's error to 0.
 // If OIIO changes this, the pin tells us; litbench never relies on it.
 TEST(Accuracy, OiioCompareDoesNotCountNanPixels) {
     OIIO::ImageBuf a(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::FLOAT)), b(OIIO::ImageSpec(4, 4, 3, OIIO::TypeDesc::FLOAT));

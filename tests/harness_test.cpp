@@ -41,7 +41,7 @@ TEST(TimerMode, PlainTimerThatAgreesIsChosen) {
 }
 
 TEST(TimerMode, DeferredRasterisationNeedsTheFlush) {
-    // llvmpipe as REFERENCE.md section 1 measured it: 1/250 without the flush.
+    // llvmpipe as docs/driver-behaviour.md measured it: 1/250 without the flush.
     const TimerDecision d = decide_timer_mode(trials(1.0 / 250, 0.99, 0.99));
     EXPECT_EQ(d.mode, TimerMode::flush);
 }

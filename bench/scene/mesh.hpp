@@ -1,7 +1,7 @@
 #pragma once
 // Triangle meshes as the GPU draws them: interleaved position + normal, 32-bit
 // indices. Generators follow the cookbook's parameterisations so triangle
-// counts match REFERENCE.md section 3.
+// counts match docs/shading.md, Scenes.
 #include <cstdint>
 #include <filesystem>
 #include <vector>

@@ -18,7 +18,7 @@ enum class LightStorage { uniform, uniform_array, ubo, ssbo };
 enum class RelationKind { identical, approximates, must_differ };
 
 struct Tolerance {
-    // REFERENCE.md section 6: identical-by-math variants on float targets.
+    // docs/shading.md, Image comparison: identical-by-math variants on float targets.
     double max_abs = 1e-4;
     double mean_abs = 1e-6;
     // Discontinuities (band and cone edges): a pixel over max_abs passes when

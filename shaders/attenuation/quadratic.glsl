@@ -1,5 +1,5 @@
 // litbench-reference: attenuation=quadratic
-// Point-light falloff 1 / (Kc + Kl d + Kq d^2) (REFERENCE.md section 2);
+// Point-light falloff 1 / (Kc + Kl d + Kq d^2) (docs/shading.md, Formulas);
 // directional lights (w = 0) are never attenuated.
 #include "attenuation/falloff.glsl"
 float attenuation(int i, vec3 p_eye) {

@@ -2,7 +2,7 @@
 // The lecture's linear fog with its divisor guarded: MinDist == MaxDist
 // becomes a hard step after MaxDist instead of 0/0 (a fragment at MinDist
 // stays clear, as it does whenever MinDist < MaxDist), and MinDist > MaxDist
-// is read as that step too (REFERENCE.md section 7).
+// is read as that step too (docs/shading.md, Numerical pitfalls).
 #include "common/fog_uniforms.glsl"
 vec3 apply_fog(vec3 color, vec3 p_eye) {
     float dist = abs(p_eye.z);

@@ -1,5 +1,5 @@
 // litbench-reference: specular=blinn
-// Blinn-Phong with its traps guarded (REFERENCE.md section 7): pow(x, 0) is
+// Blinn-Phong with its traps guarded (docs/shading.md, Numerical pitfalls): pow(x, 0) is
 // 1 for every x, pow(0, 0) included; h is normalised only when v + s is not
 // zero (view opposite the light); pow of a base rounded below 0 is 0.
 float specular_term(vec3 s, vec3 n, vec3 v, float shininess) {
