@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.25)
+cmake_minimum_required(VERSION 3.22)  # Ubuntu 22.04's; docs/setup.md
 project(litbench VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -35,7 +35,6 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
-find_package(GTest REQUIRED)
 
 # Designated initialisers leave members at their defaults on purpose; GCC 12's
 # -Wextra would flag every one of them.
@@ -48,6 +47,8 @@ set(LITBENCH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 add_subdirectory(bench)
 
 include(CTest)
+# The main job configures with -DBUILD_TESTING=OFF and needs no GoogleTest.
 if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()

@@ -1,8 +1,9 @@
 // `litbench chart` and `compare --chart`: the charts and report.html drawn by
 // bench/report/charts.py from a small run checked in under tests/data/small-run
 // (made with the real tool at 64x48; its images/ hold the PNGs and heatmaps of
-// two families). The report is also opened in headless Chromium, when installed,
-// to see that every image it shows really loads.
+// two families). The report is also opened in headless Chromium, when installed
+// (in CI always), to see that every image it shows really loads.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -76,8 +77,14 @@ TEST(Report, ChartsOfEveryKindAsPngAndSvgAndTheReportShowsThem) {
     EXPECT_NE(report.find("llvmpipe"), std::string::npos) << "the device is named";
 }
 
+// The one test that needs a browser: optional on a desktop, mandatory in CI
+// (.ci/run installs chromium and sets LITBENCH_REQUIRE_CHROMIUM=1).
 TEST(Report, EveryImageLoadsInHeadlessChromium) {
-    if (!fs::exists("/usr/bin/chromium")) GTEST_SKIP() << "/usr/bin/chromium is not installed (apt-get install chromium)";
+    if (!fs::exists("/usr/bin/chromium")) {
+        const std::string how = "/usr/bin/chromium is not installed: on Debian `apt-get install chromium` (docs/setup.md)";
+        if (std::getenv("LITBENCH_REQUIRE_CHROMIUM")) FAIL() << how << "; LITBENCH_REQUIRE_CHROMIUM is set, so this test must run";
+        GTEST_SKIP() << how;
+    }
     const fs::path folder = charted_small_run("browser");
     const fs::path profile = folder.parent_path() / "chromium-profile";
     const fs::path dom = folder.parent_path() / "dom.html";
