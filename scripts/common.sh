@@ -39,7 +39,7 @@ continue_as_invoking_user() {
         for owned in build results; do
             [ -e "$owned" ] && chown -R "$SUDO_UID:$SUDO_GID" "$owned"
         done
-        exec sudo -u "$SUDO_USER" -- "$SCRIPT" "$@"
+        exec runuser -u "$SUDO_USER" -- "$SCRIPT" "$@"  # util-linux: root only, no sudoers rules involved
     fi
 }
 
