@@ -1,6 +1,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
+#include <optional>
+#include <set>
 #include <ctime>
 
 #include <fmt/chrono.h>
@@ -9,19 +12,21 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
+#include "sweep/axis_values.hpp"
 
 namespace litbench::cli {
 namespace {
 
 struct RunOptions {
-    std::string filter, size = "800x600", out, shard = "1/1";
+    std::string filter, size = "800x600", out, shard = "1/1", max_noise_text = "0.01";
     std::vector<std::string> axes, sets;
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false, no_chart = false, force = false;
+    bool resume = false, no_reference = false, images = false, no_chart = false, force = false, list = false;
     std::string cache = "results/.cache";
 };
 
@@ -36,24 +41,38 @@ std::filesystem::path default_out(const GlInfo& info) {
     return std::filesystem::path("results") / fmt::format("{:%Y%m%d-%H%M%S}-{}", fmt::localtime(t), slug(info.renderer.substr(0, info.renderer.find(' '))));
 }
 
-SweepOptions sweep_options(const RunOptions& o) {
+SweepOptions sweep_options(const RunOptions& o, const Shard& shard) {
     SweepOptions s{.filter = o.filter};
     std::tie(s.width, s.height) = parse_size(o.size);
     for (const auto& a : o.axes) {
-        const auto [name, values] = parse_assignment(a);
-        auto& list = s.axes[name];
-        for (std::size_t at = 0; at <= values.size();) {
-            const auto comma = std::min(values.find(',', at), values.size());
-            if (comma > at) list.push_back(values.substr(at, comma - at));
-            at = comma + 1;
-        }
+        AxisArgument axis = parse_axis_argument(a);
+        auto& list = s.axes[axis.name];
+        list.insert(list.end(), axis.values.begin(), axis.values.end());
     }
     for (const auto& set : o.sets) s.sets.insert(parse_assignment(set));
-    s.shard = parse_shard(o.shard);
+    s.shard = shard;
     return s;
 }
 
-nlohmann::json run_context(const GlInfo& info, const RunOptions& o) {
+std::optional<std::string> environment_variable(const std::string& name) {
+    const char* value = std::getenv(name.c_str());
+    return value ? std::optional<std::string>(value) : std::nullopt;
+}
+
+// What a sweep (or one shard of it) would measure, one id a line on stdout; no GL context.
+int list_cases(const Catalogue& catalogue, const SweepOptions& sweep_opts, const ScheduledShard& shard) {
+    const Sweep sweep = expand_sweep(catalogue, unbounded_limits, sweep_opts);
+    std::set<std::string> groups;
+    for (const auto& c : sweep.cases) {
+        fmt::print("{}\n", c.id);
+        groups.insert(c.group);
+    }
+    fmt::print(stderr, "{} cases in {} groups, shard {} ({}); a case over a device's light capacity is skipped when it runs\n",
+               sweep.cases.size(), groups.size(), to_string(shard.shard), shard.source);
+    return 0;
+}
+
+nlohmann::json run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard) {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
     nlohmann::json context = device_context(info);
@@ -65,7 +84,8 @@ nlohmann::json run_context(const GlInfo& info, const RunOptions& o) {
                     {"settings",
                      {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s},
                       {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter},
-                      {"axes", o.axes}, {"sets", o.sets}, {"shard", o.shard}, {"reference", !o.no_reference}}}});
+                      {"axes", o.axes}, {"sets", o.sets}, {"shard", to_string(shard.shard)}, {"reference", !o.no_reference}}},
+                    {"shard_source", shard.source}});
     return context;
 }
 
@@ -76,7 +96,10 @@ public:
         const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
         const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
         if (!tty_) {
-            if (!current.empty()) fmt::print(stderr, "[{}/{}] {} ({:.0f} s elapsed)\n", done, total, current, elapsed);
+            // A CI log has no bar to watch: each line carries the estimate the bar would show.
+            if (!current.empty())
+                fmt::print(stderr, "[{}/{}] {} ({:.0f} s elapsed, ETA {})\n", done, total, current, elapsed,
+                           done > 0 ? fmt::format("{:.0f} s", eta) : std::string("after the first group"));
             return;
         }
         const int width = 24;
@@ -103,11 +126,14 @@ void print_accounting(const RunAccounting& a) {
                pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
 }
 
-int run(const CommonOptions& common, const RunOptions& o) {
+int run(const CommonOptions& common, RunOptions o) {
+    o.max_noise = parse_fraction("--max-noise", o.max_noise_text);
     if (o.max_noise <= 0 || o.timeout_s <= 0 || o.sample_ms <= 0) throw InputError("--max-noise, --timeout and --sample-ms must be positive");
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
-    const SweepOptions sweep_opts = sweep_options(o);
+    const ScheduledShard shard = resolve_shard(o.shard, environment_variable);
+    const SweepOptions sweep_opts = sweep_options(o, shard.shard);
+    if (o.list) return list_cases(catalogue, sweep_opts, shard);
     GlContext context({.device = common.device});
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
@@ -123,7 +149,7 @@ int run(const CommonOptions& common, const RunOptions& o) {
         fmt::print(stderr, "resuming {}: {} cases already measured\n", out.string(), results.cases.size());
         for (auto& c : results.cases) c.reused = true;
     }
-    results.context = run_context(context.info(), o);
+    results.context = run_context(context.info(), o, shard);
     nlohmann::json skipped = nlohmann::json::array();
     for (const auto& s : sweep.skipped) skipped.push_back({{"id", s.id}, {"reason", s.reason}});
     results.context["skipped"] = skipped;
@@ -156,7 +182,9 @@ int run(const CommonOptions& common, const RunOptions& o) {
     print_accounting(a);
     fmt::print("results: {}\n", (out / "results.json").string());
     if (o.no_chart) return 0;
-    const int charted = run_python_script(chart_script(paths), {out.string()});
+    std::vector<std::string> chart_arguments = {out.string()};
+    if (!o.cache.empty()) chart_arguments.insert(chart_arguments.end(), {"--cache", o.cache});  // unchanged charts are copied, not drawn
+    const int charted = run_python_script(chart_script(paths), chart_arguments);
     if (charted == 0) fmt::print("report: {}\n", (out / "report.html").string());
     return charted;
 }
@@ -167,22 +195,31 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand("run", "measure a sweep of variants: GPU timer queries and Google Benchmark, to a precision target");
     auto o = std::make_shared<RunOptions>();
     sub->add_option("--filter", o->filter, "regex on case ids (variant@scene/axis=value...)");
-    sub->add_option("--axis", o->axes, "override an axis: name=v1,v2 (lights, size, tessellation, or a parameter)");
+    sub->add_option("--axis", o->axes,
+                    "override an axis (lights, size, tessellation, or a parameter): name=v1,v2, nvbench's name=[start:stop:step] "
+                    "(stop included) or name[pow2]=[0:6]");
     sub->add_option("--set", o->sets, "fix an axis to one value: name=value");
     sub->add_option("--size", o->size, "WIDTHxHEIGHT unless a size axis says otherwise")->capture_default_str();
-    sub->add_option("--max-noise", o->max_noise, "stop when the median's 95% CI half-width is this fraction")->capture_default_str();
+    sub->add_option("--max-noise", o->max_noise_text,
+                    "precision target, 0.02 or 2%: a case stops once the 95% confidence interval of its median time has a "
+                    "half-width of at most this fraction of the median (nvbench's option bounds the relative standard deviation instead)")
+        ->capture_default_str();
     sub->add_option("--min-samples", o->min_samples, "samples before stopping")->capture_default_str()->check(CLI::Range(6, 1000000));
     sub->add_option("--timeout", o->timeout_s, "seconds of measuring per variant before it is flagged noisy")->capture_default_str();
     sub->add_option("--sample-ms", o->sample_ms, "target duration of one sample (a batch of frames)")->capture_default_str();
     sub->add_option("--cpu-min-time", o->cpu_min_time_s, "Google Benchmark's minimum time per case, seconds")->capture_default_str();
     sub->add_option("--seed", o->seed, "seed of the interleaving shuffle")->capture_default_str();
-    sub->add_option("--shard", o->shard, "run share i of n (1-based), e.g. 2/4")->capture_default_str();
+    sub->add_option("--shard", o->shard,
+                    "run share i of n (1-based), e.g. 2/4; auto reads GitLab's or Slurm's array variables, auto/N Kubernetes' "
+                    "JOB_COMPLETION_INDEX")
+        ->capture_default_str();
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
     sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();
     sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
     sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
+    sub->add_flag("--list", o->list, "print the ids of the cases the sweep (or --shard) would measure, and exit; no GL context");
     sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");
     return {sub, [&common, o] { return run(common, *o); }};
 }

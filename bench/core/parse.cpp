@@ -24,6 +24,11 @@ double parse_number(const std::string& what, const std::string& text) { return p
 
 int parse_integer(const std::string& what, const std::string& text) { return parse_whole<int>(what, text, "an integer"); }
 
+double parse_fraction(const std::string& what, const std::string& text) {
+    if (text.ends_with('%')) return parse_number(what, text.substr(0, text.size() - 1)) / 100;
+    return parse_number(what, text);
+}
+
 std::optional<std::pair<int, int>> parse_size(std::string_view text) {
     const auto whole = [](std::string_view s, int& out) {
         const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);

@@ -10,6 +10,8 @@ namespace litbench {
 
 double parse_number(const std::string& what, const std::string& text);
 int parse_integer(const std::string& what, const std::string& text);
+// "0.02" or "2%" -> 0.02.
+double parse_fraction(const std::string& what, const std::string& text);
 
 // "800x600" -> {800, 600}; nothing unless two whole integers stand either side
 // of one 'x'. The sides may be zero or negative: each caller words that error.

@@ -42,6 +42,15 @@ struct Sweep {
 // One axis value into a case: lights, tessellation, size ("WxH") or a variant parameter.
 void apply_axis_value(RenderCase& c, const std::string& name, const std::string& value, const std::string& what);
 
+// Limits no light count exceeds: the sweep as listed without a device (run --list).
+inline constexpr GlLimits unbounded_limits{.max_uniform_components_fragment = 1 << 30,
+                                           .max_uniform_components_vertex = 1 << 30,
+                                           .max_uniform_block_size = 1 << 30,
+                                           .max_shader_storage_block_size = 1LL << 40,
+                                           .max_texture_size = 1 << 30,
+                                           .max_fragment_uniform_blocks = 1 << 30,
+                                           .max_fragment_storage_blocks = 1 << 30};
+
 Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& options);
 
 // The group's baseline: the member whose variant says `baseline = true`, else the first id.
