@@ -1,47 +1,35 @@
-#include <set>
-
+// `litbench merge SHARD... -o OUT`: one run from a sweep's shards, refused
+// unless they form one complete, consistent set (results/merge_shards.hpp).
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
-#include "core/error.hpp"
-#include "results/run_results.hpp"
+#include "results/merge_shards.hpp"
 
 namespace litbench::cli {
 
 Command add_merge(CLI::App& app, const CommonOptions&) {
-    auto* sub = app.add_subcommand("merge", "join the results of sweep shards into one results folder");
+    auto* sub = app.add_subcommand("merge", "join the results of a sweep's shards into one results folder");
     struct Options {
         std::vector<std::string> inputs;
         std::string out;
-        bool allow_mixed = false;
+        MergeRules rules;
     };
     auto o = std::make_shared<Options>();
-    sub->add_option("INPUTS", o->inputs, "results folders or results.json files")->required()->expected(1, -1);
+    sub->add_option("INPUTS", o->inputs, "results folders or results.json files, one per shard")->required()->expected(1, -1);
     sub->add_option("-o,--out", o->out, "merged results folder")->required();
-    sub->add_flag("--allow-mixed-devices", o->allow_mixed, "merge runs from different GL renderers");
+    sub->add_flag("--allow-mixed-devices", o->rules.allow_mixed_devices, "merge shards measured on different GL renderers or drivers");
+    sub->add_flag("--allow-partial", o->rules.allow_partial,
+                  "merge although shards are missing; the merged context.shards lists the missing ones");
     return {sub, [o] {
-                RunResults merged;
-                std::set<std::string> ids;
-                std::string renderer;
-                for (const auto& input : o->inputs) {
-                    RunResults part = read_results(input);
-                    const std::string r = part.context.value("gl_renderer", "");
-                    if (renderer.empty()) {
-                        renderer = r;
-                        merged.context = part.context;
-                        merged.context["merged_from"] = nlohmann::json::array();
-                    } else if (r != renderer && !o->allow_mixed) {
-                        throw InputError(fmt::format("{}: measured on '{}', the first input on '{}'; pass --allow-mixed-devices to merge anyway",
-                                                     input, r, renderer));
-                    }
-                    merged.context["merged_from"].push_back({{"source", input}, {"gl_renderer", r}, {"shard", part.context["settings"].value("shard", "")}});
-                    for (auto& c : part.cases) {
-                        if (!ids.insert(c.id).second) throw InputError(fmt::format("{}: benchmark '{}' is in more than one input", input, c.id));
-                        merged.cases.push_back(std::move(c));
-                    }
-                }
+                std::vector<ShardRun> runs;
+                for (const auto& input : o->inputs) runs.push_back({input, read_results(input)});
+                const RunResults merged = merge_shard_runs(std::move(runs), o->rules);
                 write_results(o->out, merged);
-                fmt::print("merged {} benchmarks from {} inputs into {}\n", merged.cases.size(), o->inputs.size(), o->out);
+                const auto& shards = merged.context["shards"];
+                fmt::print("merged {} benchmarks from {} of {} shards into {}\n", merged.cases.size(), o->inputs.size(),
+                           shards["count"].get<int>(), o->out);
+                if (!shards["complete"].get<bool>())
+                    fmt::print("partial: shards {} are missing (recorded in context.shards.missing)\n", shards["missing"].dump());
                 return 0;
             }};
 }
