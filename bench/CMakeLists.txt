@@ -18,6 +18,17 @@ file(GLOB_RECURSE LITBENCH_LIB_SOURCES CONFIGURE_DEPENDS
 
 add_library(litbench_lib STATIC ${LITBENCH_LIB_SOURCES})
 target_include_directories(litbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The commit litbench was built from goes into every results context
+# (core/build_info.cpp); regenerated at every build, rewritten only on change.
+set(LITBENCH_GIT_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.hpp)
+add_custom_target(litbench_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${LITBENCH_GIT_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${LITBENCH_GIT_HEADER}
+  COMMENT "git describe")
+add_dependencies(litbench_lib litbench_git_describe)
+target_include_directories(litbench_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(litbench_lib PUBLIC
   LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}"
   LITBENCH_VERSION="${PROJECT_VERSION}"

@@ -35,11 +35,12 @@ Command add_compare(CLI::App& app, const CommonOptions& common);
 Command add_merge(CLI::App& app, const CommonOptions& common);
 Command add_chart(CLI::App& app, const CommonOptions& common);
 Command add_stress(CLI::App& app, const CommonOptions& common);
+Command add_export(CLI::App& app, const CommonOptions& common);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);
 
-// When and with what a result was made: date, litbench version, GL and EGL identity.
+// When and with what a result was made: date, litbench version and commit, GL and EGL identity.
 nlohmann::json device_context(const GlInfo& info);
 
 // "800x600" -> {800, 600}; InputError otherwise.

@@ -4,6 +4,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "core/build_info.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
 
@@ -15,15 +16,16 @@ Catalogue load_catalogue(const CommonOptions& common) {
 }
 
 nlohmann::json device_context(const GlInfo& info) {
-    return {{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
-            {"litbench_version", LITBENCH_VERSION},
-            {"gl_vendor", info.vendor},
-            {"gl_renderer", info.renderer},
-            {"gl_version", info.version},
-            {"glsl_version", info.glsl_version},
-            {"driver", info.version},
-            {"egl_platform", info.platform},
-            {"egl_device", info.device_name}};
+    nlohmann::json context = build_context();
+    context.update({{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
+                    {"gl_vendor", info.vendor},
+                    {"gl_renderer", info.renderer},
+                    {"gl_version", info.version},
+                    {"glsl_version", info.glsl_version},
+                    {"driver", info.version},
+                    {"egl_platform", info.platform},
+                    {"egl_device", info.device_name}});
+    return context;
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

@@ -1,0 +1,20 @@
+#pragma once
+// What this litbench binary is: its version and the commit it was built from.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace litbench {
+
+struct BuildInfo {
+    std::string version;     // the CMake project version
+    std::string git_commit;  // `git describe --always --dirty` at build time; "unknown" without git
+    bool git_dirty = false;  // the tree had uncommitted changes
+};
+
+BuildInfo build_info();
+
+// {"litbench_version", "git_commit", "git_dirty"}, as every results context carries them.
+nlohmann::json build_context();
+
+}  // namespace litbench
