@@ -11,11 +11,17 @@ namespace litbench::cli {
 
 Command add_chart(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand("chart", "draw a results folder's charts (DIR/charts/, PNG and SVG) and DIR/report.html");
-    auto folder = std::make_shared<std::string>();
-    sub->add_option("DIR", *folder, "results folder holding results.json (and images/ from run --images)")->required();
-    return {sub, [&common, folder] {
-                const int code = run_python_script(chart_script(data_paths(common.data_root)), {*folder});
-                if (code == 0) fmt::print("{}\n", (std::filesystem::path(*folder) / "report.html").string());
+    struct Options {
+        std::string folder, cache;
+    };
+    auto o = std::make_shared<Options>();
+    sub->add_option("DIR", o->folder, "results folder holding results.json (and images/ from run --images)")->required();
+    sub->add_option("--cache", o->cache, "copy charts whose inputs are unchanged from CACHE/charts/ instead of drawing them (run uses its --cache)");
+    return {sub, [&common, o] {
+                std::vector<std::string> arguments = {o->folder};
+                if (!o->cache.empty()) arguments.insert(arguments.end(), {"--cache", o->cache});
+                const int code = run_python_script(chart_script(data_paths(common.data_root)), arguments);
+                if (code == 0) fmt::print("{}\n", (std::filesystem::path(o->folder) / "report.html").string());
                 return code;
             }};
 }

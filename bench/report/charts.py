@@ -1,13 +1,18 @@
 #!/usr/bin/python3
 """Charts and an HTML report of one litbench run, or a chart of two runs compared.
 
-    charts.py DIR                                   DIR/charts/*.png|svg and DIR/report.html
+    charts.py DIR [--cache CACHE]                   DIR/charts/*.png|svg and DIR/report.html
     charts.py --compare BEFORE AFTER --out STEM     STEM.png and STEM.svg
 
 Everything comes from results.json (Google Benchmark's schema with litbench's
 fields on each "<id>_median" aggregate) and, for the report's image grid,
 DIR/images/. The results describe what was measured; this script only
 interprets them, so it names no variant, scene or family.
+
+With --cache, a chart whose inputs (the cases and context it draws, and this
+script) are unchanged since it was last drawn into CACHE/charts/ is copied from
+there instead of drawn again, and matplotlib is imported only when something
+must be drawn: a cached rerun costs little more than reading results.json.
 
 Exit codes as litbench's: 0 done, 2 the results are unreadable or malformed
 (the message names the file and the key).
@@ -17,26 +22,50 @@ python3-matplotlib package (with numpy) scripts/common.sh installs.
 """
 
 import argparse
+import dataclasses
+import functools
 import glob
+import hashlib
 import html
 import json
 import math
 import os
+import shutil
 import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 from urllib.parse import quote
 
-import matplotlib
+# matplotlib and numpy: imported by load_matplotlib() when a chart must be drawn.
+matplotlib = plt = ticker = np = PlainLogFormatter = None
 
-matplotlib.use("Agg")  # no display: charts are files
-import matplotlib.pyplot as plt  # noqa: E402  (after use())
-from matplotlib import ticker  # noqa: E402
-import numpy as np  # noqa: E402
 
-# The same input twice gives the same SVG bytes: no timestamp, fixed element ids.
-matplotlib.rcParams["svg.hashsalt"] = "litbench"
+def load_matplotlib():
+    """Imports matplotlib (about a second) once, on the first chart that is drawn rather than copied."""
+    global matplotlib, plt, ticker, np, PlainLogFormatter
+    if matplotlib is not None:
+        return
+    import matplotlib as mpl
+    mpl.use("Agg")  # no display: charts are files
+    import matplotlib.patches  # noqa: F401  (stress_chart's rectangles)
+    import matplotlib.pyplot as pyplot
+    import numpy
+    from matplotlib import ticker as mpl_ticker
+
+    # The same input twice gives the same SVG bytes: no timestamp, fixed element ids.
+    mpl.rcParams["svg.hashsalt"] = "litbench"
+
+    class PlainLog(mpl_ticker.LogFormatter):
+        """Log ticks labelled 0.1, 2, 50 rather than 1e-01 or 5x10^1: times and percentages read as numbers.
+        LogFormatter still decides which minor ticks get a label (all on short axes, none on long ones)."""
+
+        def _num_to_string(self, x, vmin, vmax):
+            return f"{x:.4g}"
+
+    matplotlib, plt, ticker, np, PlainLogFormatter = mpl, pyplot, mpl_ticker, numpy, PlainLog
+
+
 SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None}}
 
 EXIT_INPUT_ERROR = 2
@@ -262,14 +291,6 @@ def ci_whiskers(cases):
     return [[max(0.0, ms(c.median_ns - c.ci_low_ns)) for c in cases], [max(0.0, ms(c.ci_high_ns - c.median_ns)) for c in cases]]
 
 
-class PlainLogFormatter(ticker.LogFormatter):
-    """Log ticks labelled 0.1, 2, 50 rather than 1e-01 or 5x10^1: times and percentages read as numbers.
-    LogFormatter still decides which minor ticks get a label (all on short axes, none on long ones)."""
-
-    def _num_to_string(self, x, vmin, vmax):
-        return f"{x:.4g}"
-
-
 def log_axes(ax, x=True, y=True):
     for on, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
         if on:
@@ -285,9 +306,93 @@ class Chart:
     caption: str
 
 
+# ---------------------------------------------------------------- drawing only what changed
+
+# What the chart functions read of run.context (titles, the noise target line).
+CHARTED_CONTEXT = ("gl_renderer", "gl_version", "size", "settings")
+
+
+class ChartStore:
+    """Charts drawn before, kept under CACHE/charts/<digest>/ with their kinds and captions.
+    The digest covers this script's source, the chart function's name and every
+    input it draws from, so an edit of either draws the chart afresh."""
+
+    def __init__(self, cache):
+        self.folder = Path(cache) / "charts" if cache else None
+        self.script = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
+        self.drawn = self.reused = 0
+
+    def digest(self, name, inputs, all_cases):
+        def encoded(value):
+            if isinstance(value, Run):  # the run's cases only for charts that draw them all
+                return {"context": {k: value.context.get(k) for k in CHARTED_CONTEXT}, "cases": value.cases if all_cases else None}
+            if dataclasses.is_dataclass(value):
+                return {f.name: getattr(value, f.name) for f in dataclasses.fields(value) if not callable(getattr(value, f.name))}
+            raise TypeError(f"chart input {type(value).__name__} has no digest")
+
+        text = json.dumps([self.script, name, inputs], default=encoded, sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+    def load(self, key, folder):
+        """What the chart function returned (a Chart or a list), its files copied into folder; None if never stored."""
+        entry = self.folder / key
+        try:
+            stored = json.loads((entry / "charts.json").read_text(encoding="utf-8"))
+            charts = []
+            for c in stored["charts"]:
+                for fmt in ("png", "svg"):
+                    source = entry / f"{c['stem']}.{fmt}"
+                    replace_atomically(folder / source.name, lambda t, s=source: shutil.copyfile(s, t))
+                charts.append(Chart(c["kind"], folder / f"{c['stem']}.png", c["caption"]))
+            self.reused += len(charts)
+            return charts if stored["list"] else charts[0]
+        except (OSError, ValueError, KeyError, TypeError):
+            return None  # never stored, or half: draw it
+
+    def save(self, key, drawn):
+        entry = self.folder / key
+        charts = drawn if isinstance(drawn, list) else [drawn]
+        for c in charts:
+            for fmt in ("png", "svg"):
+                replace_atomically(entry / c.png.with_suffix(f".{fmt}").name, lambda t, c=c, fmt=fmt: shutil.copyfile(c.png.with_suffix(f".{fmt}"), t))
+        stored = {"list": isinstance(drawn, list), "charts": [{"kind": c.kind, "stem": c.png.stem, "caption": c.caption} for c in charts]}
+        write_text(entry / "charts.json", json.dumps(stored))  # last: an entry without it is not one
+
+
+STORE = ChartStore(None)
+
+
+def drawn_once(all_cases=False):
+    """For a chart function f(inputs..., folder) returning a Chart or a list of them:
+    with a cache, charts whose inputs are unchanged are copied, not drawn. A
+    Run among the inputs counts by its CHARTED_CONTEXT, and by its cases only
+    when all_cases says the chart draws every case of the run; a chart that
+    reads more of the run must say so here."""
+
+    def decorate(draw):
+        @functools.wraps(draw)
+        def chart(*args):
+            *inputs, folder = args
+            key = STORE.digest(draw.__name__, inputs, all_cases) if STORE.folder else None
+            stored = STORE.load(key, folder) if key else None
+            if stored is not None:
+                return stored
+            load_matplotlib()
+            drawn = draw(*args)
+            STORE.drawn += len(drawn) if isinstance(drawn, list) else 1
+            if key and drawn != []:  # a chart skipped ([]) says why each time, so it is not stored
+                STORE.save(key, drawn)
+            return drawn
+
+        return chart
+
+    return decorate
+
+
 # ---------------------------------------------------------------- per group: bars
 
 
+@drawn_once()
 def group_chart(run, group, cases, folder):
     cases = sorted(cases, key=lambda c: c.median_ns)
     fig, ax = plt.subplots(figsize=(8, 1.4 + 0.45 * len(cases)))
@@ -425,6 +530,7 @@ def sweep_axes(ax, lines, sweep):
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
 
 
+@drawn_once()
 def sweep_chart(run, sweep, key, lines, folder):
     family, scene, others = key
     fig, ax = plt.subplots(figsize=(10, 5))
@@ -472,6 +578,7 @@ def draw_pareto_fronts(ax, run, error_of, colours):
     ax.plot([], [], "k-", linewidth=1, label="Pareto front (per group)")
 
 
+@drawn_once(all_cases=True)
 def error_chart(run, folder):
     if run.settings.get("reference") is False:
         print("skipped the time-against-error chart: the run was not scored against the reference")
@@ -509,6 +616,7 @@ def error_chart(run, folder):
 # ---------------------------------------------------------------- precision against measuring time
 
 
+@drawn_once()
 def precision_chart(run, family, cases, folder):
     fig, ax = plt.subplots(figsize=(9, 5))
     for c in cases:
@@ -719,6 +827,7 @@ def read_stress(folder):
 VERDICT_COLOURS = {"robust": "#4daf4a", "fragile": "#ff9f1c", "broken": "#d7263d", "skipped": "#bbbbbb"}
 
 
+@drawn_once()
 def stress_chart(stress, folder):
     """Every variant against every case it ran on, coloured by verdict: where each formulation breaks."""
     variants = sorted({s["variant"] for s in stress.scores})
@@ -787,7 +896,9 @@ def write_text(file, text):
     replace_atomically(file, write)
 
 
-def report(folder):
+def report(folder, cache=None):
+    global STORE
+    STORE = ChartStore(cache)
     folder = Path(folder)
     if not folder.is_dir():
         raise ResultsError(f"{folder}: {'not a folder' if folder.exists() else 'no such folder'} (give the results folder holding results.json)")
@@ -802,7 +913,8 @@ def report(folder):
     if stress is not None:
         charts += stress_chart(stress, charts_folder)
     write_text(folder / "report.html", report_html(folder, run, charts, stress))
-    print(f"wrote {len(charts)} charts (PNG and SVG) into {charts_folder}, and {folder / 'report.html'}")
+    reused = f" ({STORE.reused} unchanged, copied from {STORE.folder})" if STORE.folder else ""
+    print(f"wrote {len(charts)} charts (PNG and SVG) into {charts_folder}{reused}, and {folder / 'report.html'}")
 
 
 # ---------------------------------------------------------------- compare mode
@@ -836,6 +948,7 @@ def compared_ratios(before, after):
 
 
 def compare(before_path, after_path, out_stem):
+    load_matplotlib()
     before, after = read_run(before_path), read_run(after_path)
     rows = compared_ratios(before, after)
     if not rows:
@@ -868,6 +981,7 @@ def parse_arguments(argv):
     parser.add_argument("folder", nargs="?", help="results folder: writes FOLDER/charts/ and FOLDER/report.html")
     parser.add_argument("--compare", nargs=2, metavar=("BEFORE", "AFTER"), help="chart AFTER's times against BEFORE's")
     parser.add_argument("--out", help="file stem of the --compare chart (writes STEM.png and STEM.svg)")
+    parser.add_argument("--cache", help="folder of charts drawn before: unchanged ones are copied from CACHE/charts/, new ones stored there")
     args = parser.parse_args(argv)
     if bool(args.compare) == bool(args.folder):
         parser.error("give either a results folder or --compare BEFORE AFTER --out STEM")
@@ -882,7 +996,7 @@ def main(argv):
         if args.compare:
             compare(*args.compare, args.out)
         else:
-            report(args.folder)
+            report(args.folder, args.cache)
     except ResultsError as error:
         print(f"charts.py: {error}", file=sys.stderr)
         return EXIT_INPUT_ERROR
