@@ -83,3 +83,13 @@ TEST(CompareBasis, OlderResultsAreComparedOnTime) {
         EXPECT_NE(c.verdict, Verdict::slower);
     }
 }
+
+TEST(CompareBasis, RunsThatBatchedACaseDifferentlyGiveNoVerdict) {
+    RunResults before = run(1.0, 1.0, "b", "a", 1), after = run(1.0, 1.2, "b", "a", 2);
+    for (CaseResult& c : after.cases) c.frames_per_sample = 2;
+    const RunComparison cmp = compare_runs(before, after, {});
+    for (const auto& c : cmp.common) {
+        EXPECT_EQ(c.verdict, Verdict::unsure) << c.id;
+        EXPECT_NE(c.caveat.find("1 vs 2"), std::string::npos) << c.caveat;
+    }
+}

@@ -156,3 +156,23 @@ TEST(ClusteredStatistics, MalformedClustersAreInputErrors) {
     EXPECT_THROW(clustered_median_ratio(Clusters{{1, 2}}, Clusters{{0, 0}}), InputError);
     EXPECT_EQ(split_by_cluster(values, std::vector<int>{2, 0, 2}).size(), 2u);  // the empty cluster 1 is dropped
 }
+
+// One batch size for the whole group, a power of two nearest the target.
+TEST(PairedRatio, BatchesArePowersOfTwoNearestTheTarget) {
+    EXPECT_EQ(frames_per_batch(10e6, 9.6e6), 1);
+    EXPECT_EQ(frames_per_batch(10e6, 5e6), 2);
+    EXPECT_EQ(frames_per_batch(10e6, 2.4e6), 4);
+    EXPECT_EQ(frames_per_batch(10e6, 300e6), 1);
+    for (double frame = 0.1e6; frame < 20e6; frame *= 1.1) {
+        const int n = frames_per_batch(10e6, frame);
+        EXPECT_EQ(n & (n - 1), 0) << n;
+        EXPECT_LE(n * frame, 10e6 * std::sqrt(2.0) * 1.0001 + (n == 1 ? frame : 0));
+    }
+}
+
+TEST(ClusteredStatistics, TooFewValuesGiveNoInterval) {
+    const Estimate e = clustered_median(Clusters{{1.1}, {1.2}, {1.3}});
+    EXPECT_DOUBLE_EQ(e.value, 1.2);
+    EXPECT_EQ(e.ci.low, 0.0);
+    EXPECT_TRUE(std::isinf(e.ci.high));
+}

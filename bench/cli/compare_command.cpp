@@ -50,7 +50,7 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
     for (const auto& c : cmp.common)
         benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
                               {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
-                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}});
+                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"caveat", c.caveat}});
     const nlohmann::json j = {{"before", results_folder(before).string()},
                               {"after", results_folder(after).string()},
                               {"benchmarks", benchmarks},
@@ -102,6 +102,8 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 }
                 table.print();
                 print_machine_movement(cmp);
+                for (const auto& c : cmp.common)
+                    if (!c.caveat.empty()) fmt::print("{}: no verdict beyond {}: {}\n", c.id, to_string(c.verdict), c.caveat);
                 for (const auto& id : cmp.only_before) fmt::print("only in {}: {}\n", o->before, id);
                 for (const auto& id : cmp.only_after) fmt::print("only in {}: {}\n", o->after, id);
                 if (!o->json.empty()) write_comparison_json(o->json, cmp, o->before, o->after);

@@ -97,12 +97,12 @@ GroupSampler::GroupSampler(std::size_t members, std::size_t compared, std::size_
 void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode) {
     assert(renderers.size() == samples_.members.size());
     const int visit = visits_done();
+    // Later visits do not warm up: their renderers are new, but the programs'
+    // first-use costs were paid in the first visit, and the caller's first
+    // frame on the fresh buffers and targets faulted them in.
+    if (visit == 0) calibrate(renderers);
     std::vector<VisitMember> members;
     for (std::size_t i = 0; i < renderers.size(); ++i) {
-        // Later visits do not warm up: their renderers are new, but the
-        // program's first-use costs were paid in the first visit, and the
-        // caller's first frame on the fresh buffers and targets faulted them in.
-        if (samples_.members[i].frames_per_sample == 0) calibrate(i, *renderers[i]);
         members.push_back({renderers[i], &samples_.members[i],
                            mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size), &pooled_[i], {}, 0});
     }
@@ -158,16 +158,32 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     samples_.visit_decisions.push_back(decision);
 }
 
-// Warms member i up and sizes its batches to the sample target; the anchor
-// only normalises, and half-length batches halve what it costs the group.
-void GroupSampler::calibrate(std::size_t i, const CaseRenderer& renderer) {
-    MemberSamples& out = samples_.members[i];
-    const auto start = steady::now();
-    const std::vector<double> warm = warm_up(renderer, settings_);
-    out.warmup_s += seconds_since(start);
-    out.warmup_batches += static_cast<int>(warm.size());
-    const double target_s = settings_.sample_target_s * (i < compared_ ? 1.0 : 0.5);
-    out.frames_per_sample = std::max(1, static_cast<int>(std::ceil(target_s * 1e9 / *std::ranges::min_element(warm))));
+// Warms every member up, then gives them all one batch size: on a driver
+// that overlaps consecutive frames (llvmpipe bins the next frame while its
+// threads rasterise the last), a batch of two frames costs less per frame
+// than a batch of one, so members batched differently differ by that alone
+// (byte-identical copies at 1 and 2 frames a batch came out 6% to 12% apart).
+void GroupSampler::calibrate(const std::vector<const CaseRenderer*>& renderers) {
+    std::vector<double> fastest;
+    for (std::size_t i = 0; i < renderers.size(); ++i) {
+        MemberSamples& out = samples_.members[i];
+        const auto start = steady::now();
+        const std::vector<double> warm = warm_up(*renderers[i], settings_);
+        out.warmup_s += seconds_since(start);
+        out.warmup_batches += static_cast<int>(warm.size());
+        if (i < compared_) fastest.push_back(*std::ranges::min_element(warm));
+    }
+    const int frames = frames_per_batch(settings_.sample_target_s * 1e9, median(fastest));
+    for (MemberSamples& m : samples_.members) m.frames_per_sample = frames;
+}
+
+int frames_per_batch(double target_ns, double frame_ns) {
+    // A power of two, so that a frame time drifting near the boundary between
+    // runs seldom changes the batch size (compare refuses verdicts across
+    // different batch sizes).
+    int frames = 1;
+    while (frames < (1 << 20) && frames * frame_ns * std::sqrt(2.0) < target_ns) frames *= 2;
+    return frames;
 }
 
 // What steers member i in the block starting at round `first`: its ratio to

@@ -43,7 +43,7 @@ struct MemberSamples {
     std::vector<double> ns_per_frame;  // one per round, in the order taken
     std::vector<int> visit_of;         // the visit (0-based) of each sample
     std::vector<std::pair<double, double>> noise_history;  // (measuring s, noise of its steering statistic)
-    int frames_per_sample = 0;         // calibrated in the first visit, kept after
+    int frames_per_sample = 0;         // the group's, calibrated in its first visit and kept after
     int warmup_batches = 0;
     double warmup_s = 0;
     double measuring_s = 0;  // time inside measured batches
@@ -76,7 +76,7 @@ public:
     int visits_done() const { return static_cast<int>(samples_.visit_decisions.size()); }
 
 private:
-    void calibrate(std::size_t member, const CaseRenderer& renderer);
+    void calibrate(const std::vector<const CaseRenderer*>& renderers);
     std::vector<double> steering_values(std::size_t member, std::size_t first_round) const;
 
     std::size_t compared_, baseline_;
@@ -91,5 +91,9 @@ private:
 // wall times, ns.
 std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings& settings);
 bool warmed_up(const std::vector<double>& frame_ns);
+
+// Frames per batch for a group whose median member takes `frame_ns` a frame:
+// the power of two that brings a batch nearest to `target_ns` (on a log scale).
+int frames_per_batch(double target_ns, double frame_ns);
 
 }  // namespace litbench

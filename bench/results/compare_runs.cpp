@@ -3,6 +3,8 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/core.h>
+
 namespace litbench {
 
 const char* to_string(Verdict verdict) {
@@ -106,6 +108,10 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         cmp.verdict = judge(cmp.ratio, cmp.test, settings);
+        if (b->frames_per_sample != c.frames_per_sample) {
+            cmp.caveat = fmt::format("batched {} vs {} frames per sample", b->frames_per_sample, c.frames_per_sample);
+            cmp.verdict = Verdict::unsure;
+        }
         out.common.push_back(cmp);
     }
     for (const auto& c : before.cases)

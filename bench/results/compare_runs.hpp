@@ -39,6 +39,10 @@ struct BenchmarkComparison {
     RankTest test;
     Basis basis = Basis::time;
     Verdict verdict = Verdict::unsure;
+    // Why no FASTER or SLOWER could be given whatever the numbers: the runs
+    // batched the case differently (frames per sample), which moves
+    // per-frame times on a driver that overlaps consecutive frames.
+    std::string caveat;
 };
 
 struct RunComparison {
