@@ -82,6 +82,10 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
     sub->add_option("BEFORE", o->before, "results folder or results.json")->required();
     sub->add_option("AFTER", o->after, "results folder or results.json")->required();
     sub->add_option("--floor", o->settings.effect_floor, "smallest relative change worth a verdict")->capture_default_str();
+    sub->add_option("--machine-floor", o->settings.machine_floor,
+                    "smallest relative change worth a verdict on the anchor or on absolute time, which carry the machine's own "
+                    "movement between runs")
+        ->capture_default_str();
     sub->add_option("--alpha", o->settings.alpha, "significance level of the rank test")->capture_default_str();
     sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
     sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");

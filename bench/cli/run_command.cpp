@@ -19,7 +19,7 @@ namespace {
 struct RunOptions {
     std::string filter, size = "800x600", out, shard = "1/1";
     std::vector<std::string> axes, sets;
-    double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
+    double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 1;
     std::size_t min_samples = 10;
     int visits = 1;
     std::string aa;  // regex on baseline ids: their groups measure an A/A copy
@@ -197,7 +197,10 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--max-noise", o->max_noise, "stop when the median's 95% CI half-width is this fraction")->capture_default_str();
     sub->add_option("--min-samples", o->min_samples, "samples before stopping")->capture_default_str()->check(CLI::Range(6, 1000000));
     sub->add_option("--timeout", o->timeout_s, "seconds of measuring per variant before it is flagged noisy")->capture_default_str();
-    sub->add_option("--sample-ms", o->sample_ms, "target duration of one sample (a batch of frames)")->capture_default_str();
+    sub->add_option("--sample-ms", o->sample_ms,
+                    "target duration of one sample: frames shorter than this are batched, a power of two per batch, the same for "
+                    "a whole group")
+        ->capture_default_str();
     sub->add_option("--cpu-min-time", o->cpu_min_time_s, "Google Benchmark's minimum time per case, seconds")->capture_default_str();
     sub->add_option("--seed", o->seed, "seed of the interleaving shuffle")->capture_default_str();
     sub->add_option("--visits", o->visits, "measure each group in this many visits spread over the run")

@@ -24,7 +24,13 @@ class CaseRenderer;
 
 struct SamplingSettings {
     StoppingSettings stopping;  // for the whole measurement; split over the visits
-    double sample_target_s = 0.01;  // one batch lasts at least this long
+    // A batch of frames lasts about this long. 1 ms: a frame of a millisecond
+    // or more is its own sample, so the batch size cannot change between
+    // runs of frames near a boundary (24 of 128 cases did at 10 ms, and
+    // batch size moves per-frame times on drivers that overlap frames);
+    // sub-millisecond frames (a GPU's) are batched so that fences and
+    // queries stay small against the batch.
+    double sample_target_s = 0.001;
     // Warm-up caps: the paired rounds' medians shrug off a slow first block,
     // so warming up need not chase every last first-use cost.
     double warmup_max_s = 0.5;

@@ -245,6 +245,17 @@ Interval percentile_interval(std::vector<double>& resampled, double confidence) 
     return {.low = quantile_of_sorted(resampled, tail), .high = quantile_of_sorted(resampled, 1.0 - tail)};
 }
 
+// Resampling K clusters from themselves underestimates the variance of their
+// mean by (K - 1) / K; with the few visits a run affords (3 in the main
+// job) that left A/A copies called different about twice as often as the
+// confidence allows. The interval is widened about the estimate to undo it.
+Interval widened_for_clusters(Interval ci, double estimate, std::size_t clusters) {
+    if (clusters < 2) return ci;
+    const double k = static_cast<double>(clusters);
+    const double widen = std::sqrt(k / (k - 1.0));
+    return {.low = estimate - (estimate - ci.low) * widen, .high = estimate + (ci.high - estimate) * widen};
+}
+
 // Fixed so that a report can be regenerated bit for bit.
 std::mt19937_64 bootstrap_random() { return std::mt19937_64(0x6c6974'62656e6368ULL); }
 
@@ -275,7 +286,8 @@ Estimate clustered_median(const Clusters& clusters, double confidence) {
     ClusterResampler resample(clusters);
     std::vector<double> medians(bootstrap_resamples);
     for (double& m : medians) m = resample(random);
-    return {median_in_place(all), percentile_interval(medians, confidence)};
+    const double estimate = median_in_place(all);
+    return {estimate, widened_for_clusters(percentile_interval(medians, confidence), estimate, clusters.size())};
 }
 
 Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence) {
@@ -296,7 +308,9 @@ Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confid
         const double numerator = resample_a(random);
         r = numerator / resample_b(random);
     }
-    return Ratio{.value = median_in_place(a_all) / b_median, .ci = percentile_interval(ratios, confidence)};
+    const double estimate = median_in_place(a_all) / b_median;
+    return Ratio{.value = estimate,
+                 .ci = widened_for_clusters(percentile_interval(ratios, confidence), estimate, std::min(a.size(), b.size()))};
 }
 
 Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence) {

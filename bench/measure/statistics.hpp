@@ -96,9 +96,11 @@ Clusters split_by_cluster(std::span<const double> values, std::span<const int> c
 // The median of all samples with a 95% interval: with one cluster, the
 // distribution-free order-statistic interval above; with several, a two-level
 // percentile bootstrap (clusters with replacement, then samples with
-// replacement within each chosen cluster; 2000 resamples, fixed seed). With
-// few clusters the bootstrap interval is wide where the clusters disagree,
-// which is the point: drift over the run is part of the uncertainty. Below
+// replacement within each chosen cluster; 2000 resamples, fixed seed),
+// widened by sqrt(K / (K - 1)) for K clusters, since resampling few clusters
+// from themselves understates their spread. The interval is wide where the
+// clusters disagree, which is the point: drift over the run is part of the
+// uncertainty. Below
 // median_ci_min_samples(confidence) values in all there is no interval:
 // [0, infinity] (a case that timed out after a few slow frames).
 struct Estimate {

@@ -1,5 +1,6 @@
 #include "results/compare_runs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -107,7 +108,9 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         const Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
-        cmp.verdict = judge(cmp.ratio, cmp.test, settings);
+        CompareSettings on_basis = settings;
+        if (cmp.basis != Basis::baseline) on_basis.effect_floor = std::max(settings.effect_floor, settings.machine_floor);
+        cmp.verdict = judge(cmp.ratio, cmp.test, on_basis);
         if (b->frames_per_sample != c.frames_per_sample) {
             cmp.caveat = fmt::format("batched {} vs {} frames per sample", b->frames_per_sample, c.frames_per_sample);
             cmp.verdict = Verdict::unsure;

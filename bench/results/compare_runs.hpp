@@ -29,6 +29,11 @@ const char* to_string(Basis basis);
 
 struct CompareSettings {
     double effect_floor = 0.02;  // changes under 2% are never FASTER or SLOWER
+    // The same for verdicts on the anchor or on absolute time, which carry how
+    // the machine moved between the runs, which no single run can measure:
+    // on the 2-core build machine, baselines' anchor-normalised times moved up
+    // to 10% between back-to-back runs of one build.
+    double machine_floor = 0.10;
     double alpha = 0.05;
 };
 
