@@ -1,6 +1,7 @@
 #pragma once
 // Whole-string numbers from the command line and axis values: "8" and "0.5"
-// parse, "8x" and "" are InputErrors naming `what`.
+// parse, "8x", "", "nan" and "inf" are InputErrors naming `what`.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,8 @@ namespace litbench {
 
 double parse_number(const std::string& what, const std::string& text);
 int parse_integer(const std::string& what, const std::string& text);
+// "4G", "512m", "1.5G", "64K" (binary multiples) or a plain number of bytes; at least 1.
+std::uint64_t parse_bytes(const std::string& what, const std::string& text);
 
 // "800x600" -> {800, 600}; nothing unless two whole integers stand either side
 // of one 'x'. The sides may be zero or negative: each caller words that error.

@@ -1,7 +1,9 @@
 #include "results/run_results.hpp"
 
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <utility>
 
 #include <fmt/core.h>
 
@@ -62,14 +64,53 @@ json aggregate_entry(const CaseResult& c) {
     return e;
 }
 
+const json& present(const json& e, const char* key, const std::string& where) {
+    if (!e.contains(key)) throw InputError(fmt::format("{}: missing key '{}'", where, key));
+    return e.at(key);
+}
+
+// A number overflowing double parses as inf, and nlohmann would cast a float
+// or a negative number to an integer unchecked: every number is checked here.
+template <class T>
+T checked_number(const json& v, const std::string& what) {
+    if (!v.is_number()) throw InputError(fmt::format("{} has the wrong type ({}), expected a number", what, v.type_name()));
+    if constexpr (std::is_floating_point_v<T>) {
+        const T x = v.get<T>();
+        if (!std::isfinite(x)) throw InputError(fmt::format("{} must be a finite number", what));
+        return x;
+    } else {
+        const bool fits = v.is_number_unsigned() ? std::in_range<T>(v.get<std::uint64_t>())
+                                                 : v.is_number_integer() && std::in_range<T>(v.get<std::int64_t>());
+        if (!fits) throw InputError(fmt::format("{} must be an integer within [{}, {}], got {}", what,
+                                                std::numeric_limits<T>::min(), std::numeric_limits<T>::max(), v.dump()));
+        return static_cast<T>(v.is_number_unsigned() ? v.get<std::uint64_t>() : v.get<std::int64_t>());
+    }
+}
+
 template <class T>
 T field(const json& e, const char* key, const std::string& where) {
-    if (!e.contains(key)) throw InputError(fmt::format("{}: missing key '{}'", where, key));
-    try {
-        return e.at(key).get<T>();
-    } catch (const json::exception&) {
-        throw InputError(fmt::format("{}: key '{}' has the wrong type ({})", where, key, e.at(key).type_name()));
+    const json& v = present(e, key, where);
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+        return checked_number<T>(v, fmt::format("{}: key '{}'", where, key));
+    } else {
+        try {
+            return v.get<T>();
+        } catch (const json::exception&) {
+            throw InputError(fmt::format("{}: key '{}' has the wrong type ({})", where, key, v.type_name()));
+        }
     }
+}
+
+std::vector<std::pair<double, double>> noise_history(const json& e, const std::string& where) {
+    const json& v = present(e, "noise_history", where);
+    if (!v.is_array()) throw InputError(fmt::format("{}: key 'noise_history' has the wrong type ({})", where, v.type_name()));
+    std::vector<std::pair<double, double>> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string what = fmt::format("{}: noise_history[{}]", where, i);
+        if (!v[i].is_array() || v[i].size() != 2) throw InputError(what + " must be a pair [seconds, noise]");
+        out.emplace_back(checked_number<double>(v[i][0], what), checked_number<double>(v[i][1], what));
+    }
+    return out;
 }
 
 double number_or_inf(const json& e, const char* key, const std::string& where) {
@@ -85,7 +126,7 @@ CaseResult case_from(const json& e, const std::string& where) {
     c.outliers = field<std::size_t>(e, "outliers", where);
     c.cpu_iterations = field<std::int64_t>(e, "cpu_iterations", where);
     c.axes = field<std::map<std::string, std::string>>(e, "axes", where);
-    c.noise_history = field<std::vector<std::pair<double, double>>>(e, "noise_history", where);
+    c.noise_history = noise_history(e, where);
     for (const auto& f : string_fields) c.*f.member = field<std::string>(e, f.key, where);
     for (const auto& f : number_fields) c.*f.member = number_or_inf(e, f.key, where);
     for (const auto& f : int_fields) c.*f.member = field<int>(e, f.key, where);
@@ -120,7 +161,7 @@ RunResults from_json(const json& j, const std::string& source) {
         if (!e.is_object()) throw InputError(where + ": expected an object");
         const std::string type = field<std::string>(e, "run_type", where);
         if (type == "iteration") samples[field<std::string>(e, "run_name", where)].push_back(field<double>(e, "real_time", where));
-        else if (type == "aggregate" && e.value("aggregate_name", "") == "median") r.cases.push_back(case_from(e, where));
+        else if (type == "aggregate" && field<std::string>(e, "aggregate_name", where) == "median") r.cases.push_back(case_from(e, where));
     }
     for (CaseResult& c : r.cases) c.samples_ns = samples[c.id];
     return r;
@@ -135,6 +176,9 @@ RunResults read_results(const std::filesystem::path& file_or_folder) {
         j = json::parse(in);
     } catch (const json::parse_error& e) {
         throw InputError(fmt::format("{}: malformed JSON at byte {}: {}", file.string(), e.byte, e.what()));
+    } catch (const json::out_of_range& e) {
+        // A number past double's range ("1e999"): nlohmann refuses it while parsing.
+        throw InputError(fmt::format("{}: {}", file.string(), e.what()));
     }
     return from_json(j, file.string());
 }

@@ -4,6 +4,7 @@
 // counts match REFERENCE.md section 3.
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -32,5 +33,7 @@ Mesh make_plane(float xsize, float zsize, int xdivs, int zdivs);
 Mesh make_teapot(int grid);
 // Wavefront OBJ; area-weighted vertex normals when the file has none.
 Mesh load_obj(const std::filesystem::path& file);
+// The same from the file's text; `name` stands for the file in messages.
+Mesh parse_obj(const std::string& text, const std::string& name);
 
 }  // namespace litbench

@@ -1,9 +1,13 @@
+#include <fstream>
+#include <iterator>
+
 #include <fmt/core.h>
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
 
 #include "core/error.hpp"
 #include "scene/mesh.hpp"
+#include "scene/obj_check.hpp"
 
 namespace litbench {
 namespace {
@@ -35,11 +39,21 @@ void add_area_weighted_normals(Mesh& mesh) {
 }  // namespace
 
 Mesh load_obj(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw InputError(fmt::format("{}: cannot read OBJ file", file.string()));
+    return parse_obj({std::istreambuf_iterator<char>(in), {}}, file.string());
+}
+
+Mesh parse_obj(const std::string& text, const std::string& name) {
+    check_obj_text(text, name);
     tinyobj::ObjReader reader;
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
-    if (!reader.ParseFromFile(file.string(), config))
-        throw InputError(fmt::format("{}: cannot load OBJ: {}", file.string(), reader.Error()));
+    // No material file is read: litbench takes materials from the scene.
+    if (!reader.ParseFromString(text, "", config))
+        throw InputError(fmt::format("{}: cannot load OBJ: {}", name, reader.Error()));
+    // Every warning means something was skipped or guessed.
+    if (!reader.Warning().empty()) throw InputError(fmt::format("{}: OBJ file refused: {}", name, reader.Warning()));
     const auto& attrib = reader.GetAttrib();
     const bool has_normals = !attrib.normals.empty();
 
@@ -56,12 +70,12 @@ Mesh load_obj(const std::filesystem::path& file) {
                 mesh.vertices.push_back({at(attrib.vertices, index.vertex_index),
                                          glm::normalize(at(attrib.normals, index.normal_index))});
             } else if (has_normals) {
-                throw InputError(fmt::format("{}: some faces have normals and some do not", file.string()));
+                throw InputError(fmt::format("{}: some faces have normals and some do not", name));
             } else {
                 mesh.indices.push_back(static_cast<std::uint32_t>(index.vertex_index));
             }
         }
-    if (mesh.indices.empty()) throw InputError(fmt::format("{}: OBJ file has no faces", file.string()));
+    if (mesh.indices.empty()) throw InputError(fmt::format("{}: OBJ file has no faces", name));
     if (!has_normals) add_area_weighted_normals(mesh);
     return mesh;
 }

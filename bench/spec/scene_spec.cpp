@@ -86,7 +86,6 @@ MeshSpec read_mesh(const TableReader& t) {
     if (glm::any(glm::equal(mesh.transform.scale, glm::vec3(0)))) t.fail("scale", "components must not be zero");
     if (const auto material = t.table("material")) mesh.material = read_material(*material);
     mesh.normal_scale = static_cast<float>(t.number("normal_scale", mesh.normal_scale));
-    if (!std::isfinite(mesh.normal_scale)) t.fail("normal_scale", "must be a finite number");
     t.finish();
     return mesh;
 }
@@ -184,8 +183,6 @@ SceneSpec load_scene(const toml::table& root, const std::filesystem::path& file)
     scene.variant = t.string("variant");
     scene.clear_color = t.vec3("clear_color", scene.clear_color);
     scene.origin = t.dvec3("origin", scene.origin);
-    if (!std::isfinite(scene.origin.x) || !std::isfinite(scene.origin.y) || !std::isfinite(scene.origin.z))
-        t.fail("origin", "components must be finite");
     if (const auto camera = t.table("camera")) scene.camera = read_camera(*camera);
     for (const TableReader& m : t.tables("mesh")) scene.meshes.push_back(read_mesh(m));
     for (const TableReader& l : t.tables("light")) scene.lights.push_back(read_light(l));

@@ -1,5 +1,8 @@
 #include "spec/toml_reader.hpp"
 
+#include <cmath>
+#include <limits>
+
 #include <fmt/core.h>
 
 #include "core/error.hpp"
@@ -67,18 +70,29 @@ const toml::node& TableReader::node(std::string_view key) const {
     return *n;
 }
 
-double TableReader::number(std::string_view key) const {
-    const toml::node& n = node(key);
-    if (auto v = n.value<double>(); v && (n.is_integer() || n.is_floating_point())) return *v;
-    fail_at(n, key, "expected a number, got " + type_name(n));
+double TableReader::number_at(const toml::node& n, std::string_view key) const {
+    const auto v = n.value<double>();
+    if (!v || !(n.is_integer() || n.is_floating_point())) fail_at(n, key, "expected a number, got " + type_name(n));
+    // TOML allows nan and inf; every number here ends up a GPU float, so the
+    // float range is the limit (1e38 still passes: stress cases need it).
+    if (!std::isfinite(*v) || std::abs(*v) > std::numeric_limits<float>::max())
+        fail_at(n, key, fmt::format("must be a finite number within float range (|x| <= {:.3g}), got {}",
+                                    std::numeric_limits<float>::max(), *v));
+    return *v;
 }
+
+double TableReader::number(std::string_view key) const { return number_at(node(key), key); }
 
 double TableReader::number(std::string_view key, double fallback) const { return has(key) ? number(key) : fallback; }
 
 int TableReader::integer(std::string_view key) const {
     const toml::node& n = node(key);
-    if (auto v = n.value<std::int64_t>(); v && n.is_integer()) return static_cast<int>(*v);
-    fail_at(n, key, "expected an integer, got " + type_name(n));
+    // Type first: toml++ converts a float node to int64 unchecked (undefined past its range; found by fuzzing).
+    if (!n.is_integer()) fail_at(n, key, "expected an integer, got " + type_name(n));
+    const std::int64_t v = *n.value<std::int64_t>();
+    if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        fail_at(n, key, fmt::format("{} is out of range for an integer", v));
+    return static_cast<int>(v);
 }
 
 int TableReader::integer(std::string_view key, int fallback) const { return has(key) ? integer(key) : fallback; }
@@ -114,9 +128,8 @@ std::vector<std::string> TableReader::strings(std::string_view key) const {
     return out;
 }
 
-glm::dvec3 TableReader::dvec3(std::string_view key) const {
-    const toml::node& n = node(key);
-    if (n.is_integer() || n.is_floating_point()) return glm::dvec3(*n.value<double>());
+glm::dvec3 TableReader::dvec3_at(const toml::node& n, std::string_view key) const {
+    if (n.is_integer() || n.is_floating_point()) return glm::dvec3(number_at(n, key));
     const toml::array* array = n.as_array();
     if (array == nullptr || array->size() != 3)
         fail_at(n, key, "expected three numbers [x, y, z] or one number, got " + type_name(n));
@@ -124,10 +137,12 @@ glm::dvec3 TableReader::dvec3(std::string_view key) const {
     for (int i = 0; i < 3; ++i) {
         const toml::node& c = *array->get(static_cast<std::size_t>(i));
         if (!(c.is_integer() || c.is_floating_point())) fail_at(c, key, "expected numbers only, found " + type_name(c));
-        out[i] = *c.value<double>();
+        out[i] = number_at(c, key);
     }
     return out;
 }
+
+glm::dvec3 TableReader::dvec3(std::string_view key) const { return dvec3_at(node(key), key); }
 
 glm::dvec3 TableReader::dvec3(std::string_view key, glm::dvec3 fallback) const { return has(key) ? dvec3(key) : fallback; }
 
@@ -141,17 +156,8 @@ std::vector<glm::vec3> TableReader::vec3s(std::string_view key) const {
     const toml::array* array = n.as_array();
     if (array == nullptr) fail_at(n, key, "expected an array of [x, y, z], got " + type_name(n));
     std::vector<glm::vec3> out;
-    for (std::size_t i = 0; i < array->size(); ++i) {
-        toml::table wrapper;
-        wrapper.insert("v", *array->get(i));
-        TableReader item(wrapper, file_, dotted(key) + fmt::format("[{}]", i));
-        // Copied nodes lose their source position; point at the array instead.
-        try {
-            out.push_back(item.vec3("v"));
-        } catch (const InputError&) {
-            fail_at(*array->get(i), fmt::format("{}[{}]", key, i), "expected three numbers [x, y, z]");
-        }
-    }
+    for (std::size_t i = 0; i < array->size(); ++i)
+        out.emplace_back(dvec3_at(*array->get(i), fmt::format("{}[{}]", key, i)));
     return out;
 }
 

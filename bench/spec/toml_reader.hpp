@@ -39,6 +39,9 @@ public:
     // Keys of a free-form table (e.g. defines), marking them used.
     std::vector<std::string> keys() const;
     const toml::node& node(std::string_view key) const;
+    // A number node read under `key`: finite and within float range, or fail_at.
+    double number_at(const toml::node& node, std::string_view key) const;
+    glm::dvec3 dvec3_at(const toml::node& node, std::string_view key) const;
 
     // Unknown keys are errors: a typo must never silently fall back to a default.
     void finish() const;

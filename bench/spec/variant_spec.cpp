@@ -6,6 +6,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "core/parse.hpp"
 #include "spec/toml_reader.hpp"
 
 namespace litbench {
@@ -89,13 +90,13 @@ std::string axis_value(const TableReader& t, const std::map<std::string, Variant
                        const toml::node& value) {
     if (axis == "size") {
         const auto text = value.value<std::string>();
-        const auto x = text ? text->find('x') : std::string::npos;
-        if (!value.is_string() || x == std::string::npos || std::atoi(text->c_str()) <= 0 || std::atoi(text->c_str() + x + 1) <= 0)
+        const auto size = value.is_string() ? parse_size(*text) : std::nullopt;
+        if (!size || size->first <= 0 || size->second <= 0)
             t.fail_at(value, axis, "size values are strings like \"800x600\" with positive sides");
         return *text;
     }
     if (!(value.is_integer() || value.is_floating_point())) t.fail_at(value, axis, "axis values must be numbers");
-    const double number = *value.value<double>();
+    const double number = t.number_at(value, axis);
     const bool integral = axis == "lights" || axis == "tessellation";
     if (integral && (!value.is_integer() || number < (axis == "lights" ? 0 : 1)))
         t.fail_at(value, axis, fmt::format("{} values must be integers of at least {}", axis, axis == "lights" ? 0 : 1));
@@ -176,7 +177,7 @@ VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, co
             std::string text;
             if (value.is_string()) text = *value.value<std::string>();
             else if (value.is_integer()) text = std::to_string(*value.value<std::int64_t>());
-            else if (value.is_floating_point()) text = fmt::format("{:.9g}", *value.value<double>());
+            else if (value.is_floating_point()) text = fmt::format("{:.9g}", defines->number_at(value, name));
             else if (value.is_boolean()) text = std::to_string(static_cast<int>(*value.value<bool>()));
             else defines->fail(name, "a define must be a string, number or boolean");
             v.defines.emplace_back(name, text);
