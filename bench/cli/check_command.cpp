@@ -46,9 +46,9 @@ Command add_check(CLI::App& app, const CommonOptions& common) {
                 const DataPaths paths = data_paths(common.data_root);
                 const Catalogue catalogue = load_catalogue(common);
                 CheckOptions options{.filter = o->filter};
-                std::tie(options.width, options.height) = parse_size(o->size);
+                std::tie(options.width, options.height) = size_argument(o->size);
                 if (!o->images.empty()) options.images_dir = o->images;
-                GlContext context({.device = common.device});
+                GlContext context(context_options(common));
                 const CheckReport report = check_catalogue(context, catalogue, paths, options, progress_printer());
                 end_progress();
                 print_report(report);

@@ -10,6 +10,7 @@
 #include "gl/context.hpp"
 
 #include "spec/catalogue.hpp"
+#include "sweep/sweep_arguments.hpp"
 
 namespace litbench::cli {
 
@@ -17,7 +18,11 @@ struct CommonOptions {
     std::string data_root;                  // --data
     std::string device;                     // --device
     std::vector<std::string> variant_dirs;  // --variants: extra folders of variant files
+    std::string max_memory;                 // --max-memory; empty: default_memory_budget()
 };
+
+// The GL context the common options ask for: --device and --max-memory.
+ContextOptions context_options(const CommonOptions& common);
 
 struct Command {
     CLI::App* parsed;          // the subcommand, to see whether it was given
@@ -41,10 +46,5 @@ Catalogue load_catalogue(const CommonOptions& common);
 
 // When and with what a result was made: date, litbench version, GL and EGL identity.
 nlohmann::json device_context(const GlInfo& info);
-
-// "800x600" -> {800, 600}; InputError otherwise.
-std::pair<int, int> parse_size(const std::string& text);
-// "lights=8" -> {"lights", "8"}.
-std::pair<std::string, std::string> parse_assignment(const std::string& text);
 
 }  // namespace litbench::cli

@@ -16,9 +16,20 @@ struct DiffOptions {
     double threshold = 1e-4;
 };
 
+// Variant ids have no extension: with one on either side, both are image files.
+bool names_image_files(const DiffOptions& o) {
+    for (const std::filesystem::path file : {o.a, o.b})
+        if (file.has_extension() || std::filesystem::is_regular_file(file)) return true;
+    return false;
+}
+
 // Two image files, or two variant ids drawn on --scene (default: the first scene they share).
 std::pair<Image, Image> load_pair(const CommonOptions& common, const DiffOptions& o) {
-    if (std::filesystem::is_regular_file(o.a) && std::filesystem::is_regular_file(o.b)) return {read_image(o.a), read_image(o.b)};
+    if (names_image_files(o)) {
+        for (const std::filesystem::path file : {o.a, o.b})
+            if (!std::filesystem::is_regular_file(file)) throw InputError(fmt::format("{}: no such image file", file.string()));
+        return {read_image(o.a), read_image(o.b)};
+    }
     const Catalogue catalogue = load_catalogue(common);
     const VariantSpec& a = catalogue.variant(o.a);
     const VariantSpec& b = catalogue.variant(o.b);
@@ -26,9 +37,9 @@ std::pair<Image, Image> load_pair(const CommonOptions& common, const DiffOptions
     for (const auto& s : a.scenes)
         if (scene.empty() && std::ranges::find(b.scenes, s) != b.scenes.end()) scene = s;
     if (scene.empty()) throw InputError(fmt::format("'{}' and '{}' share no scene; pass --scene", o.a, o.b));
-    const auto [w, h] = parse_size(o.size);
+    const auto [w, h] = size_argument(o.size);
     const DataPaths paths = data_paths(common.data_root);
-    GlContext context({.device = common.device});
+    GlContext context(context_options(common));
     return {render_case(context, catalogue, paths, {.scene = scene, .variant = o.a, .width = w, .height = h}),
             render_case(context, catalogue, paths, {.scene = scene, .variant = o.b, .width = w, .height = h})};
 }

@@ -63,7 +63,7 @@ Command add_info(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--json", *json, "print JSON instead of text");
     return {sub, [&common, json] {
                 const auto devices = GlContext::list_devices();
-                const GlContext context({.device = common.device});
+                const GlContext context(context_options(common));
                 if (*json) fmt::print("{}\n", to_json(devices, context.info()).dump(2));
                 else print_text(devices, context.info());
                 return 0;

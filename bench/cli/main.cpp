@@ -26,6 +26,8 @@ int main(int argc, char** argv) {
         ->envname("LITBENCH_DATA");
     app.add_option("--variants", common.variant_dirs, "extra folder of variant .toml files (ids relative to it)");
     app.add_option("--device", common.device, "EGL device: index or name substring (see `litbench info`)");
+    app.add_option("--max-memory", common.max_memory,
+                   "refuse a case needing more memory than this, e.g. 4G (default: half the machine's, at most the GPU's)");
 
     const std::vector<cli::Command> commands = {cli::add_info(app, common), cli::add_render(app, common),
                                                 cli::add_list(app, common),  cli::add_check(app, common),

@@ -6,12 +6,19 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "draw/light_upload.hpp"
 
 namespace litbench::cli {
 
 Catalogue load_catalogue(const CommonOptions& common) {
     std::vector<std::filesystem::path> extra(common.variant_dirs.begin(), common.variant_dirs.end());
     return litbench::load_catalogue(data_paths(common.data_root), extra);
+}
+
+ContextOptions context_options(const CommonOptions& common) {
+    ContextOptions options{.device = common.device};
+    if (!common.max_memory.empty()) options.memory_budget_bytes = parse_bytes("--max-memory", common.max_memory);
+    return options;
 }
 
 nlohmann::json device_context(const GlInfo& info) {
@@ -23,21 +30,10 @@ nlohmann::json device_context(const GlInfo& info) {
             {"glsl_version", info.glsl_version},
             {"driver", info.version},
             {"egl_platform", info.platform},
-            {"egl_device", info.device_name}};
-}
-
-std::pair<int, int> parse_size(const std::string& text) {
-    const auto size = litbench::parse_size(text);
-    if (!size) throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
-    if (size->first <= 0 || size->second <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
-    return *size;
-}
-
-std::pair<std::string, std::string> parse_assignment(const std::string& text) {
-    const auto eq = text.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        throw InputError(fmt::format("--set '{}': expected key=value, e.g. lights=8", text));
-    return {text.substr(0, eq), text.substr(eq + 1)};
+            {"egl_device", info.device_name},
+            {"software_renderer", is_software_renderer(info.device_extensions, info.renderer)},
+            // array-max declares its light array from this: another driver compiles another shader.
+            {"light_array_vec4s", light_array_vec4s(info.limits)}};
 }
 
 }  // namespace litbench::cli

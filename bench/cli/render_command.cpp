@@ -17,9 +17,9 @@ RenderCase to_case(const RenderOptions& o) {
     RenderCase c;
     c.scene = o.scene;
     c.variant = o.variant;
-    std::tie(c.width, c.height) = parse_size(o.size);
+    std::tie(c.width, c.height) = size_argument(o.size);
     for (const auto& set : o.sets) {
-        const auto [key, value] = parse_assignment(set);
+        const auto [key, value] = assignment_argument(set);
         apply_axis_value(c, key, value, "--set " + key);
     }
     return c;
@@ -57,7 +57,7 @@ Command add_render(CLI::App& app, const CommonOptions& common) {
                     throw InputError("--all renders every scene with its own variant: drop --scene and --variant");
                 RenderCase request = to_case(*o);
                 if (o->all_into.empty()) request = resolve_case(catalogue, request);  // input errors before any GL work
-                GlContext context({.device = common.device});
+                GlContext context(context_options(common));
                 if (!o->all_into.empty()) return render_all(context, catalogue, paths, *o);
                 write_image(o->output, render_case(context, catalogue, paths, request));
                 fmt::print("{} ({} on {}, {}) -> {}\n", request.scene, request.variant, context.info().renderer, o->size, o->output);

@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <ctime>
 
 #include <fmt/chrono.h>
@@ -9,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
 
@@ -21,7 +23,7 @@ struct RunOptions {
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 10;
     std::size_t min_samples = 10;
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false, no_chart = false, force = false;
+    bool resume = false, no_reference = false, images = false, no_chart = false, force = false, wait = false;
     std::string cache = "results/.cache";
 };
 
@@ -38,17 +40,9 @@ std::filesystem::path default_out(const GlInfo& info) {
 
 SweepOptions sweep_options(const RunOptions& o) {
     SweepOptions s{.filter = o.filter};
-    std::tie(s.width, s.height) = parse_size(o.size);
-    for (const auto& a : o.axes) {
-        const auto [name, values] = parse_assignment(a);
-        auto& list = s.axes[name];
-        for (std::size_t at = 0; at <= values.size();) {
-            const auto comma = std::min(values.find(',', at), values.size());
-            if (comma > at) list.push_back(values.substr(at, comma - at));
-            at = comma + 1;
-        }
-    }
-    for (const auto& set : o.sets) s.sets.insert(parse_assignment(set));
+    std::tie(s.width, s.height) = size_argument(o.size);
+    for (const auto& a : o.axes) add_axis_argument(a, s.axes);
+    for (const auto& set : o.sets) s.sets.insert(assignment_argument(set));
     s.shard = parse_shard(o.shard);
     return s;
 }
@@ -103,17 +97,28 @@ void print_accounting(const RunAccounting& a) {
                pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
 }
 
+// Every option before any work: a bad one must not wait for the catalogue or the GPU.
+void validate(const RunOptions& o) {
+    for (const auto& [name, value] : {std::pair{"--max-noise", o.max_noise}, {"--timeout", o.timeout_s},
+                                      {"--sample-ms", o.sample_ms}, {"--cpu-min-time", o.cpu_min_time_s}})
+        if (!std::isfinite(value) || value <= 0) throw InputError(fmt::format("{} must be a positive number, got {}", name, value));
+}
+
 int run(const CommonOptions& common, const RunOptions& o) {
-    if (o.max_noise <= 0 || o.timeout_s <= 0 || o.sample_ms <= 0) throw InputError("--max-noise, --timeout and --sample-ms must be positive");
+    validate(o);
+    const SweepOptions sweep_opts = sweep_options(o);
+    const ContextOptions context_opts = context_options(common);
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
-    const SweepOptions sweep_opts = sweep_options(o);
-    GlContext context({.device = common.device});
+    GlContext context(context_opts);
+    if (const std::string warning = software_renderer_warning(context.info()); !warning.empty()) fmt::print(stderr, "{}\n", warning);
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
     if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --axis and --shard");
 
     const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
+    const FileLock folder_lock = lock_results_folder(out, o.wait);
+    const FileLock device_lock = lock_device(context.info().renderer + " on " + context.info().device_name);
     RunResults results;
     if (o.resume && std::filesystem::exists(out / "results.json")) {
         results = read_results(out);
@@ -178,6 +183,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--seed", o->seed, "seed of the interleaving shuffle")->capture_default_str();
     sub->add_option("--shard", o->shard, "run share i of n (1-based), e.g. 2/4")->capture_default_str();
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
+    sub->add_flag("--wait", o->wait, "wait for another run writing into --out, instead of exiting");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
     sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();

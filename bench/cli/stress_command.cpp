@@ -60,7 +60,7 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
                 // Checked before anything runs: an empty run would replace an earlier stress.json.
                 if (stress_plan(catalogue, cases, options).empty())
                     throw InputError("no variant and stress case match --filter and --cases");
-                GlContext context({.device = common.device});
+                GlContext context(context_options(common));
                 const nlohmann::json run_context = stress_context(context.info(), options);
                 const StressReport report =
                     run_stress(context, catalogue, paths, cases, options, progress_printer(),

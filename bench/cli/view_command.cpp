@@ -44,7 +44,7 @@ Command add_view(CLI::App& app, const CommonOptions& common) {
                 view::ViewOptions options;
                 options.request.scene = o->scene;
                 options.request.variant = o->variant;
-                std::tie(options.request.width, options.request.height) = parse_size(o->size);
+                std::tie(options.request.width, options.request.height) = size_argument(o->size);
                 // Input errors before a window opens, as `render` reports them before any GL work.
                 options.request = resolve_case(catalogue, options.request);
                 if (!o->compare.empty())

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "image/image.hpp"
 
 namespace litbench {
 
@@ -16,6 +17,7 @@ namespace OIIO = OIIO_NAMESPACE;
 HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, const Image& b, double scale) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels)
         throw InputError("heatmap needs two images of the same shape");
+    require_image_format(file);
     OIIO::ImageBuf difference(OIIO::ImageSpec(a.width, a.height, 1, OIIO::TypeDesc::FLOAT));
     double largest = 0;
     for (int y = 0; y < a.height; ++y)

@@ -41,14 +41,16 @@ void set_struct(const ShaderProgram& program, const std::string& prefix, const E
 
 }  // namespace
 
+int light_array_vec4s(const GlLimits& limits) {
+    // Per-vertex variants evaluate lights in the vertex stage: the smaller limit binds.
+    const int components = std::min(limits.max_uniform_components_fragment, limits.max_uniform_components_vertex);
+    return std::max(0, components / 4 - reserved_vec4s);
+}
+
 int light_capacity(const VariantSpec& variant, const GlLimits& limits) {
     switch (variant.storage) {
         case LightStorage::uniform: return 1;
-        case LightStorage::uniform_array: {
-            // Per-vertex variants evaluate lights in the vertex stage: the smaller limit binds.
-            const int components = std::min(limits.max_uniform_components_fragment, limits.max_uniform_components_vertex);
-            return std::max(0, (components / 4 - reserved_vec4s) / variant.vec4s_per_light);
-        }
+        case LightStorage::uniform_array: return light_array_vec4s(limits) / variant.vec4s_per_light;
         case LightStorage::ubo: return limits.max_uniform_block_size / packed_bytes;
         case LightStorage::ssbo:
             return static_cast<int>(std::min<long long>(limits.max_shader_storage_block_size / packed_bytes,

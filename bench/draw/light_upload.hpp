@@ -13,6 +13,9 @@
 
 namespace litbench {
 
+// The uniform vec4s a light array may take on this device: the largest array
+// (array-max) is this over vec4s_per_light, so it differs between drivers.
+int light_array_vec4s(const GlLimits& limits);
 // How many lights `variant` can hold on this device, from the GL limits.
 int light_capacity(const VariantSpec& variant, const GlLimits& limits);
 // InputError naming the storage and its limit when `count` does not fit:

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "draw/case_budget.hpp"
 #include "program/variant_program.hpp"
 #include "spec/scene_features.hpp"
 
@@ -38,7 +39,9 @@ PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, co
     p.request.variant = variant.id;
     const RenderCase& c = p.request;
     p.variant = &variant;
-    p.scene = build_scene(scene, {.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation});
+    const SceneOptions options{.width = c.width, .height = c.height, .light_count = c.light_count, .tessellation = c.tessellation};
+    require_within_budget(scene, options, limits);
+    p.scene = build_scene(scene, options);
     const int light_count = static_cast<int>(p.scene.lights.size());
     require_light_capacity(variant, light_count, limits);
     const ProgramCase program_case{.light_count = light_count,

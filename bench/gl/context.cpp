@@ -5,6 +5,8 @@
 #include <charconv>
 #include <optional>
 
+#include <unistd.h>
+
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <fmt/core.h>
@@ -61,6 +63,15 @@ std::string device_name(EGLDeviceEXT device) {
     return "unnamed";
 }
 
+std::string device_extensions(EGLDeviceEXT device) {
+    const char* extensions = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
+    return extensions ? extensions : "";
+}
+
+bool device_is_software(EGLDeviceEXT device) {
+    return has_word(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software");
+}
+
 std::string lower(std::string text) {
     std::ranges::transform(text, text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     return text;
@@ -86,6 +97,9 @@ void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint, GLenum, GLs
 struct GlContext::Impl {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
+    // eglInitialize ran here, not in an earlier context on the same display.
+    bool initialised_here = false;
+    bool release_display_on_destroy = false;  // ContextOptions::probe
     std::vector<std::string> pending_errors;
     // An adopted context outlives this object: the callback must not keep
     // pointing at pending_errors once it is gone.
@@ -96,22 +110,38 @@ struct GlContext::Impl {
             glDebugMessageCallback(nullptr, nullptr);
             glDisable(GL_DEBUG_OUTPUT);
         }
-        if (context != EGL_NO_CONTEXT) {
-            if (eglGetCurrentContext() == context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-            eglDestroyContext(display, context);
-        }
-        // No eglTerminate: a device's EGLDisplay is one per process, shared by
-        // every context on it, and terminating it would pull it from under them.
+        if (release_display_on_destroy) release();
+        else destroy_context();
     }
 
-    bool open(EGLDisplay candidate) {
-        display = candidate;
+    void destroy_context() {
+        if (context == EGL_NO_CONTEXT) return;
+        if (eglGetCurrentContext() == context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display, context);
+        context = EGL_NO_CONTEXT;
+    }
+
+    // The context, and the display too where this object initialised it. A
+    // display initialised earlier stays: a device's EGLDisplay is one per
+    // process, shared by every context on it, and terminating it would pull
+    // it from under them.
+    void release() {
+        destroy_context();
+        if (initialised_here) eglTerminate(display);
+        display = EGL_NO_DISPLAY;
+        initialised_here = false;
+    }
+
+    void open(EGLDisplay candidate) {
+        if (candidate == EGL_NO_DISPLAY) throw DeviceError("EGL gives no display for it");
+        // Only an initialised display answers; the EGL_NOT_INITIALIZED error it raises otherwise is harmless.
+        const bool initialised_before = eglQueryString(candidate, EGL_VERSION) != nullptr;
         EGLint major = 0, minor = 0;
-        if (display == EGL_NO_DISPLAY || !eglInitialize(display, &major, &minor)) {
-            display = EGL_NO_DISPLAY;
-            return false;
-        }
-        return eglBindAPI(EGL_OPENGL_API) == EGL_TRUE;
+        if (!eglInitialize(candidate, &major, &minor))
+            throw DeviceError(fmt::format("eglInitialize failed (EGL error 0x{:x})", eglGetError()));
+        display = candidate;
+        initialised_here = !initialised_before;
+        if (eglBindAPI(EGL_OPENGL_API) != EGL_TRUE) throw DeviceError("eglBindAPI(EGL_OPENGL_API) failed");
     }
 
     std::optional<EGLConfig> config() const {
@@ -185,6 +215,38 @@ int pick_device(const std::string& wanted) {
                                  known.empty() ? " none" : known));
 }
 
+// GL_GPU_MEMORY_INFO_DEDICATED_VIDMEM_NVX, in KiB; 0 where the driver does not say.
+std::uint64_t dedicated_gpu_bytes() {
+    if (!epoxy_has_gl_extension("GL_NVX_gpu_memory_info")) return 0;
+    GLint kib = 0;
+    glGetIntegerv(0x9047, &kib);
+    return static_cast<std::uint64_t>(std::max(kib, 0)) * 1024;
+}
+
+// Why each place the walk tried gave no context, raised as one line in the
+// first one's kind: a machine offering only GL 3.3 is an InputError (exit 2)
+// as before, a driver that fails is a DeviceError.
+class WalkFailures {
+public:
+    void add(const std::string& where, const std::exception& e) {
+        if (first_.empty()) {
+            first_ = fmt::format("{}: {}", where, e.what());
+            input_error_ = dynamic_cast<const InputError*>(&e) != nullptr;
+        } else {
+            others_ += fmt::format("{}{}: {}", others_.empty() ? "" : "; ", where, e.what());
+        }
+    }
+    [[noreturn]] void raise() const {
+        const std::string message = others_.empty() ? first_ : fmt::format("{} (also tried {})", first_, others_);
+        if (input_error_) throw InputError(message);
+        throw DeviceError(message);
+    }
+
+private:
+    std::string first_, others_;
+    bool input_error_ = false;
+};
+
 void read_limits(GlLimits& limits) {
     glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_COMPONENTS, &limits.max_uniform_components_fragment);
     glGetIntegerv(GL_MAX_VERTEX_UNIFORM_COMPONENTS, &limits.max_uniform_components_vertex);
@@ -193,6 +255,7 @@ void read_limits(GlLimits& limits) {
     glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &ssbo);
     limits.max_shader_storage_block_size = ssbo;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limits.max_texture_size);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &limits.max_renderbuffer_size);
     glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_BLOCKS, &limits.max_fragment_uniform_blocks);
     glGetIntegerv(GL_MAX_FRAGMENT_SHADER_STORAGE_BLOCKS, &limits.max_fragment_storage_blocks);
 }
@@ -200,6 +263,7 @@ void read_limits(GlLimits& limits) {
 }  // namespace
 
 GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Impl>()) {
+    impl_->release_display_on_destroy = options.probe;
     const auto devices = query_devices();
     std::optional<int> chosen;
     if (!options.device.empty()) chosen = parse_index(options.device).value_or(-1);
@@ -207,27 +271,76 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     if (chosen && *chosen >= static_cast<int>(devices.size()))
         throw InputError(fmt::format("--device {}: there are {} EGL devices", *chosen, devices.size()));
 
-    // An explicit device must work; the default walks the devices, then surfaceless.
-    for (int i = chosen.value_or(0); i < static_cast<int>(devices.size()); ++i) {
+    // An explicit device must work; the default tries every device, hardware
+    // first, then surfaceless. A device that initialises but gives no 4.3
+    // core context is released and the walk goes on.
+    std::vector<bool> software;
+    for (const EGLDeviceEXT device : devices) software.push_back(device_is_software(device));
+    const std::vector<int> order = chosen ? std::vector<int>{*chosen} : device_try_order(software);
+    WalkFailures failures;
+    for (const int i : order) {
         const auto device = devices[static_cast<std::size_t>(i)];
-        if (impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr))) {
+        try {
+            impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr));
+            impl_->create_context(options.debug_output);
             info_.platform = "device";
             info_.device_index = i;
             info_.device_name = device_name(device);
+            info_.device_extensions = device_extensions(device);
             break;
+        } catch (const std::exception& e) {
+            impl_->release();
+            if (chosen) throw;
+            failures.add(fmt::format("device {} ({})", i, device_name(device)), e);
         }
-        if (chosen) throw DeviceError(fmt::format("EGL device {} ({}) cannot be initialised", i, device_name(device)));
     }
-    if (impl_->display == EGL_NO_DISPLAY) {
-        if (!impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr)))
-            throw DeviceError("no EGL device and no surfaceless platform could be initialised");
+    if (impl_->context == EGL_NO_CONTEXT) {
+        try {
+            impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
+            impl_->create_context(options.debug_output);
+        } catch (const std::exception& e) {
+            impl_->release();
+            failures.add("the surfaceless platform", e);
+            failures.raise();
+        }
         info_.platform = "surfaceless";
         info_.device_name = "surfaceless";
     }
-    impl_->create_context(options.debug_output);
     if (options.debug_output) impl_->enable_debug_output();
     read_info();
+    if (options.memory_budget_bytes) info_.limits.memory_budget_bytes = *options.memory_budget_bytes;
     throw_pending_errors("context creation");
+}
+
+std::vector<int> device_try_order(const std::vector<bool>& software) {
+    std::vector<int> order;
+    for (const bool wanted : {false, true})
+        for (std::size_t i = 0; i < software.size(); ++i)
+            if (software[i] == wanted) order.push_back(static_cast<int>(i));
+    return order;
+}
+
+bool is_software_renderer(std::string_view device_extensions, std::string_view renderer) {
+    if (has_word(std::string(device_extensions).c_str(), "EGL_MESA_device_software")) return true;
+    const std::string name = lower(std::string(renderer));
+    for (const char* software : {"llvmpipe", "softpipe", "swrast", "swiftshader", "microsoft basic render"})
+        if (name.find(software) != std::string::npos) return true;
+    return false;
+}
+
+std::string software_renderer_warning(const GlInfo& info) {
+    if (!is_software_renderer(info.device_extensions, info.renderer)) return {};
+    return fmt::format(
+        "WARNING: measuring on a software renderer ({}, EGL {} '{}'): its timings are the CPU's, not a GPU's. "
+        "If this machine has a GPU, its EGL driver was not found (is its EGL vendor library installed, "
+        "e.g. /usr/share/glvnd/egl_vendor.d/10_nvidia.json?); `litbench info` lists the devices",
+        info.renderer, info.platform, info.device_name);
+}
+
+std::uint64_t default_memory_budget(std::uint64_t dedicated_gpu_bytes) {
+    const auto pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGESIZE);
+    const std::uint64_t half = pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size) / 2 : 0;
+    return dedicated_gpu_bytes > 0 && (half == 0 || dedicated_gpu_bytes < half) ? dedicated_gpu_bytes : half;
 }
 
 GlContext GlContext::adopt_current(const std::string& platform, bool debug_output) {
@@ -257,6 +370,7 @@ void GlContext::read_info() {
     glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
     glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
     read_limits(info_.limits);
+    info_.limits.memory_budget_bytes = default_memory_budget(dedicated_gpu_bytes());
     glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &info_.timer_query_bits);
     info_.has_extension_arb_gl_spirv = epoxy_has_gl_extension("GL_ARB_gl_spirv");
     info_.has_extension_arb_get_program_binary = epoxy_has_gl_extension("GL_ARB_get_program_binary");
@@ -288,9 +402,9 @@ std::vector<EglDevice> GlContext::list_devices() {
         EglDevice d;
         d.index = static_cast<int>(i);
         d.name = device_name(devices[i]);
-        if (const char* ext = eglQueryDeviceStringEXT(devices[i], EGL_EXTENSIONS)) d.extensions = ext;
+        d.extensions = device_extensions(devices[i]);
         try {
-            GlContext probe({.device = std::to_string(i), .debug_output = false});
+            GlContext probe({.device = std::to_string(i), .debug_output = false, .probe = true});
             d.renderer = probe.info().renderer;
         } catch (const std::exception&) {
             // Listed all the same: a device that gives no context is worth seeing in `info`.

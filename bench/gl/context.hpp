@@ -5,8 +5,11 @@
 // owned here and made current on construction. The viewer's window context,
 // made by GLFW, is adopted instead (adopt_current): same info and error
 // reporting, nothing owned.
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace litbench {
@@ -24,14 +27,19 @@ struct GlLimits {
     int max_uniform_block_size = 0;
     long long max_shader_storage_block_size = 0;
     int max_texture_size = 0;
+    int max_renderbuffer_size = 0;
     int max_fragment_uniform_blocks = 0;
     int max_fragment_storage_blocks = 0;
+    // Not a GL query: the memory one case may take (meshes, lights, images,
+    // host and device together); 0 means unbounded.
+    std::uint64_t memory_budget_bytes = 0;
 };
 
 struct GlInfo {
     std::string platform;  // "device" or "surfaceless"
     int device_index = -1;
     std::string device_name;
+    std::string device_extensions;  // EGL device extensions; empty on the surfaceless platform
     std::string vendor, renderer, version, glsl_version;
     int major = 0, minor = 0;
     GlLimits limits;
@@ -46,7 +54,25 @@ struct ContextOptions {
     // renderer.
     std::string device;
     bool debug_output = true;
+    // Listing devices: the display is terminated with the context where this
+    // context initialised it, so that probing every card leaves nothing behind.
+    bool probe = false;
+    // GlLimits::memory_budget_bytes; unset: default_memory_budget().
+    std::optional<std::uint64_t> memory_budget_bytes;
 };
+
+// Half the machine's memory, and no more than the GPU's own memory where the
+// driver reports it (GL_NVX_gpu_memory_info): a case past it would swap or fail.
+std::uint64_t default_memory_budget(std::uint64_t dedicated_gpu_bytes);
+
+// The order the default device walk tries EGL devices in, given which are
+// software (EGL_MESA_device_software): hardware first, each in EGL's order.
+std::vector<int> device_try_order(const std::vector<bool>& software);
+// A software rasteriser: by its EGL device extension, or by its GL_RENDERER
+// where there is no device (the surfaceless platform).
+bool is_software_renderer(std::string_view device_extensions, std::string_view renderer);
+// The loud warning for a run measuring on a software renderer; empty otherwise.
+std::string software_renderer_warning(const GlInfo& info);
 
 class GlContext {
 public:

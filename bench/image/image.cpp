@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imageio.h>
 #include <fmt/core.h>
 
 #include "core/atomic_file.hpp"
@@ -31,10 +32,21 @@ float srgb_decode(float encoded) {
     return encoded <= 0.04045f ? encoded / 12.92f : std::pow((encoded + 0.055f) / 1.055f, 2.4f);
 }
 
-void write_image(const std::filesystem::path& file, const Image& image) {
-    const bool eight_bit = is_8bit_format(file);
+void require_image_format(const std::filesystem::path& file) {
     const std::string ext = file.extension().string();
     if (ext.empty()) throw InputError(fmt::format("{}: no file extension to pick the image format (.exr, .png)", file.string()));
+    // OpenImageIO picks the writer from the extension and gives no reason when none matches.
+    if (OIIO::ImageOutput::create(file.string()) == nullptr) {
+        OIIO::geterror();  // consumed, or it lingers for the next caller
+        throw InputError(fmt::format("{}: no image format writes '{}'; use .exr (float) or .png (8-bit sRGB); "
+                                     "OpenImageIO also knows {}",
+                                     file.string(), ext, OIIO::get_string_attribute("extension_list")));
+    }
+}
+
+void write_image(const std::filesystem::path& file, const Image& image) {
+    const bool eight_bit = is_8bit_format(file);
+    require_image_format(file);
     OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
     OIIO::ImageBuf buffer(spec);
     std::vector<float> pixels = image.pixels;

@@ -24,6 +24,8 @@ private:
     }
 };
 
+// InputError naming the formats when no OpenImageIO writer takes `file`'s extension.
+void require_image_format(const std::filesystem::path& file);
 void write_image(const std::filesystem::path& file, const Image& image);
 Image read_image(const std::filesystem::path& file);
 

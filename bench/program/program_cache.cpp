@@ -1,5 +1,6 @@
 #include "program/program_cache.hpp"
 
+#include <algorithm>
 #include <fstream>
 
 #include <fmt/core.h>
@@ -30,11 +31,27 @@ std::shared_ptr<const ShaderProgram> ProgramCache::get(const ProgramSources& sou
     return programs_.emplace(key, std::move(program)).first->second;
 }
 
+bool binary_format_offered(GLenum format, const std::vector<GLenum>& offered) {
+    return std::ranges::find(offered, format) != offered.end();
+}
+
+std::vector<GLenum> offered_binary_formats() {
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_PROGRAM_BINARY_FORMATS, &count);
+    std::vector<GLint> formats(static_cast<std::size_t>(std::max(count, 0)));
+    if (!formats.empty()) glGetIntegerv(GL_PROGRAM_BINARY_FORMATS, formats.data());
+    return {formats.begin(), formats.end()};
+}
+
 // File layout: the binary format (GLenum, 4 bytes) then the driver's bytes.
 std::shared_ptr<const ShaderProgram> ProgramCache::load(const std::string& key) const {
     std::ifstream in(folder_ / (key + ".bin"), std::ios::binary);
     GLenum format = 0;
     if (!in.read(reinterpret_cast<char*>(&format), sizeof format)) return nullptr;
+    // glProgramBinary raises GL_INVALID_ENUM (a DeviceError through the debug
+    // callback) for a format the driver no longer offers, even with the same
+    // renderer and version strings: such a binary is compiled again instead.
+    if (!binary_format_offered(format, offered_binary_formats())) return nullptr;
     const std::vector<char> bytes(std::istreambuf_iterator<char>(in), {});
     auto program = ShaderProgram::from_binary(format, bytes);
     return program ? std::make_shared<const ShaderProgram>(std::move(*program)) : nullptr;

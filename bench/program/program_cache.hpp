@@ -8,10 +8,16 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "program/program.hpp"
 
 namespace litbench {
+
+// Whether a stored binary's format is among GL_PROGRAM_BINARY_FORMATS.
+bool binary_format_offered(GLenum format, const std::vector<GLenum>& offered);
+// GL_PROGRAM_BINARY_FORMATS of the current context.
+std::vector<GLenum> offered_binary_formats();
 
 class ProgramCache {
 public:

@@ -7,25 +7,20 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.hpp"
+#include "scene/scene_cost.hpp"
 
 namespace litbench {
 namespace {
 
-int param(const ShapeSpec& shape, const char* name) { return static_cast<int>(shape.params.at(name)); }
 float fparam(const ShapeSpec& shape, const char* name) { return static_cast<float>(shape.params.at(name)); }
 
 Mesh generate(const ShapeSpec& shape, std::optional<int> tessellation) {
     if (tessellation && *tessellation < 1) throw InputError(fmt::format("tessellation must be at least 1, got {}", *tessellation));
-    const int t = tessellation.value_or(0);
-    if (shape.kind == "torus")
-        return make_torus(fparam(shape, "outer_radius"), fparam(shape, "inner_radius"),
-                          t ? std::max(t, 3) : param(shape, "sides"), t ? std::max(t, 3) : param(shape, "rings"));
-    if (shape.kind == "sphere")
-        return make_sphere(fparam(shape, "radius"), t ? std::max(t, 3) : param(shape, "slices"),
-                           t ? std::max(t / 2, 2) : param(shape, "stacks"));
-    if (shape.kind == "plane")
-        return make_plane(fparam(shape, "xsize"), fparam(shape, "zsize"), param(shape, "xdivs"), param(shape, "zdivs"));
-    if (shape.kind == "teapot") return make_teapot(t ? t : param(shape, "grid"));
+    const MeshDivisions d = mesh_divisions(shape, tessellation);
+    if (shape.kind == "torus") return make_torus(fparam(shape, "outer_radius"), fparam(shape, "inner_radius"), d.a, d.b);
+    if (shape.kind == "sphere") return make_sphere(fparam(shape, "radius"), d.a, d.b);
+    if (shape.kind == "plane") return make_plane(fparam(shape, "xsize"), fparam(shape, "zsize"), d.a, d.b);
+    if (shape.kind == "teapot") return make_teapot(d.a);
     return load_obj(shape.obj_file);
 }
 

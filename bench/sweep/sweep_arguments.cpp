@@ -1,0 +1,36 @@
+#include "sweep/sweep_arguments.hpp"
+
+#include <algorithm>
+
+#include <fmt/core.h>
+
+#include "core/error.hpp"
+#include "core/parse.hpp"
+
+namespace litbench {
+
+std::pair<int, int> size_argument(const std::string& text) {
+    const auto size = parse_size(text);
+    if (!size) throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
+    if (size->first <= 0 || size->second <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
+    return *size;
+}
+
+std::pair<std::string, std::string> assignment_argument(const std::string& text) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+        throw InputError(fmt::format("--set '{}': expected key=value, e.g. lights=8", text));
+    return {text.substr(0, eq), text.substr(eq + 1)};
+}
+
+void add_axis_argument(const std::string& text, std::map<std::string, std::vector<std::string>>& axes) {
+    const auto [name, values] = assignment_argument(text);
+    auto& list = axes[name];
+    for (std::size_t at = 0; at <= values.size();) {
+        const auto comma = std::min(values.find(',', at), values.size());
+        if (comma > at) list.push_back(values.substr(at, comma - at));
+        at = comma + 1;
+    }
+}
+
+}  // namespace litbench
