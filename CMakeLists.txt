@@ -41,6 +41,21 @@ find_package(GTest REQUIRED)
 # -Wextra would flag every one of them.
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 
+# Hardening builds (docs/hardening.md); both off in the normal build.
+option(LITBENCH_SANITIZE "build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LITBENCH_FUZZ "build the libFuzzer targets tests/fuzz (needs clang)" OFF)
+if(LITBENCH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(LITBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "LITBENCH_FUZZ needs clang: cmake -DCMAKE_CXX_COMPILER=clang++ ...")
+  endif()
+  # Coverage for libFuzzer in every object; only the fuzz executables link its main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Shaders and variant files are read at run time from the source tree unless
 # --data or LITBENCH_DATA points elsewhere.
 set(LITBENCH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

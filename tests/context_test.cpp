@@ -64,6 +64,7 @@ TEST(InfoCommand, MissingDeviceExitsWithTwo) {
 }
 
 TEST(Context, GlErrorsNameTheCallAndTheStage) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "error text, which names the entry point (glBindBuffer)");
     auto& context = lt::context();
     glBindBuffer(GL_ARRAY_BUFFER, 987654321);  // never generated: GL_INVALID_OPERATION
     try {

@@ -79,6 +79,7 @@ TEST(Sweep, ShardsPartitionTheProductExactlyOnce) {
 }
 
 TEST(Sweep, AxesOverridesAndCapacitySkips) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "UBO capacity, which 100000 lights exceed");
     SweepOptions o;
     o.filter = "^multilight/ubo@";
     o.axes["lights"] = {"1", "3", "100000"};

@@ -181,6 +181,7 @@ TEST(StressScene, CameraRelativeMatricesDoNotDependOnTheOrigin) {
 // Each guarded form stays robust (no NaN or Inf, within the case's
 // tolerance, no flicker off band edges) on every case it runs on.
 TEST(StressSuite, GuardedVariantsAreRobustOnEveryCase) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "pow precision (GLSL allows about 3e-4 relative error at exponent 1000; the guarded forms hold 1e-4 here)");
     std::string guarded;
     for (const VariantSpec& v : lt::catalogue().variants())
         if (v.stress_robust) guarded += (guarded.empty() ? "" : "|") + v.id;
@@ -197,6 +198,7 @@ TEST(StressSuite, GuardedVariantsAreRobustOnEveryCase) {
 }
 
 TEST(StressSuite, FindsTheAcosCentrePixel) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "acos trap at exact pixels");
     const StressReport report = run("spot/acos|spot/acos-guarded", "spot-on-axis");
     const StressScore& unguarded = score(report, "spot/acos", "spot-on-axis");
     EXPECT_EQ(unguarded.verdict, StressVerdict::broken) << unguarded.reason;
@@ -207,6 +209,7 @@ TEST(StressSuite, FindsTheAcosCentrePixel) {
 }
 
 TEST(StressSuite, FindsPowZeroZero) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "pow(0, 0) result");
     const StressReport report = run("specular/blinn|specular/blinn-guarded", "shininess-0");
     const StressScore& unguarded = score(report, "specular/blinn", "shininess-0");
     EXPECT_EQ(unguarded.verdict, StressVerdict::broken) << unguarded.reason;
@@ -221,6 +224,7 @@ TEST(StressSuite, FindsFogZeroOverZero) {
 }
 
 TEST(StressSuite, FindsTheToonExtraBand) {
+    LITBENCH_EXPECTS_DRIVER("llvmpipe", "toon band trap");
     const StressReport report = run("toon/lecture|toon/lecture-guarded", "toon-facing-light");
     const StressScore& unguarded = score(report, "toon/lecture", "toon-facing-light");
     EXPECT_EQ(unguarded.verdict, StressVerdict::broken) << unguarded.reason;

@@ -29,3 +29,10 @@ std::filesystem::path temporary_folder(const std::string& name);
 bool all_finite(const Image& image);
 
 }  // namespace litbench::testing
+
+// Some tests pin one driver's exact behaviour (an error text, a limit, the
+// pixels a trap hits, the precision of pow): each names the driver it expects
+// and what it pins, and skips with that reason on any other.
+#define LITBENCH_EXPECTS_DRIVER(renderer_word, what)                                                         \
+    if (::litbench::testing::context().info().renderer.find(renderer_word) == std::string::npos)             \
+    GTEST_SKIP() << "pins " renderer_word "'s " what "; this driver is " << ::litbench::testing::context().info().renderer

@@ -32,7 +32,8 @@ const Term terms[] = {
 
 void apply_terms(const AssembledSource& source, ReferenceModel& model) {
     for (const auto& [key, value] : source.reference_terms) {
-        const auto term = std::ranges::find_if(terms, [&](const Term& t) { return key == t.key; });
+        // By value: clang before 16 cannot capture a structured binding (the fuzz and sanitizer builds use clang 14).
+        const auto term = std::ranges::find_if(terms, [&, wanted = key](const Term& t) { return wanted == t.key; });
         if (term == std::end(terms))
             throw InputError(fmt::format("{}: unknown litbench-reference term '{}'", source.files.front().string(), key));
         if (std::ranges::find(term->values, value) == term->values.end())
