@@ -57,6 +57,14 @@ TEST(ObjInput, EachMalformedLineIsRefusedWithItsLine) {
     for (const auto& [text, message] : cases) EXPECT_EQ(obj_error(text).rfind(message, 0), 0u) << obj_error(text);
 }
 
+// Found by fuzzing: "v\f0 2 0" is no vertex to tinyobjloader (only space and
+// tab separate), so counting it let "f -3 -2 -1" index before the array.
+TEST(ObjInput, LinesAndWordsAreSplitAsTinyobjloaderSplitsThem) {
+    EXPECT_EQ(obj_error("v 0 0 0\rv 1 0 0\r\nv\f0 2 0\nf -3 -2 -1\n"),
+              "model.obj:4: face refers to vertex -3, but only 2 are defined above");
+    EXPECT_EQ(parse_obj("v 0 0 0\rv 1 0 0\r\nv 0 1 0\rf 1 2 3\r", "model.obj").triangle_count(), 1u) << "old Mac line ends";
+}
+
 TEST(ObjInput, LoaderWarningsAreErrors) {
     // tinyobjloader skips the material it cannot find and says so only in a warning.
     EXPECT_NE(obj_error(triangle + "usemtl gold\nf 1 2 3\n").find("model.obj: OBJ file refused: material [ 'gold' ] not found"),

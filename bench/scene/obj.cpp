@@ -36,6 +36,17 @@ void add_area_weighted_normals(Mesh& mesh) {
     }
 }
 
+// The line check above should make this unreachable; it stays so that a
+// line the two parsers read differently can never index past the arrays.
+void require_indices_in_range(const tinyobj::ObjReader& reader, const std::string& name) {
+    const auto& attrib = reader.GetAttrib();
+    const auto vertices = static_cast<int>(attrib.vertices.size() / 3), normals = static_cast<int>(attrib.normals.size() / 3);
+    for (const auto& shape : reader.GetShapes())
+        for (const auto& index : shape.mesh.indices)
+            if (index.vertex_index < 0 || index.vertex_index >= vertices || index.normal_index < -1 || index.normal_index >= normals)
+                throw InputError(fmt::format("{}: a face refers past the {} vertices and {} normals", name, vertices, normals));
+}
+
 }  // namespace
 
 Mesh load_obj(const std::filesystem::path& file) {
@@ -56,6 +67,7 @@ Mesh parse_obj(const std::string& text, const std::string& name) {
     if (!reader.Warning().empty()) throw InputError(fmt::format("{}: OBJ file refused: {}", name, reader.Warning()));
     const auto& attrib = reader.GetAttrib();
     const bool has_normals = !attrib.normals.empty();
+    require_indices_in_range(reader, name);
 
     Mesh mesh;
     if (!has_normals) {

@@ -30,7 +30,8 @@ public:
     void check(std::string_view line) {
         ++line_;
         if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
-        const auto words = split(line, " \t\r\f\v");
+        // tinyobjloader's own separators: only space and tab (a form feed is part of a word).
+        const auto words = split(line, " \t");
         if (words.empty()) return;
         if (words[0] == "v") vertices_ += coordinates(words, "vertex", 3, 7);
         else if (words[0] == "vn") normals_ += coordinates(words, "normal", 3, 3);
@@ -95,12 +96,14 @@ private:
 
 }  // namespace
 
+// Lines end where tinyobjloader's end: at \n, \r or \r\n, so that both count
+// the same vertices (a disagreement once let a relative index past the end).
 void check_obj_text(std::string_view text, const std::string& name) {
     LineChecker checker(name);
     for (std::size_t at = 0; at < text.size();) {
-        const std::size_t end = std::min(text.find('\n', at), text.size());
+        const std::size_t end = std::min(text.find_first_of("\r\n", at), text.size());
         checker.check(text.substr(at, end - at));
-        at = end + 1;
+        at = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
     }
 }
 
