@@ -118,12 +118,12 @@ TEST(RunSafety, OptionsAreCheckedBeforeAnyWork) {
              {"--timeout nan", "--timeout must be a positive number, got nan"},
              {"--max-noise -0.1", "--max-noise must be a positive number"},
              {"--cpu-min-time inf", "--cpu-min-time must be a positive number, got inf"},
-             {"--set lights=nan", "'nan' is not a finite number"},
+             {"--size 0x5", "--size '0x5': width and height must be positive"},
              {"--shard 3/2", "shard '3/2'"}}) {
         const auto result = lt::run_litbench("run --filter '^spot/cos@' --no-chart --cache '' --out " + (out / "r").string() + " " + option);
         EXPECT_EQ(result.exit_code, 2) << option << "\n" << result.output;
         EXPECT_NE(result.output.find(message), std::string::npos) << option << "\n" << result.output;
-        EXPECT_EQ(result.output.find("cases"), std::string::npos) << "no progress line before the refusal:\n" << result.output;
+        EXPECT_EQ(result.output.find("[0/"), std::string::npos) << "no progress line before the refusal:\n" << result.output;
     }
     EXPECT_FALSE(fs::exists(out / "r" / "results.json"));
 }
