@@ -2,7 +2,7 @@ include(GoogleTest)
 
 file(GLOB LITBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(litbench_tests ${LITBENCH_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
-               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
+               ${CMAKE_CURRENT_SOURCE_DIR}/shipped_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
 target_include_directories(litbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(litbench_tests PRIVATE litbench_lib GTest::gtest GTest::gtest_main)
 target_compile_definitions(litbench_tests PRIVATE
@@ -15,7 +15,8 @@ gtest_discover_tests(litbench_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # libFuzzer executables, one per target (docs/hardening.md): clang only.
 if(LITBENCH_FUZZ)
-  add_library(litbench_fuzz_targets STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
+  add_library(litbench_fuzz_targets STATIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp
+              ${CMAKE_CURRENT_SOURCE_DIR}/shipped_data.cpp)
   target_include_directories(litbench_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(litbench_fuzz_targets PUBLIC litbench_lib)
   foreach(target scene variant stress obj results axis set size shard)

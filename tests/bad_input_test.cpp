@@ -10,14 +10,9 @@ namespace lt = litbench::testing;
 
 namespace {
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 // A copy of a shipped scene with one text substitution.
 fs::path scene_with(const fs::path& folder, const std::string& from, const std::string& to) {
-    std::string text = read(lt::data().scenes() / "perfragment.toml");
+    std::string text = lt::read_text(lt::data().scenes() / "perfragment.toml");
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);

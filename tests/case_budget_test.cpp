@@ -19,13 +19,8 @@ using namespace litbench;
 
 namespace {
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 fs::path scene_with(const std::string& name, const std::string& from, const std::string& to) {
-    std::string text = read(lt::data().scenes() / (name + ".toml"));
+    std::string text = lt::read_text(lt::data().scenes() / (name + ".toml"));
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);

@@ -19,11 +19,6 @@ using namespace litbench;
 
 namespace {
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 fs::path write(const fs::path& file, const std::string& text) {
     std::ofstream(file) << text;
     return file;
@@ -31,7 +26,7 @@ fs::path write(const fs::path& file, const std::string& text) {
 
 // The shipped directional scene with one substitution, loaded.
 SceneSpec directional_with(const std::string& from, const std::string& to) {
-    std::string text = read(lt::data().scenes() / "directional.toml");
+    std::string text = lt::read_text(lt::data().scenes() / "directional.toml");
     const auto at = text.find(from);
     EXPECT_NE(at, std::string::npos) << from;
     text.replace(at, from.size(), to);
@@ -102,7 +97,7 @@ TEST(FiniteNumbers, StressCaseOverridesAndParamsRefuseNan) {
 }
 
 TEST(FiniteNumbers, ResultsFileRefusesOverflowAndUncheckedIntegers) {
-    nlohmann::json good = nlohmann::json::parse(read(fs::path(LITBENCH_TEST_DATA) / "small-run/results.json"));
+    nlohmann::json good = nlohmann::json::parse(lt::read_text(fs::path(LITBENCH_TEST_DATA) / "small-run/results.json"));
     ASSERT_NO_THROW((void)from_json(good, "good.json"));
     const auto error = [&](const std::string& key, const std::string& value) {
         std::string text = good.dump();

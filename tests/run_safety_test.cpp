@@ -26,11 +26,6 @@ namespace {
 const std::string tiny_run = "run --filter '^spot/cos@' --size 32x24 --cpu-min-time 0.01 --timeout 0.3 --min-samples 6 "
                              "--no-chart --no-reference --cache '' --out ";
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 }  // namespace
 
 TEST(FileLock, OneHolderAtATimeAndTheHolderIsNamed) {
@@ -68,7 +63,7 @@ TEST(RunSafety, ASecondRunIntoTheSameFolderExitsTwoAndLosesNothing) {
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find(fmt::format("another litbench run (pid {})", ::getpid())), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("--wait"), std::string::npos) << result.output;
-    EXPECT_EQ(read(out / "results.json"), "{\"benchmarks\": []}\n") << "the first run's results are untouched";
+    EXPECT_EQ(lt::read_text(out / "results.json"), "{\"benchmarks\": []}\n") << "the first run's results are untouched";
 }
 
 namespace {
@@ -79,11 +74,11 @@ std::string run_waiting_for(std::optional<FileLock>& held, const std::string& ar
     lt::CommandResult result{};
     std::thread run([&] { result = lt::run_shell(fmt::format("{} {} > {} 2>&1", LITBENCH_EXE, arguments, log.string())); });
     // Bounded, so that a run that never waits fails the test instead of hanging it.
-    for (int i = 0; i < 3000 && read(log).find("waiting for it") == std::string::npos; ++i)
+    for (int i = 0; i < 3000 && lt::read_text(log).find("waiting for it") == std::string::npos; ++i)
         std::this_thread::sleep_for(std::chrono::milliseconds(100));
     held.reset();
     run.join();
-    return fmt::format("exit={}\n{}", result.exit_code, read(log));
+    return fmt::format("exit={}\n{}", result.exit_code, lt::read_text(log));
 }
 
 }  // namespace

@@ -6,19 +6,11 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <memory>
 
 namespace litbench::testing {
-
-const DataPaths& data() {
-    static const DataPaths paths = data_paths(LITBENCH_DATA_DIR);
-    return paths;
-}
-
-const Catalogue& catalogue() {
-    static const Catalogue loaded = load_catalogue(data());
-    return loaded;
-}
 
 GlContext& context() {
     static GlContext shared;
@@ -58,6 +50,11 @@ std::filesystem::path temporary_folder(const std::string& name) {
     std::filesystem::create_directories(folder);
     cleanup.folders.push_back(folder);
     return folder;
+}
+
+std::string read_text(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
 }
 
 bool all_finite(const Image& image) {

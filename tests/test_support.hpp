@@ -6,12 +6,10 @@
 
 #include "gl/context.hpp"
 #include "image/image.hpp"
-#include "spec/catalogue.hpp"
+#include "shipped_data.hpp"
 
 namespace litbench::testing {
 
-const DataPaths& data();
-const Catalogue& catalogue();
 GlContext& context();
 
 struct CommandResult {
@@ -25,6 +23,9 @@ CommandResult run_shell(const std::string& command);
 
 // A fresh, empty folder under the system temp folder, removed at exit.
 std::filesystem::path temporary_folder(const std::string& name);
+
+// A whole file as it is on disk; empty when it cannot be read.
+std::string read_text(const std::filesystem::path& file);
 
 bool all_finite(const Image& image);
 

@@ -16,11 +16,6 @@ using namespace litbench;
 
 namespace {
 
-std::string read(const fs::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::vector<fs::path> hidden_files(const fs::path& folder) {
     std::vector<fs::path> out;
     for (const auto& entry : fs::directory_iterator(folder))
@@ -39,7 +34,7 @@ TEST(WriteFaults, AFailedWriteKeepsTheEarlierFileAndLeavesNoTemporary) {
                                       throw InputError("injected: the disk is full");
                                   }),
                  InputError);
-    EXPECT_EQ(read(folder / "results.json"), "earlier");
+    EXPECT_EQ(lt::read_text(folder / "results.json"), "earlier");
     EXPECT_TRUE(hidden_files(folder).empty());
 }
 
@@ -51,15 +46,15 @@ TEST(WriteFaults, MergeIntoAFolderOnAFullDiskExitsNonZeroAndKeepsTheEarlierResul
     const fs::path small_run = fs::path(LITBENCH_TEST_DATA) / "small-run";
     ASSERT_GT(fs::file_size(small_run / "results.json"), 8u * 1024) << "the new results must not fit under the limit";
     ASSERT_EQ(lt::run_litbench("merge " + small_run.string() + " -o " + out.string()).exit_code, 0);
-    const std::string earlier = read(out / "results.json");
+    const std::string earlier = lt::read_text(out / "results.json");
     fs::remove(out / "results.json");
     std::ofstream(out / "results.json") << earlier.substr(0, 2000);  // an earlier, smaller run
-    const std::string small = read(out / "results.json");
+    const std::string small = lt::read_text(out / "results.json");
     const auto result = lt::run_shell(fmt::format("trap '' XFSZ; ulimit -f 8; exec {} merge {} -o {}", LITBENCH_EXE, small_run.string(),
                                                   out.string()));
     EXPECT_NE(result.exit_code, 0) << result.output;
     EXPECT_NE(result.output.find("results.json: cannot write"), std::string::npos) << result.output;
-    EXPECT_EQ(read(out / "results.json"), small) << "the earlier results.json is intact";
+    EXPECT_EQ(lt::read_text(out / "results.json"), small) << "the earlier results.json is intact";
     EXPECT_TRUE(hidden_files(out).empty()) << "no temporary left behind";
 }
 

@@ -9,6 +9,7 @@
 #include "draw/case_budget.hpp"
 #include "results/run_results.hpp"
 #include "scene/mesh.hpp"
+#include "shipped_data.hpp"
 #include "spec/catalogue.hpp"
 #include "spec/stress_case.hpp"
 #include "sweep/shard.hpp"
@@ -20,15 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const DataPaths& data() {
-    static const DataPaths paths = data_paths(LITBENCH_DATA_DIR);
-    return paths;
-}
-
-const Catalogue& catalogue() {
-    static const Catalogue loaded = load_catalogue(data());
-    return loaded;
-}
+using testing::catalogue;
+using testing::data;
 
 // The readers take files: the input goes to one in a folder of this process's own.
 fs::path input_file(std::string_view input, const char* name) {
