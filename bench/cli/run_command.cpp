@@ -1,6 +1,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <optional>
 #include <set>
@@ -13,10 +14,10 @@
 #include "cli/table.hpp"
 #include "core/error.hpp"
 #include "core/filter_pattern.hpp"
+#include "core/folder_lock.hpp"
 #include "core/parse.hpp"
 #include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
-#include "sweep/axis_values.hpp"
 
 namespace litbench::cli {
 namespace {
@@ -29,7 +30,7 @@ struct RunOptions {
     int visits = 1;
     std::string aa;  // regex on baseline ids: their groups measure an A/A copy
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false, no_chart = false, force = false, list = false;
+    bool resume = false, no_reference = false, images = false, no_chart = false, force = false, list = false, wait = false;
     std::string cache = "results/.cache";
 };
 
@@ -46,13 +47,9 @@ std::filesystem::path default_out(const GlInfo& info) {
 
 SweepOptions sweep_options(const RunOptions& o, const Shard& shard) {
     SweepOptions s{.filter = o.filter};
-    std::tie(s.width, s.height) = parse_size(o.size);
-    for (const auto& a : o.axes) {
-        AxisArgument axis = parse_axis_argument(a);
-        auto& list = s.axes[axis.name];
-        list.insert(list.end(), axis.values.begin(), axis.values.end());
-    }
-    for (const auto& set : o.sets) s.sets.insert(parse_assignment(set));
+    std::tie(s.width, s.height) = size_argument(o.size);
+    for (const auto& a : o.axes) add_axis_argument(a, s.axes);
+    for (const auto& set : o.sets) s.sets.insert(assignment_argument(set));
     s.shard = shard;
     return s;
 }
@@ -138,22 +135,33 @@ void print_accounting(const RunAccounting& a) {
                pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
 }
 
+// Every option before any work: a bad one must not wait for the catalogue or the GPU.
+void validate(const RunOptions& o) {
+    for (const auto& [name, value] : {std::pair{"--max-noise", o.max_noise}, {"--timeout", o.timeout_s},
+                                      {"--sample-ms", o.sample_ms}, {"--cpu-min-time", o.cpu_min_time_s}})
+        if (!std::isfinite(value) || value <= 0) throw InputError(fmt::format("{} must be a positive number, got {}", name, value));
+}
+
 int run(const CommonOptions& common, RunOptions o) {
     o.max_noise = parse_fraction("--max-noise", o.max_noise_text);
-    if (!(o.max_noise > 0) || !(o.timeout_s > 0) || !(o.sample_ms > 0))
-        throw InputError("--max-noise, --timeout and --sample-ms must be positive");
+    validate(o);
     const std::optional<std::regex> aa_groups = o.aa.empty() ? std::nullopt : std::optional(filter_pattern("--aa", o.aa));
-    const DataPaths paths = data_paths(common.data_root);
-    const Catalogue catalogue = load_catalogue(common);
     const ScheduledShard shard = resolve_shard(o.shard, environment_variable);
     const SweepOptions sweep_opts = sweep_options(o, shard.shard);
+    ContextOptions context_opts = context_options(common);
+    context_opts.synchronous_debug_output = false;
+    const DataPaths paths = data_paths(common.data_root);
+    const Catalogue catalogue = load_catalogue(common);
     if (o.list) return list_cases(catalogue, sweep_opts, shard);
-    GlContext context({.device = common.device, .synchronous_debug_output = false});
+    GlContext context(context_opts);
+    if (const std::string warning = software_renderer_warning(context.info()); !warning.empty()) fmt::print(stderr, "{}\n", warning);
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
     if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --axis and --shard");
 
     const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
+    const FileLock folder_lock = lock_results_folder(out, o.wait);
+    const FileLock device_lock = lock_device(context.info().renderer + " on " + context.info().device_name);
     RunResults results;
     if (o.resume && std::filesystem::exists(out / "results.json")) {
         results = read_results(out);
@@ -247,6 +255,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
                     "JOB_COMPLETION_INDEX")
         ->capture_default_str();
     sub->add_option("--out", o->out, "results folder (default results/<date>-<device>/)");
+    sub->add_flag("--wait", o->wait, "wait for another run writing into --out, instead of exiting");
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
     sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <fmt/core.h>
 
 #include "core/error.hpp"
 #include "draw/render_case.hpp"
@@ -23,14 +24,25 @@ private:
 };
 
 // Initialize parses (and consumes) Google Benchmark's own flags; litbench
-// parses its CLI with CLI11 and hands it an empty argument list, once.
+// parses its CLI with CLI11. Every flag is passed explicitly, once: a flag
+// left at its default is read from the environment (BENCHMARK_FILTER=x made
+// every run fail, BENCHMARK_OUT writes a file).
 void initialise_google_benchmark() {
     static std::once_flag once;
     std::call_once(once, [] {
-        int argc = 1;
-        char name[] = "litbench";
-        char* argv[] = {name, nullptr};
-        benchmark::Initialize(&argc, argv);
+        static const char* const flags[] = {
+            "litbench", "--benchmark_filter=.", "--benchmark_list_tests=false", "--benchmark_repetitions=1",
+            "--benchmark_enable_random_interleaving=false", "--benchmark_min_warmup_time=0",
+            "--benchmark_report_aggregates_only=false", "--benchmark_display_aggregates_only=false",
+            "--benchmark_format=console", "--benchmark_out=", "--benchmark_out_format=json", "--benchmark_color=false",
+            "--benchmark_counters_tabular=false", "--benchmark_perf_counters=", "--benchmark_time_unit=ns", "--v=0"};
+        std::vector<char*> argv;
+        for (const char* flag : flags) argv.push_back(const_cast<char*>(flag));
+        argv.push_back(nullptr);
+        int argc = static_cast<int>(std::size(flags));
+        benchmark::Initialize(&argc, argv.data());
+        // Initialize keeps what it does not know: a flag this version lacks.
+        if (argc != 1) throw DeviceError(fmt::format("Google Benchmark does not know the flag {}", argv[1]));
     });
 }
 
