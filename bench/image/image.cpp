@@ -60,7 +60,7 @@ void write_image(const std::filesystem::path& file, const Image& image) {
     buffer.specmod().attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
     // zlib's fastest level: a run writes three images per case, and the
     // default level took 0.2 s per 800x600 PNG for files only 29% smaller.
-    if (ext == ".png") buffer.specmod().attribute("png:compressionLevel", 1);
+    if (file.extension() == ".png") buffer.specmod().attribute("png:compressionLevel", 1);
     write_atomically(file, [&](const std::filesystem::path& temporary) {
         if (!buffer.write(temporary.string()))
             throw InputError(fmt::format("{}: cannot write image: {}", file.string(), buffer.geterror()));
