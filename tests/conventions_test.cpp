@@ -73,7 +73,7 @@ TEST(MaxNoise, PercentOrFraction) {
     EXPECT_THROW(parse_fraction("--max-noise", "%"), InputError);
     const auto help = lt::run_litbench("run --help");
     EXPECT_NE(help.output.find("2%"), std::string::npos) << help.output;
-    EXPECT_NE(help.output.find("95% confidence interval of its median"), std::string::npos) << "says what it bounds\n" << help.output;
+    EXPECT_NE(help.output.find("ratio to the baseline"), std::string::npos) << "says what it bounds\n" << help.output;
     const auto bad = lt::run_litbench("run --max-noise 2pc --list");
     EXPECT_EQ(bad.exit_code, 2) << bad.output;
     EXPECT_NE(bad.output.find("--max-noise: '2pc'"), std::string::npos) << bad.output;
