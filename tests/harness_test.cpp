@@ -57,11 +57,12 @@ TEST(TimerMode, NoAgreeingModeFallsBackToTheWallClockAndSaysWhy) {
 
 TEST(CompareRuns, VerdictsNeedSignificanceAndAnEffect) {
     const CompareSettings s;
-    EXPECT_EQ(judge({1.10, {1.07, 1.13}}, {0, 1e-6}, s), Verdict::slower);
-    EXPECT_EQ(judge({0.90, {0.87, 0.93}}, {0, 1e-6}, s), Verdict::faster);
-    EXPECT_EQ(judge({1.01, {1.005, 1.015}}, {0, 1e-6}, s), Verdict::same) << "significant but under the 2% floor";
-    EXPECT_EQ(judge({1.00, {0.98, 1.02}}, {0, 0.9}, s), Verdict::same);
-    EXPECT_EQ(judge({1.10, {0.95, 1.30}}, {0, 0.2}, s), Verdict::unsure);
+    EXPECT_EQ(judge({1.10, {1.07, 1.13}}, s), Verdict::slower);
+    EXPECT_EQ(judge({0.90, {0.87, 0.93}}, s), Verdict::faster);
+    EXPECT_EQ(judge({1.01, {1.005, 1.015}}, s), Verdict::same) << "significant but under the 2% floor";
+    EXPECT_EQ(judge({1.00, {0.98, 1.02}}, s), Verdict::same);
+    EXPECT_EQ(judge({1.10, {0.95, 1.30}}, s), Verdict::unsure);
+    EXPECT_EQ(judge({1.05, {1.03, 1.08}}, s), Verdict::slower) << "the interval decides, not the rank test";
 }
 
 TEST(Sweep, ShardsPartitionTheProductExactlyOnce) {

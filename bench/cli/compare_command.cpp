@@ -86,7 +86,6 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                     "smallest relative change worth a verdict on the anchor or on absolute time, which carry the machine's own "
                     "movement between runs")
         ->capture_default_str();
-    sub->add_option("--alpha", o->settings.alpha, "significance level of the rank test")->capture_default_str();
     sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
     sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");
     return {sub, [o, &common] {

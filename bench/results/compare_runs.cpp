@@ -18,9 +18,8 @@ const char* to_string(Verdict verdict) {
     return "?";
 }
 
-Verdict judge(const Ratio& ratio, const RankTest& test, const CompareSettings& s) {
-    const bool excludes_one = ratio.ci.low > 1 || ratio.ci.high < 1;
-    const bool significant = test.p_value < s.alpha && excludes_one;
+Verdict judge(const Ratio& ratio, const CompareSettings& s) {
+    const bool significant = ratio.ci.low > 1 || ratio.ci.high < 1;
     if (significant && ratio.value > 1 + s.effect_floor) return Verdict::slower;
     if (significant && ratio.value < 1 - s.effect_floor) return Verdict::faster;
     // SAME: the change is under the floor and the interval rules out twice the floor.
@@ -110,7 +109,7 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         CompareSettings on_basis = settings;
         if (cmp.basis != Basis::baseline) on_basis.effect_floor = std::max(settings.effect_floor, settings.machine_floor);
-        cmp.verdict = judge(cmp.ratio, cmp.test, on_basis);
+        cmp.verdict = judge(cmp.ratio, on_basis);
         if (b->frames_per_sample != c.frames_per_sample) {
             cmp.caveat = fmt::format("batched {} vs {} frames per sample", b->frames_per_sample, c.frames_per_sample);
             cmp.verdict = Verdict::unsure;

@@ -1,8 +1,10 @@
 #pragma once
-// Two runs, benchmark by benchmark: the ratio of medians with a bootstrap CI,
-// a Mann-Whitney U test, and a verdict that needs both significance and an
-// effect above the floor (nvbench's compare has no test; Google Benchmark's
-// has no effect size).
+// Two runs, benchmark by benchmark: the ratio of medians with a clustered
+// bootstrap CI, and a verdict that needs the CI to exclude 1 and an effect
+// above the floor (nvbench's compare has no test; Google Benchmark's has no
+// effect size). A Mann-Whitney U test is reported beside it but decides
+// nothing: it takes the blocks of one visit as independent, which they are
+// not, and the clustered interval is the test this design supports.
 //
 // Absolute times move between runs on a shared machine (7% to 55% here,
 // every member of a group together), so a case is judged on the steadiest
@@ -34,7 +36,6 @@ struct CompareSettings {
     // on the 2-core build machine, baselines' anchor-normalised times moved up
     // to 10% between back-to-back runs of one build.
     double machine_floor = 0.10;
-    double alpha = 0.05;
 };
 
 struct BenchmarkComparison {
@@ -60,6 +61,6 @@ struct RunComparison {
 };
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);
-Verdict judge(const Ratio& ratio, const RankTest& test, const CompareSettings& settings);
+Verdict judge(const Ratio& ratio, const CompareSettings& settings);
 
 }  // namespace litbench
