@@ -119,7 +119,6 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     std::size_t blocks = 0;
     StopDecision decision;
     glFinish();
-    const auto start = steady::now();
     while (decision.reason == StopReason::none) {
         std::shuffle(order.begin(), order.end(), shuffle);
         for (std::size_t i : order) take_batch(members[i], mode, visit);
@@ -147,13 +146,11 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
         if (m.ring) m.out->query_stalls += m.ring->stalls();
     }
     glFinish();
-    samples_.wall_s += seconds_since(start);
     // Every member keeps the same rounds, so that rounds stay paired.
     const std::size_t rounds = visit_start + complete_rounds();
     for (VisitMember& m : members) {
         m.out->ns_per_frame.resize(rounds);
         m.out->visit_of.resize(rounds);
-        samples_.busy_s += m.visit_measuring_s;
     }
     samples_.visit_decisions.push_back(decision);
 }

@@ -59,8 +59,6 @@ struct MemberSamples {
 struct GroupSamples {
     std::vector<MemberSamples> members;
     std::vector<StopDecision> visit_decisions;
-    double wall_s = 0;  // the sampling loops, start to glFinish
-    double busy_s = 0;  // summed batch time: busy_s / wall_s is the wall-clock cross-check
 };
 
 // Per-block ratios of a member to a reference member, with the visit of each

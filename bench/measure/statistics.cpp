@@ -233,12 +233,6 @@ private:
     std::vector<double> scratch_;
 };
 
-std::vector<double> pooled(const Clusters& clusters) {
-    std::vector<double> all;
-    for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
-    return all;
-}
-
 Interval percentile_interval(std::vector<double>& resampled, double confidence) {
     std::sort(resampled.begin(), resampled.end());
     const double tail = (1.0 - confidence) / 2.0;
@@ -260,6 +254,12 @@ Interval widened_for_clusters(Interval ci, double estimate, std::size_t clusters
 std::mt19937_64 bootstrap_random() { return std::mt19937_64(0x6c6974'62656e6368ULL); }
 
 }  // namespace
+
+std::vector<double> pooled(const Clusters& clusters) {
+    std::vector<double> all;
+    for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
+    return all;
+}
 
 Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of) {
     if (values.size() != cluster_of.size())

@@ -90,6 +90,9 @@ Ratio median_ratio(std::span<const double> a, std::span<const double> b, double 
 // "Rigorous benchmarking in reasonable time", ISMM 2013).
 using Clusters = std::vector<std::vector<double>>;
 
+// Every cluster's samples in one set, cluster by cluster.
+std::vector<double> pooled(const Clusters& clusters);
+
 // `values` split by `cluster_of` (0-based, any order); empty clusters dropped.
 Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of);
 

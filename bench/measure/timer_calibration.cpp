@@ -18,7 +18,6 @@ using steady = std::chrono::steady_clock;
 
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
 
-constexpr double agree_low = 0.85, agree_high = 1.10;
 constexpr int max_iterations = 1 << 20;
 constexpr double ramp_s = 1.0;
 constexpr int max_draws_per_frame = 16;
@@ -52,13 +51,6 @@ private:
     RenderTarget target_;
     GlVertexArray vertex_array_;
 };
-
-double median_agreement(const std::vector<TimerTrial>& trials) {
-    std::vector<double> ratios;
-    for (const TimerTrial& t : trials)
-        if (t.wall_ns > 0) ratios.push_back(t.gpu_ns / t.wall_ns);
-    return ratios.empty() ? 0 : median(ratios);
-}
 
 }  // namespace
 
@@ -95,12 +87,12 @@ TimerCalibration calibrate_timer(const DataPaths& paths, int width, int height, 
 TimerDecision group_clock(const TimerDecision& device, const std::vector<std::vector<TimerTrial>>& member_trials) {
     if (device.mode == TimerMode::wall) return device;
     for (const auto& trials : member_trials) {
-        const double agreement = median_agreement(trials);
-        if (agreement < agree_low || agreement > agree_high)
+        const double covered = agreement(trials, device.mode);
+        if (!agrees(covered))
             return {.mode = TimerMode::wall,
                     .agreement = 1,
                     .reason = fmt::format("the device's timer ({}) covers {:.3f} of a member's frame; this group is timed on the wall clock",
-                                          to_string(device.mode), agreement)};
+                                          to_string(device.mode), covered)};
     }
     return device;
 }

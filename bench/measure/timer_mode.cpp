@@ -14,14 +14,16 @@ namespace {
 constexpr double agree_low = 0.85, agree_high = 1.10;
 constexpr TimerMode timed_modes[] = {TimerMode::plain, TimerMode::flush, TimerMode::flush_each_frame};
 
-double median_ratio_of(const std::vector<TimerTrial>& trials, TimerMode mode) {
+}  // namespace
+
+double agreement(const std::vector<TimerTrial>& trials, TimerMode mode) {
     std::vector<double> ratios;
     for (const auto& t : trials)
         if (t.mode == mode && t.wall_ns > 0) ratios.push_back(t.gpu_ns / t.wall_ns);
     return ratios.empty() ? 0 : median(ratios);
 }
 
-}  // namespace
+bool agrees(double gpu_over_wall) { return gpu_over_wall >= agree_low && gpu_over_wall <= agree_high; }
 
 const char* to_string(TimerMode mode) {
     switch (mode) {
@@ -38,9 +40,9 @@ TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
     d.trials = trials;
     std::string seen;
     for (TimerMode mode : timed_modes) {
-        const double ratio = median_ratio_of(trials, mode);
+        const double ratio = agreement(trials, mode);
         seen += fmt::format(" {} {:.3f};", to_string(mode), ratio);
-        if (ratio >= agree_low && ratio <= agree_high) {
+        if (agrees(ratio)) {
             d.mode = mode;
             d.agreement = ratio;
             d.reason = fmt::format("gpu/wall {:.3f} within [{}, {}]", ratio, agree_low, agree_high);

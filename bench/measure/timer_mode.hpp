@@ -40,6 +40,10 @@ struct TimerDecision {
 // timing the frame). The first agreeing mode in order plain, flush,
 // flush_each_frame wins.
 TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials);
+// The median gpu/wall of the trials under `mode` (0 without any), and
+// whether a gpu/wall ratio is within [0.85, 1.10].
+double agreement(const std::vector<TimerTrial>& trials, TimerMode mode);
+bool agrees(double gpu_over_wall);
 
 // A case is CPU-bound under a GPU timer when submitting its frame (the draw
 // calls alone) costs at least half of what the timer measured per frame: by

@@ -73,12 +73,6 @@ Clusters series(const CaseResult& c, Basis basis) {
     return split_by_cluster(values, visits);
 }
 
-std::vector<double> pooled(const Clusters& clusters) {
-    std::vector<double> all;
-    for (const auto& c : clusters) all.insert(all.end(), c.begin(), c.end());
-    return all;
-}
-
 }  // namespace
 
 const char* to_string(Basis basis) {
