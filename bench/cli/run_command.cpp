@@ -130,9 +130,9 @@ nlohmann::json self_test_json(const SelfTest& t) {
 void print_accounting(const RunAccounting& a) {
     const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
     fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
-               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), other {:.2f} s ({:.1f}%)\n",
+               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), images {:.1f} s ({:.1f}%), other {:.2f} s ({:.1f}%)\n",
                a.total_s, a.measured_s, pct(a.measured_s), a.warmup_s, pct(a.warmup_s), a.compile_s, pct(a.compile_s), a.timer_check_s,
-               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
+               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.images_s, pct(a.images_s), a.other_s(), pct(a.other_s()));
 }
 
 // Every option before any work: a bad one must not wait for the catalogue or the GPU.
@@ -204,7 +204,8 @@ int run(const CommonOptions& common, RunOptions o) {
     const SelfTest aa = self_test(results.cases);
     results.context["self_test"] = self_test_json(aa);
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
-                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
+                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"images_s", a.images_s},
+                                     {"timer_check_s", a.timer_check_s}};
     write_results(out, results);
     fmt::print("{}", summary_markdown(results));
     fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);

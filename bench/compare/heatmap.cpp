@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
@@ -18,7 +19,7 @@ HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, co
     if (a.width != b.width || a.height != b.height || a.channels != b.channels)
         throw InputError("heatmap needs two images of the same shape");
     require_image_format(file);
-    OIIO::ImageBuf difference(OIIO::ImageSpec(a.width, a.height, 1, OIIO::TypeDesc::FLOAT));
+    std::vector<float> difference(static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height));
     double largest = 0;
     for (int y = 0; y < a.height; ++y)
         for (int x = 0; x < a.width; ++x) {
@@ -28,11 +29,12 @@ HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, co
                 d = std::isnan(e) ? INFINITY : std::max(d, e);
             }
             largest = std::max(largest, static_cast<double>(d));
-            const float v = d;
-            difference.setpixel(x, y, &v, 1);
+            difference[static_cast<std::size_t>(y) * static_cast<std::size_t>(a.width) + static_cast<std::size_t>(x)] = d;
         }
     if (scale <= 0) scale = std::max(std::isfinite(largest) ? largest : 1.0, 1e-7);
-    OIIO::ImageBuf normalised = OIIO::ImageBufAlgo::clamp(OIIO::ImageBufAlgo::div(difference, static_cast<float>(scale)), 0.0f, 1.0f);
+    for (float& d : difference) d = std::clamp(d / static_cast<float>(scale), 0.0f, 1.0f);
+    // Wrapping the pixels: ImageBuf::setpixel per pixel took most of a heatmap's time.
+    const OIIO::ImageBuf normalised(OIIO::ImageSpec(a.width, a.height, 1, OIIO::TypeDesc::FLOAT), difference.data());
     OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(normalised, 0, "inferno");
     if (heat.has_error()) throw DeviceError(fmt::format("OIIO color_map failed: {}", heat.geterror()));
     heat.specmod().attribute("litbench:scale", static_cast<float>(scale));

@@ -1,6 +1,8 @@
 #include "image/image.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 
 #include <OpenImageIO/imagebuf.h>
@@ -44,19 +46,44 @@ void require_image_format(const std::filesystem::path& file) {
     }
 }
 
+namespace {
+
+// 8-bit sRGB codes by table: the code whose interval holds the linear value.
+// The same codes as rounding srgb_encode(v) * 255, without a pow per channel
+// (that was half of an 800x600 PNG's time).
+std::uint8_t srgb_code(float linear) {
+    static const std::array<float, 255> thresholds = [] {
+        std::array<float, 255> t{};
+        for (std::size_t k = 0; k < t.size(); ++k) t[k] = srgb_decode((static_cast<float>(k) + 0.5f) / 255.0f);
+        return t;
+    }();
+    if (!(linear > 0)) return 0;  // NaN too
+    return static_cast<std::uint8_t>(std::upper_bound(thresholds.begin(), thresholds.end(), linear) - thresholds.begin());
+}
+
+OIIO::ImageBuf image_buffer(const Image& image, bool eight_bit) {
+    if (!eight_bit) {
+        OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT));
+        buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image.pixels.data());
+        return buffer;
+    }
+    std::vector<std::uint8_t> codes(image.pixels.size());
+    // Colour channels are sRGB-encoded for display; alpha stays linear.
+    for (std::size_t i = 0; i < codes.size(); ++i)
+        codes[i] = i % static_cast<std::size_t>(image.channels) < 3
+                       ? srgb_code(image.pixels[i])
+                       : static_cast<std::uint8_t>(std::lround(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255));
+    OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8));
+    buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, codes.data());
+    return buffer;
+}
+
+}  // namespace
+
 void write_image(const std::filesystem::path& file, const Image& image) {
     const bool eight_bit = is_8bit_format(file);
     require_image_format(file);
-    OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT);
-    OIIO::ImageBuf buffer(spec);
-    std::vector<float> pixels = image.pixels;
-    if (eight_bit) {
-        // Colour channels are sRGB-encoded for display; alpha stays linear.
-        for (std::size_t i = 0; i < pixels.size(); ++i)
-            if (i % static_cast<std::size_t>(image.channels) < 3) pixels[i] = srgb_encode(pixels[i]);
-    }
-    buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, pixels.data());
-    buffer.set_write_format(eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
+    OIIO::ImageBuf buffer = image_buffer(image, eight_bit);
     buffer.specmod().attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
     // zlib's fastest level: a run writes three images per case, and the
     // default level took 0.2 s per 800x600 PNG for files only 29% smaller.

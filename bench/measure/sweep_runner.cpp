@@ -15,6 +15,7 @@
 
 #include "compare/heatmap.hpp"
 #include "core/file_stem.hpp"
+#include "core/parallel.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
 #include "measure/statistics.hpp"
@@ -254,6 +255,38 @@ void SweepRunner::visit(Group& group) {
     if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
 }
 
+// One more frame, outside the measured batches: its error against the
+// float64 reference, and the images to write when asked for (written by
+// finish, on every core, once the group is done). An A/A copy's images would
+// be its baseline's, byte for byte: it writes none.
+std::optional<SweepRunner::CaseImages> SweepRunner::score_image(const GroupMember& m, CaseResult& r) {
+    const auto reference_start = steady::now();
+    m.renderer->draw_batch(1);
+    CaseImages out{.id = r.id, .image = m.renderer->read()};
+    if (settings_.reference) {
+        out.reference = &references_->reference(*m.prepared);
+        const ReferenceError e = reference_error(out.image, *out.reference);
+        out.max_abs = e.max_abs;
+        r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+    }
+    accounting_.reference_s += seconds_since(reference_start);
+    if (settings_.images.empty() || m.aa_copy) return std::nullopt;
+    return out;
+}
+
+void SweepRunner::write_images(const std::vector<CaseImages>& cases) {
+    const auto start = steady::now();
+    const std::filesystem::path& folder = settings_.images;
+    run_in_parallel(cases.size() * 3, [&](std::size_t i) {
+        const CaseImages& c = cases[i / 3];
+        const std::string stem = case_file_stem(c.id);
+        if (i % 3 == 0) write_image(folder / (stem + ".png"), c.image);
+        if (i % 3 == 1) write_image(folder / (stem + ".exr"), c.image);
+        if (i % 3 == 2 && c.reference) write_reference_heatmap(folder, c.id, c.image, *c.reference, c.max_abs);
+    });
+    accounting_.images_s += seconds_since(start);
+}
+
 std::vector<CaseResult> SweepRunner::finish(Group& group) {
     const GroupSamples& samples = group.sampler->samples();
     for (const MemberSamples& s : samples.members) {
@@ -264,6 +297,7 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
     const StopReason stop = combined(samples.visit_decisions);
     const double max_noise = settings_.sampling.stopping.max_noise;
     std::vector<CaseResult> out;
+    std::vector<CaseImages> to_write;
     for (std::size_t i = 0; i < group.members.size(); ++i) {
         const GroupMember& m = group.members[i];
         CaseResult r;
@@ -298,24 +332,11 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.cpu_iterations = cpu.iterations;
         r.cpu_bound = is_cpu_bound(group.clock.mode, r.submit_ns, r.median_ns);
 
-        if (settings_.reference || !settings_.images.empty()) {
-            const auto reference_start = steady::now();
-            m.renderer->draw_batch(1);
-            const Image image = m.renderer->read();
-            if (settings_.reference) {
-                const ReferenceImage& reference = references_->reference(*m.prepared);
-                const ReferenceError e = reference_error(image, reference);
-                r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
-                if (!settings_.images.empty()) write_reference_heatmap(settings_.images, r.id, image, reference, e.max_abs);
-            }
-            if (!settings_.images.empty()) {
-                write_image(settings_.images / (case_file_stem(r.id) + ".png"), image);
-                write_image(settings_.images / (case_file_stem(r.id) + ".exr"), image);
-            }
-            accounting_.reference_s += seconds_since(reference_start);
-        }
+        if (settings_.reference || !settings_.images.empty())
+            if (auto images = score_image(m, r)) to_write.push_back(std::move(*images));
         out.push_back(std::move(r));
     }
+    write_images(to_write);
     mark_pareto_front(out);
     if (cache_)
         for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);

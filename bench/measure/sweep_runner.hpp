@@ -15,9 +15,11 @@
 #include <set>
 #include <string>
 
+#include "image/image.hpp"
 #include "measure/group_sampler.hpp"
 #include "measure/statistics.hpp"
 #include "measure/timer_mode.hpp"
+#include "reference/reference_shading.hpp"
 #include "results/result_cache.hpp"
 #include "results/run_results.hpp"
 #include "spec/catalogue.hpp"
@@ -43,8 +45,8 @@ struct RunSettings {
 
 // Where the wall time went: the harness must spend it drawing measured frames.
 struct RunAccounting {
-    double total_s = 0, measured_s = 0, warmup_s = 0, compile_s = 0, reference_s = 0, timer_check_s = 0;
-    double other_s() const { return total_s - measured_s - warmup_s - compile_s - reference_s - timer_check_s; }
+    double total_s = 0, measured_s = 0, warmup_s = 0, compile_s = 0, reference_s = 0, images_s = 0, timer_check_s = 0;
+    double other_s() const { return total_s - measured_s - warmup_s - compile_s - reference_s - images_s - timer_check_s; }
 };
 
 struct RunEvents {
@@ -58,6 +60,8 @@ struct AnchorSummary {
     double median_ns = 0;
     Interval ci;
 };
+
+struct GroupMember;
 
 class SweepRunner {
 public:
@@ -79,6 +83,14 @@ private:
     void decide_group_clock(Group& group) const;
     void visit(Group& group);
     std::vector<CaseResult> finish(Group& group);
+    struct CaseImages {
+        std::string id;
+        Image image;
+        const ReferenceImage* reference = nullptr;  // set when scored
+        double max_abs = 0;                         // its error against the reference
+    };
+    std::optional<CaseImages> score_image(const GroupMember& m, CaseResult& r);
+    void write_images(const std::vector<CaseImages>& cases);
 
     GlContext* context_;
     const Catalogue* catalogue_;

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include <fmt/core.h>
 #include <glm/glm.hpp>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 
 namespace litbench {
 namespace {
@@ -145,11 +145,8 @@ ReferenceImage reference_image(const GBuffer& g, const Scene& scene, const Refer
     ReferenceImage out{g.width, g.height, std::vector<double>(static_cast<std::size_t>(g.width) * g.height * 3)};
     const std::size_t pixels = static_cast<std::size_t>(g.width) * g.height;
     // Pixels are independent: split them over the cores (many lights at 800x600 is tens of millions of evaluations).
-    const std::size_t workers = std::max(1u, std::thread::hardware_concurrency());
-    std::vector<std::thread> threads;
-    for (std::size_t w = 0; w < workers; ++w)
-        threads.emplace_back([&, w] { shade_pixels(g, scene, model, w * pixels / workers, (w + 1) * pixels / workers, out); });
-    for (auto& t : threads) t.join();
+    const std::size_t chunks = 64;  // many more than cores, so an unlucky chunk does not hold the rest up
+    run_in_parallel(chunks, [&](std::size_t k) { shade_pixels(g, scene, model, k * pixels / chunks, (k + 1) * pixels / chunks, out); });
     return out;
 }
 
