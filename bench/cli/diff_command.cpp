@@ -54,7 +54,7 @@ Command add_diff(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--scene", o->scene, "scene for two variants");
     sub->add_option("--size", o->size, "WIDTHxHEIGHT for two variants")->capture_default_str();
     sub->add_option("--threshold", o->threshold, "count pixels with a channel over this")->capture_default_str();
-    sub->add_option("-o,--output", o->heatmap, "write an abs-difference heatmap (inferno) here");
+    sub->add_option("-o,--output", o->heatmap, "write an abs-difference heatmap (inferno, .png) here");
     return {sub, [&common, o] {
                 const auto [a, b] = load_pair(common, *o);
                 const PixelDiff d = diff_images(a, b, o->threshold);

@@ -189,9 +189,15 @@ int run(const CommonOptions& common, RunOptions o) {
     settings.force = o.force;
     SweepRunner runner(context, catalogue, paths, settings);
     const ProgressLine progress;
+    std::optional<std::chrono::steady_clock::time_point> last_snapshot;
     runner.run(sweep, results,
                {.progress = progress,
                 .group_finished = [&](const RunResults& so_far) {
+                    // For --resume after a crash; written at most every few
+                    // seconds, as each costs more as the results grow.
+                    const auto now = std::chrono::steady_clock::now();
+                    if (last_snapshot && now - *last_snapshot < std::chrono::seconds(5)) return;
+                    last_snapshot = now;
                     RunResults snapshot = so_far;
                     snapshot.context["timer"] = timer_json(runner.timer());
                     snapshot.context["anchor"] = anchor_json(runner.anchor());

@@ -7,8 +7,8 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <fmt/core.h>
 
-#include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "image/encoded_image.hpp"
 #include "image/image.hpp"
 
 namespace litbench {
@@ -18,7 +18,6 @@ namespace OIIO = OIIO_NAMESPACE;
 HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, const Image& b, double scale) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels)
         throw InputError("heatmap needs two images of the same shape");
-    require_image_format(file);
     std::vector<float> difference(static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height));
     double largest = 0;
     for (int y = 0; y < a.height; ++y)
@@ -37,12 +36,12 @@ HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, co
     const OIIO::ImageBuf normalised(OIIO::ImageSpec(a.width, a.height, 1, OIIO::TypeDesc::FLOAT), difference.data());
     OIIO::ImageBuf heat = OIIO::ImageBufAlgo::color_map(normalised, 0, "inferno");
     if (heat.has_error()) throw DeviceError(fmt::format("OIIO color_map failed: {}", heat.geterror()));
-    heat.specmod().attribute("litbench:scale", static_cast<float>(scale));
-    heat.specmod().attribute("ImageDescription", fmt::format("abs difference, full colour = {:.3g}", scale));
-    heat.set_write_format(OIIO::TypeDesc::UINT8);
-    write_atomically(file, [&](const std::filesystem::path& temporary) {
-        if (!heat.write(temporary.string())) throw InputError(fmt::format("{}: cannot write heatmap: {}", file.string(), heat.geterror()));
-    });
+    EncodedImage encoded{.width = a.width, .height = a.height, .channels = heat.nchannels()};
+    encoded.pixels.resize(static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height) * static_cast<std::size_t>(encoded.channels));
+    heat.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, encoded.pixels.data());
+    encoded.metadata = {{"litbench:scale", fmt::format("{:.6g}", scale)},
+                        {"ImageDescription", fmt::format("abs difference, full colour = {:.3g}", scale)}};
+    write_encoded_image(file, encoded);
     return {scale};
 }
 

@@ -12,7 +12,8 @@ struct HeatmapScale {
 };
 
 // scale <= 0: the pair's own maximum difference (at least 1e-7). The scale is
-// written into the file's metadata ("litbench:scale") and returned.
+// written into the file's metadata ("litbench:scale") and returned. `file`
+// is a .png: the colours are for display, stored exactly.
 HeatmapScale write_heatmap(const std::filesystem::path& file, const Image& a, const Image& b, double scale = 0);
 
 }  // namespace litbench

@@ -65,6 +65,15 @@ void CaseRenderer::draw_batch(int frames) const {
     for (int i = 0; i < frames; ++i) renderer_->draw_frame();
 }
 
+void CaseRenderer::draw_first() const {
+    target_.bind();
+    glScissor(target_.width() / 2, target_.height() / 2, 1, 1);
+    glEnable(GL_SCISSOR_TEST);
+    renderer_->draw_frame();
+    glDisable(GL_SCISSOR_TEST);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
 Image CaseRenderer::read() const {
     Image image = target_.read();
     context_->throw_pending_errors(

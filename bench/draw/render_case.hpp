@@ -52,6 +52,10 @@ public:
     void draw_frame() const { renderer_->draw_frame(); }
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;
+    // A first frame that pays the first-use costs (the driver compiles on the
+    // first draw; the target's memory is touched) but shades only the pixel
+    // at the centre: costs of a frame that no one measures, at a fraction.
+    void draw_first() const;
     void set_draws_per_frame(int draws) { renderer_->set_draws_per_frame(draws); }
     int draws_per_frame() const { return renderer_->draws_per_frame(); }
     const PreparedCase& prepared() const { return *prepared_; }

@@ -25,6 +25,12 @@ void write_encoded_image(const std::filesystem::path& file, const EncodedImage& 
                                       image.channels, image.pixels.size()));
     OIIO::ImageSpec spec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
+    for (const auto& [name, value] : image.metadata) spec.attribute(name, value);
+    // zlib's fastest level and no row filter: a run writes two PNGs per case;
+    // at 800x600 the defaults took 22 ms a file, these 10 ms, for files 35%
+    // larger (the default zlib level had taken 0.2 s for files 29% smaller).
+    spec.attribute("png:compressionLevel", 1);
+    spec.attribute("png:filter", 8);  // PNG_FILTER_NONE
     OIIO::ImageBuf buffer(spec);
     buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, image.pixels.data());
     write_atomically(file, [&](const std::filesystem::path& temporary) {

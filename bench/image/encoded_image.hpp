@@ -4,6 +4,8 @@
 // this writes the bytes as they are, so nothing is encoded twice.
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace litbench {
@@ -13,6 +15,7 @@ struct EncodedImage {
     int height = 0;
     int channels = 4;
     std::vector<std::uint8_t> pixels;  // width * height * channels, row 0 at the top
+    std::map<std::string, std::string> metadata;  // written as the file's string attributes
 };
 
 // Through OpenImageIO and write_atomically, tagged sRGB. Only 8-bit lossless

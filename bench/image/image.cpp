@@ -11,6 +11,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "image/encoded_image.hpp"
 
 namespace litbench {
 namespace {
@@ -61,20 +62,24 @@ std::uint8_t srgb_code(float linear) {
     return static_cast<std::uint8_t>(std::upper_bound(thresholds.begin(), thresholds.end(), linear) - thresholds.begin());
 }
 
-OIIO::ImageBuf image_buffer(const Image& image, bool eight_bit) {
-    if (!eight_bit) {
-        OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT));
-        buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, image.pixels.data());
-        return buffer;
-    }
+std::vector<std::uint8_t> display_codes(const Image& image) {
     std::vector<std::uint8_t> codes(image.pixels.size());
     // Colour channels are sRGB-encoded for display; alpha stays linear.
     for (std::size_t i = 0; i < codes.size(); ++i)
         codes[i] = i % static_cast<std::size_t>(image.channels) < 3
                        ? srgb_code(image.pixels[i])
                        : static_cast<std::uint8_t>(std::lround(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255));
-    OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::UINT8));
-    buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, codes.data());
+    return codes;
+}
+
+OIIO::ImageBuf image_buffer(const Image& image, bool eight_bit) {
+    const OIIO::TypeDesc type = eight_bit ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT;
+    OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, type));
+    if (eight_bit)
+        buffer.set_pixels(OIIO::ROI::All(), type, display_codes(image).data());
+    else
+        buffer.set_pixels(OIIO::ROI::All(), type, image.pixels.data());
+    buffer.specmod().attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
     return buffer;
 }
 
@@ -82,12 +87,11 @@ OIIO::ImageBuf image_buffer(const Image& image, bool eight_bit) {
 
 void write_image(const std::filesystem::path& file, const Image& image) {
     const bool eight_bit = is_8bit_format(file);
+    if (eight_bit && file.extension() == ".png")
+        return write_encoded_image(file, {.width = image.width, .height = image.height, .channels = image.channels,
+                                          .pixels = display_codes(image)});
     require_image_format(file);
     OIIO::ImageBuf buffer = image_buffer(image, eight_bit);
-    buffer.specmod().attribute("oiio:ColorSpace", eight_bit ? "sRGB" : "Linear");
-    // zlib's fastest level: a run writes three images per case, and the
-    // default level took 0.2 s per 800x600 PNG for files only 29% smaller.
-    if (file.extension() == ".png") buffer.specmod().attribute("png:compressionLevel", 1);
     write_atomically(file, [&](const std::filesystem::path& temporary) {
         if (!buffer.write(temporary.string()))
             throw InputError(fmt::format("{}: cannot write image: {}", file.string(), buffer.geterror()));

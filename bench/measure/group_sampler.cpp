@@ -20,7 +20,6 @@ using steady = std::chrono::steady_clock;
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
 
 constexpr double stable_within = 1.15;
-constexpr double slow_frame_ns = 100e6;
 constexpr std::size_t ring_size = 4;
 
 // One member during one visit: its renderer, its pending timer queries, and
@@ -193,10 +192,10 @@ std::vector<double> GroupSampler::steering_values(std::size_t i, std::size_t fir
 }
 
 bool warmed_up(const std::vector<double>& frame_ns) {
-    // A frame of 100 ms or more dwarfs first-use costs: two agreeing frames
-    // suffice; faster frames need a third.
-    const std::size_t needed = !frame_ns.empty() && frame_ns.front() >= slow_frame_ns ? 2 : 3;
-    if (frame_ns.size() < needed) return false;
+    // Two agreeing frames: the caller drew one before (its compile and first
+    // touch of the buffers), and later visits, with no warm-up at all, agree
+    // with the first (A/A copies measured across visits show no offset).
+    if (frame_ns.size() < 2) return false;
     const double fastest = *std::ranges::min_element(frame_ns);
     return frame_ns[frame_ns.size() - 1] <= stable_within * fastest && frame_ns[frame_ns.size() - 2] <= stable_within * fastest;
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <fstream>
+#include <future>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -133,7 +134,6 @@ struct SweepRunner::Group {
     std::size_t baseline = 0;
     TimerDecision clock;  // decided on its first visit
     int draws_per_frame = 1;
-    std::unique_ptr<CaseRenderer> anchor;  // this visit's
     std::vector<std::string> padding;      // this visit's, between its allocations
     std::unique_ptr<GroupSampler> sampler;
 };
@@ -150,7 +150,9 @@ SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const D
     cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
 }
 
-SweepRunner::~SweepRunner() = default;
+SweepRunner::~SweepRunner() {
+    if (images_in_flight_.valid()) images_in_flight_.wait();  // its failure, if any, was not asked for
+}
 
 std::unique_ptr<ProgramCache> SweepRunner::program_cache() const {
     if (settings_.cache.empty()) return std::make_unique<ProgramCache>();
@@ -213,6 +215,20 @@ void SweepRunner::decide_group_clock(Group& group) const {
         group.draws_per_frame = std::max(group.draws_per_frame, draws_per_frame_for(group.clock.mode, t.submit_ns, t.timed_ns_per_frame()));
 }
 
+// A renderer made, with its first-use costs paid. Returns its seconds. (On
+// llvmpipe, the first full frame after draw_first is no slower than the
+// next, as after a full first frame: over 108 cases, first/second frame
+// median 0.98 against 1.01, 90th percentile 1.24 against 1.41.)
+double SweepRunner::allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs) {
+    const auto start = steady::now();
+    renderer = std::make_unique<CaseRenderer>(*context_, prepared, programs);
+    renderer->draw_first();
+    glFinish();
+    const double seconds = seconds_since(start);
+    accounting_.compile_s += seconds;
+    return seconds;
+}
+
 void SweepRunner::visit(Group& group) {
     const bool first = group.sampler->visits_done() == 0;
     // Programs are made afresh per visit too (from the binaries on disk when
@@ -222,22 +238,17 @@ void SweepRunner::visit(Group& group) {
     // Allocated in a shuffled order with random padding between, so that no
     // member lands at the same place relative to the others in every visit
     // (the same sequence of allocations would give the same layout each time).
-    std::vector<std::size_t> order(group.members.size() + 1);
+    std::vector<std::size_t> order(group.members.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), layout_random_);
     group.padding.clear();
     for (const std::size_t i : order) {
         group.padding.emplace_back(layout_random_() % max_padding_bytes, '\1');
-        const auto start = steady::now();
-        const bool anchor = i == group.members.size();
-        std::unique_ptr<CaseRenderer>& renderer = anchor ? group.anchor : group.members[i].renderer;
-        renderer = std::make_unique<CaseRenderer>(*context_, anchor ? *anchor_ : *group.members[i].prepared,
-                                                  !anchor && group.members[i].aa_copy ? copies.get() : programs.get());
-        renderer->draw_batch(1);
-        glFinish();  // drivers compile lazily, on the first draw; and the fresh buffers are touched
-        if (first && !anchor) group.members[i].compile_s = seconds_since(start);
-        accounting_.compile_s += seconds_since(start);
+        GroupMember& m = group.members[i];
+        const double compile_s = allocate(m.renderer, *m.prepared, m.aa_copy ? copies.get() : programs.get());
+        if (first) m.compile_s = compile_s;
     }
+    wait_for_images();
     if (first) {
         const auto check_start = steady::now();
         decide_group_clock(group);
@@ -246,7 +257,7 @@ void SweepRunner::visit(Group& group) {
     for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.draws_per_frame);
     std::vector<const CaseRenderer*> renderers;
     for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
-    renderers.push_back(group.anchor.get());
+    renderers.push_back(pass_anchor_.get());
     group.sampler->visit(renderers, group.clock.mode);
     const MemberSamples& anchor = group.sampler->samples().members.back();
     std::vector<double> visit_samples;
@@ -255,35 +266,54 @@ void SweepRunner::visit(Group& group) {
     if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
 }
 
-// One more frame, outside the measured batches: its error against the
-// float64 reference, and the images to write when asked for (written by
-// finish, on every core, once the group is done). An A/A copy's images would
-// be its baseline's, byte for byte: it writes none.
-std::optional<SweepRunner::CaseImages> SweepRunner::score_image(const GroupMember& m, CaseResult& r) {
-    const auto reference_start = steady::now();
-    m.renderer->draw_batch(1);
-    CaseImages out{.id = r.id, .image = m.renderer->read()};
-    if (settings_.reference) {
-        out.reference = &references_->reference(*m.prepared);
-        const ReferenceError e = reference_error(out.image, *out.reference);
-        out.max_abs = e.max_abs;
-        r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+// Each member's last frame (its target still holds it: no frame more is
+// drawn) scored against the float64 reference on every core, and kept when
+// its images are to be written. An A/A copy's images would be its
+// baseline's, byte for byte: it writes none.
+std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& group, std::vector<CaseResult>& out) {
+    const auto start = steady::now();
+    std::vector<CaseImages> images;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        const GroupMember& m = group.members[i];
+        images.push_back({.id = out[i].id, .image = m.renderer->read()});
+        if (settings_.reference) images.back().reference = &references_->reference(*m.prepared);
     }
-    accounting_.reference_s += seconds_since(reference_start);
-    if (settings_.images.empty() || m.aa_copy) return std::nullopt;
-    return out;
+    run_in_parallel(images.size(), [&](std::size_t i) {
+        if (!images[i].reference) return;
+        const ReferenceError e = reference_error(images[i].image, *images[i].reference);
+        CaseResult& r = out[i];
+        images[i].max_abs = e.max_abs;
+        r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+    });
+    accounting_.reference_s += seconds_since(start);
+    std::vector<CaseImages> to_write;
+    if (!settings_.images.empty())
+        for (std::size_t i = 0; i < images.size(); ++i)
+            if (!group.members[i].aa_copy) to_write.push_back(std::move(images[i]));
+    return to_write;
 }
 
-void SweepRunner::write_images(const std::vector<CaseImages>& cases) {
-    const auto start = steady::now();
-    const std::filesystem::path& folder = settings_.images;
-    run_in_parallel(cases.size() * 3, [&](std::size_t i) {
-        const CaseImages& c = cases[i / 3];
-        const std::string stem = case_file_stem(c.id);
-        if (i % 3 == 0) write_image(folder / (stem + ".png"), c.image);
-        if (i % 3 == 1) write_image(folder / (stem + ".exr"), c.image);
-        if (i % 3 == 2 && c.reference) write_reference_heatmap(folder, c.id, c.image, *c.reference, c.max_abs);
+// The next visit's allocations and compiles keep one core busy (llvmpipe
+// compiles on the calling thread), so the images are written meanwhile, and
+// waited for before anything is timed again.
+void SweepRunner::start_writing(std::vector<CaseImages> cases) {
+    wait_for_images();
+    if (cases.empty()) return;
+    images_in_flight_ = std::async(std::launch::async, [folder = settings_.images, cases = std::move(cases)] {
+        run_in_parallel(cases.size() * 3, [&](std::size_t i) {
+            const CaseImages& c = cases[i / 3];
+            const std::string stem = case_file_stem(c.id);
+            if (i % 3 == 0) write_image(folder / (stem + ".png"), c.image);
+            if (i % 3 == 1) write_image(folder / (stem + ".exr"), c.image);
+            if (i % 3 == 2 && c.reference) write_reference_heatmap(folder, c.id, c.image, *c.reference, c.max_abs);
+        });
     });
+}
+
+void SweepRunner::wait_for_images() {
+    if (!images_in_flight_.valid()) return;
+    const auto start = steady::now();
+    images_in_flight_.get();  // a failed write throws here
     accounting_.images_s += seconds_since(start);
 }
 
@@ -297,7 +327,6 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
     const StopReason stop = combined(samples.visit_decisions);
     const double max_noise = settings_.sampling.stopping.max_noise;
     std::vector<CaseResult> out;
-    std::vector<CaseImages> to_write;
     for (std::size_t i = 0; i < group.members.size(); ++i) {
         const GroupMember& m = group.members[i];
         CaseResult r;
@@ -332,11 +361,9 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.cpu_iterations = cpu.iterations;
         r.cpu_bound = is_cpu_bound(group.clock.mode, r.submit_ns, r.median_ns);
 
-        if (settings_.reference || !settings_.images.empty())
-            if (auto images = score_image(m, r)) to_write.push_back(std::move(*images));
         out.push_back(std::move(r));
     }
-    write_images(to_write);
+    if (settings_.reference || !settings_.images.empty()) start_writing(score_images(group, out));
     mark_pareto_front(out);
     if (cache_)
         for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);
@@ -397,6 +424,10 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
     std::iota(order.begin(), order.end(), 0);
     for (std::size_t v = 0; v < visits; ++v) {
         std::shuffle(order.begin(), order.end(), shuffle);
+        // One anchor per pass over the groups, made afresh like the members:
+        // visits are passes, so its layout and code placement still vary
+        // from visit to visit, as the clustered intervals assume.
+        if (!groups.empty()) allocate(pass_anchor_, *anchor_, program_cache().get());
         for (const std::size_t gi : order) {
             Group& g = groups[gi];
             if (events.progress) events.progress(steps, total_steps, visits > 1 ? fmt::format("{} (visit {}/{})", g.id, v + 1, visits) : g.id);
@@ -404,7 +435,6 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             steps += g.members.size();
             if (v + 1 < visits) {
                 for (GroupMember& m : g.members) m.renderer.reset();  // the next visit allocates afresh
-                g.anchor.reset();
                 g.padding.clear();
                 continue;
             }
@@ -416,6 +446,8 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             if (events.group_finished) events.group_finished(results);
         }
     }
+    pass_anchor_.reset();
+    wait_for_images();
     accounting_.total_s = seconds_since(start);
     if (events.progress) events.progress(total_steps, total_steps, "");
 }

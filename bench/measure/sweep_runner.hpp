@@ -9,6 +9,7 @@
 // writes it out at once, so an interrupted run keeps it).
 #include <filesystem>
 #include <functional>
+#include <future>
 #include <optional>
 #include <random>
 #include <regex>
@@ -45,7 +46,8 @@ struct RunSettings {
 
 // Where the wall time went: the harness must spend it drawing measured frames.
 struct RunAccounting {
-    double total_s = 0, measured_s = 0, warmup_s = 0, compile_s = 0, reference_s = 0, images_s = 0, timer_check_s = 0;
+    double total_s = 0, measured_s = 0, warmup_s = 0, compile_s = 0, reference_s = 0, timer_check_s = 0;
+    double images_s = 0;  // waiting for image writes: the part that compiling did not hide
     double other_s() const { return total_s - measured_s - warmup_s - compile_s - reference_s - images_s - timer_check_s; }
 };
 
@@ -81,6 +83,7 @@ private:
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
     void decide_group_clock(Group& group) const;
+    double allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs);
     void visit(Group& group);
     std::vector<CaseResult> finish(Group& group);
     struct CaseImages {
@@ -89,8 +92,9 @@ private:
         const ReferenceImage* reference = nullptr;  // set when scored
         double max_abs = 0;                         // its error against the reference
     };
-    std::optional<CaseImages> score_image(const GroupMember& m, CaseResult& r);
-    void write_images(const std::vector<CaseImages>& cases);
+    std::vector<CaseImages> score_images(const Group& group, std::vector<CaseResult>& out);
+    void start_writing(std::vector<CaseImages> cases);
+    void wait_for_images();
 
     GlContext* context_;
     const Catalogue* catalogue_;
@@ -102,12 +106,14 @@ private:
     std::optional<ResultCache> cache_;
     AnchorSpec anchor_spec_;
     std::unique_ptr<PreparedCase> anchor_;
+    std::unique_ptr<CaseRenderer> pass_anchor_;  // this pass's over the groups
     std::string anchor_hash_;
     Clusters anchor_samples_;  // per group visit
     std::unique_ptr<ProgramCache> program_cache() const;  // a visit's: programs afresh, binaries from disk
     std::unique_ptr<ReferenceCache> references_;
     std::unique_ptr<CpuClock> cpu_clock_;
     std::mt19937 layout_random_;  // allocation orders and padding
+    std::future<void> images_in_flight_;
 };
 
 // Per group: mark the cases no other case beats on both time and reference error.
