@@ -176,3 +176,17 @@ TEST(ClusteredStatistics, TooFewValuesGiveNoInterval) {
     EXPECT_EQ(e.ci.low, 0.0);
     EXPECT_TRUE(std::isinf(e.ci.high));
 }
+
+// Seen in an A/A run: one visit of an identical copy came out 22% fast for
+// all its 27 blocks (the others held 12 and 6 blocks near 1). Every visit
+// weighs the same, so that visit does not outvote the two others.
+TEST(ClusteredMedian, AVisitWithManySamplesWeighsAsMuchAsAnyOther) {
+    const Clusters visits = {std::vector<double>(27, 0.78), {0.99, 1.0, 1.01, 1.0, 0.98, 1.02, 1.0, 1.0, 0.99, 1.01, 1.0, 1.0},
+                             {1.0, 0.99, 1.01, 1.0, 1.0, 1.0}};
+    EXPECT_NEAR(cluster_weighted_median(visits), 1.0, 0.011);
+    EXPECT_NEAR(median(pooled(visits)), 0.78, 1e-12) << "the pooled median the estimate no longer is";
+    EXPECT_NEAR(clustered_median(visits).value, cluster_weighted_median(visits), 1e-12);
+    const Clusters equal = {{1, 2, 3}, {4, 5, 6}};
+    EXPECT_EQ(cluster_weighted_median(equal), median(pooled(equal))) << "equal clusters: the plain median";
+    EXPECT_EQ(cluster_weighted_median({{1, 2, 3}}), 2.0);
+}

@@ -209,9 +209,33 @@ void check_clusters(const Clusters& clusters, const char* what) {
     for (const auto& c : clusters) check_samples(c, what);
 }
 
-// Draws one two-level resample of `clusters` into `scratch` and returns its
-// median. Not std::uniform_int_distribution: its algorithm differs between
-// standard libraries, and the bias of a modulo of 64 bits is negligible.
+using Weighted = std::vector<std::pair<double, double>>;  // value, weight
+
+// The value where the cumulative weight reaches half; on an exact tie of
+// the halves, the mean of the two values beside it (as the median of an
+// even count).
+double weighted_median_in_place(Weighted& values) {
+    assert(!values.empty());
+    std::sort(values.begin(), values.end());
+    double total = 0;
+    for (const auto& v : values) total += v.second;
+    double below = 0;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        below += values[i].second;
+        const double excess = below - total / 2;
+        if (std::abs(excess) <= 1e-12 * total && i + 1 < values.size()) return (values[i].first + values[i + 1].first) / 2;
+        if (excess > 0) return values[i].first;
+    }
+    return values.back().first;
+}
+
+void add_cluster(Weighted& out, std::span<const double> cluster) {
+    for (const double v : cluster) out.emplace_back(v, 1.0 / static_cast<double>(cluster.size()));
+}
+
+// Draws one two-level resample of `clusters` and returns its
+// cluster-weighted median. Not std::uniform_int_distribution: its algorithm
+// differs between standard libraries, and the bias of a modulo of 64 bits is negligible.
 class ClusterResampler {
 public:
     explicit ClusterResampler(const Clusters& clusters) : clusters_(&clusters) {
@@ -223,14 +247,15 @@ public:
         scratch_.clear();
         for (std::size_t i = 0; i < clusters_->size(); ++i) {
             const auto& cluster = (*clusters_)[random() % clusters_->size()];
-            for (std::size_t j = 0; j < cluster.size(); ++j) scratch_.push_back(cluster[random() % cluster.size()]);
+            const double weight = 1.0 / static_cast<double>(cluster.size());
+            for (std::size_t j = 0; j < cluster.size(); ++j) scratch_.emplace_back(cluster[random() % cluster.size()], weight);
         }
-        return median_in_place(scratch_);
+        return weighted_median_in_place(scratch_);
     }
 
 private:
     const Clusters* clusters_;
-    std::vector<double> scratch_;
+    Weighted scratch_;
 };
 
 Interval percentile_interval(std::vector<double>& resampled, double confidence) {
@@ -254,6 +279,12 @@ Interval widened_for_clusters(Interval ci, double estimate, std::size_t clusters
 std::mt19937_64 bootstrap_random() { return std::mt19937_64(0x6c6974'62656e6368ULL); }
 
 }  // namespace
+
+double cluster_weighted_median(const Clusters& clusters) {
+    Weighted all;
+    for (const auto& c : clusters) add_cluster(all, c);
+    return weighted_median_in_place(all);
+}
 
 std::vector<double> pooled(const Clusters& clusters) {
     std::vector<double> all;
@@ -280,13 +311,14 @@ Estimate clustered_median(const Clusters& clusters, double confidence) {
     check_confidence(confidence, "clustered median");
     std::vector<double> all = pooled(clusters);
     // Too few values for any interval at this confidence: claim none.
-    if (all.size() < median_ci_min_samples(confidence)) return {median(all), {0.0, std::numeric_limits<double>::infinity()}};
+    if (all.size() < median_ci_min_samples(confidence))
+        return {cluster_weighted_median(clusters), {0.0, std::numeric_limits<double>::infinity()}};
     if (clusters.size() == 1) return {median(all), median_confidence_interval(all, confidence)};
     std::mt19937_64 random = bootstrap_random();
     ClusterResampler resample(clusters);
     std::vector<double> medians(bootstrap_resamples);
     for (double& m : medians) m = resample(random);
-    const double estimate = median_in_place(all);
+    const double estimate = cluster_weighted_median(clusters);
     return {estimate, widened_for_clusters(percentile_interval(medians, confidence), estimate, clusters.size())};
 }
 
@@ -294,12 +326,12 @@ Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confid
     check_clusters(a, "median ratio");
     check_clusters(b, "median ratio");
     check_confidence(confidence, "median ratio");
-    std::vector<double> a_all = pooled(a), b_all = pooled(b);
-    const double b_median = median_in_place(b_all);
+    const double b_median = cluster_weighted_median(b);
     if (b_median == 0.0) throw InputError("median ratio: the second set's median is 0");
+    const double estimate = cluster_weighted_median(a) / b_median;
     const std::size_t least = median_ci_min_samples(confidence);
-    if (a_all.size() < least || b_all.size() < least)
-        return Ratio{.value = median_in_place(a_all) / b_median, .ci = {0.0, std::numeric_limits<double>::infinity()}};
+    if (pooled(a).size() < least || pooled(b).size() < least)
+        return Ratio{.value = estimate, .ci = {0.0, std::numeric_limits<double>::infinity()}};
     std::mt19937_64 random = bootstrap_random();
     ClusterResampler resample_a(a), resample_b(b);
     std::vector<double> ratios(bootstrap_resamples);
@@ -308,7 +340,6 @@ Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confid
         const double numerator = resample_a(random);
         r = numerator / resample_b(random);
     }
-    const double estimate = median_in_place(a_all) / b_median;
     return Ratio{.value = estimate,
                  .ci = widened_for_clusters(percentile_interval(ratios, confidence), estimate, std::min(a.size(), b.size()))};
 }

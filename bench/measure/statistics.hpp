@@ -96,7 +96,15 @@ std::vector<double> pooled(const Clusters& clusters);
 // `values` split by `cluster_of` (0-based, any order); empty clusters dropped.
 Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of);
 
-// The median of all samples with a 95% interval: with one cluster, the
+// The median with every cluster weighing the same, however many samples it
+// holds: a cluster's samples share its weight equally. Visits stop on their
+// own noise, so a visit that is off (a layout that makes identical code 20%
+// faster for a whole visit was seen) runs to its timeout and holds the most
+// samples; pooled, it would outvote the others. With equal clusters this is
+// the plain median of all samples.
+double cluster_weighted_median(const Clusters& clusters);
+
+// That median with a 95% interval: with one cluster, the
 // distribution-free order-statistic interval above; with several, a two-level
 // percentile bootstrap (clusters with replacement, then samples with
 // replacement within each chosen cluster; 2000 resamples, fixed seed),
@@ -112,7 +120,7 @@ struct Estimate {
 };
 Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
 
-// median(a) / median(b) for two independent clustered sets (two runs), each
+// The same median of a over that of b, for two independent clustered sets (two runs), each
 // resampled at both levels on its own; [0, infinity] when either set has too
 // few values for an interval.
 Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence = 0.95);
