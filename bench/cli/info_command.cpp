@@ -30,7 +30,9 @@ nlohmann::json to_json(const std::vector<EglDevice>& devices, const GlInfo& info
                    {"timer_query", info.timer_query_bits > 0},
                    {"timer_query_bits", info.timer_query_bits},
                    {"arb_gl_spirv", info.has_extension_arb_gl_spirv},
-                   {"arb_get_program_binary", info.has_extension_arb_get_program_binary}};
+                   {"arb_get_program_binary", info.has_extension_arb_get_program_binary},
+                   {"arb_pipeline_statistics_query", info.has_extension_arb_pipeline_statistics_query},
+                   {"arb_shader_clock", info.has_extension_arb_shader_clock}};
     return j;
 }
 
@@ -53,6 +55,8 @@ void print_text(const std::vector<EglDevice>& devices, const GlInfo& info) {
     fmt::print("  GL_TIME_ELAPSED  {}\n", info.timer_query_bits > 0 ? fmt::format("yes, {} bits", info.timer_query_bits) : "no");
     fmt::print("  ARB_gl_spirv {}, ARB_get_program_binary {}\n", info.has_extension_arb_gl_spirv ? "yes" : "no",
                info.has_extension_arb_get_program_binary ? "yes" : "no");
+    fmt::print("  ARB_pipeline_statistics_query {}, ARB_shader_clock {}\n",
+               info.has_extension_arb_pipeline_statistics_query ? "yes" : "no", info.has_extension_arb_shader_clock ? "yes" : "no");
 }
 
 }  // namespace

@@ -385,6 +385,9 @@ void GlContext::read_info() {
     glGetQueryiv(GL_TIME_ELAPSED, GL_QUERY_COUNTER_BITS, &info_.timer_query_bits);
     info_.has_extension_arb_gl_spirv = epoxy_has_gl_extension("GL_ARB_gl_spirv");
     info_.has_extension_arb_get_program_binary = epoxy_has_gl_extension("GL_ARB_get_program_binary");
+    info_.has_extension_arb_pipeline_statistics_query =
+        epoxy_gl_version() >= 46 || epoxy_has_gl_extension("GL_ARB_pipeline_statistics_query");
+    info_.has_extension_arb_shader_clock = epoxy_has_gl_extension("GL_ARB_shader_clock");
 }
 
 GlContext::~GlContext() = default;

@@ -35,6 +35,17 @@ struct GlLimits {
     std::uint64_t memory_budget_bytes = 0;
 };
 
+// The least any OpenGL 4.3 context offers (the specification's table 23 minimums):
+// what a program can be assembled for without a device.
+inline constexpr GlLimits gl43_minimum_limits{.max_uniform_components_fragment = 1024,
+                                              .max_uniform_components_vertex = 1024,
+                                              .max_uniform_block_size = 16384,
+                                              .max_shader_storage_block_size = 1 << 24,
+                                              .max_texture_size = 16384,
+                                              .max_renderbuffer_size = 16384,
+                                              .max_fragment_uniform_blocks = 12,
+                                              .max_fragment_storage_blocks = 8};
+
 struct GlInfo {
     std::string platform;  // "device" or "surfaceless"
     int device_index = -1;
@@ -46,6 +57,8 @@ struct GlInfo {
     int timer_query_bits = 0;  // GL_QUERY_COUNTER_BITS of GL_TIME_ELAPSED; 0: no timer
     bool has_extension_arb_gl_spirv = false;
     bool has_extension_arb_get_program_binary = false;
+    bool has_extension_arb_pipeline_statistics_query = false;  // or GL 4.6, which has it in core
+    bool has_extension_arb_shader_clock = false;
 };
 
 struct ContextOptions {
