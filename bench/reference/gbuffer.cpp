@@ -17,6 +17,12 @@ constexpr const char* gbuffer_fragment_stage = "gbuffer.frag";
 
 }  // namespace
 
+std::size_t GBuffer::covered_pixels() const {
+    std::size_t n = 0;
+    for (std::size_t p = 0; p < position.size() / 4; ++p) n += covered(p) ? 1 : 0;
+    return n;
+}
+
 GBuffer render_gbuffer(GlContext& context, const Scene& scene, const DataPaths& paths) {
     const ShaderProgram program({assemble_source(paths.shaders(), reference_vertex_stage, {{"unit_normal", reference_unit_normal}}, {}),
                                  assemble_source(paths.shaders(), gbuffer_fragment_stage, {}, {})});

@@ -16,6 +16,7 @@ struct GBuffer {
     std::vector<float> normal;    // xyz interpolated (not unit), w: 1 front face, -1 back face
 
     bool covered(std::size_t pixel) const { return position[pixel * 4 + 3] >= 0; }
+    std::size_t covered_pixels() const;
 };
 
 GBuffer render_gbuffer(GlContext& context, const Scene& scene, const DataPaths& paths);

@@ -18,14 +18,18 @@ const ReferenceModel& ReferenceCache::model_of(const PreparedCase& prepared) {
     return it->second;
 }
 
-const ReferenceImage& ReferenceCache::reference(const PreparedCase& prepared) {
+const GBuffer& ReferenceCache::gbuffer(const PreparedCase& prepared) {
     const std::string geometry = geometry_key(prepared);
-    const ReferenceModel& model = model_of(prepared);
-    const std::string key = geometry + "|" + model.key();
-    if (const auto it = images_.find(key); it != images_.end()) return it->second;
     auto g = gbuffers_.find(geometry);
     if (g == gbuffers_.end()) g = gbuffers_.emplace(geometry, render_gbuffer(*context_, prepared.scene, *paths_)).first;
-    return images_.emplace(key, reference_image(g->second, prepared.scene, model)).first->second;
+    return g->second;
+}
+
+const ReferenceImage& ReferenceCache::reference(const PreparedCase& prepared) {
+    const ReferenceModel& model = model_of(prepared);
+    const std::string key = geometry_key(prepared) + "|" + model.key();
+    if (const auto it = images_.find(key); it != images_.end()) return it->second;
+    return images_.emplace(key, reference_image(gbuffer(prepared), prepared.scene, model)).first->second;
 }
 
 }  // namespace litbench

@@ -16,6 +16,7 @@ public:
 
     const ReferenceImage& reference(const PreparedCase& prepared);
     const ReferenceModel& model_of(const PreparedCase& prepared);
+    const GBuffer& gbuffer(const PreparedCase& prepared);
 
 private:
     GlContext* context_;

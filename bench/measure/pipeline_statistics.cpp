@@ -1,0 +1,48 @@
+#include "measure/pipeline_statistics.hpp"
+
+#include <array>
+
+#include "gl/objects.hpp"
+
+namespace litbench {
+
+std::optional<PipelineCounts> count_pipeline(GlContext& context, CaseRenderer& renderer) {
+    if (!context.info().has_extension_arb_pipeline_statistics_query) return std::nullopt;
+    // Different query targets may be active together: one frame fills all four.
+    constexpr std::array<GLenum, 4> targets{GL_VERTEX_SHADER_INVOCATIONS_ARB, GL_FRAGMENT_SHADER_INVOCATIONS_ARB,
+                                            GL_CLIPPING_INPUT_PRIMITIVES_ARB, GL_CLIPPING_OUTPUT_PRIMITIVES_ARB};
+    std::array<GlQuery, 4> queries;
+    for (GlQuery& q : queries) q = generate<GlQuery>(glGenQueries);
+    // Each mesh once: the extra copies a CPU-bound group draws would count
+    // only the fragments that pass GL_LEQUAL against the first copy's depth.
+    const int draws = renderer.draws_per_frame();
+    renderer.set_draws_per_frame(1);
+    for (std::size_t i = 0; i < targets.size(); ++i) glBeginQuery(targets[i], queries[i].id());
+    renderer.draw_batch(1);
+    for (const GLenum target : targets) glEndQuery(target);
+    renderer.set_draws_per_frame(draws);
+    std::array<GLuint64, 4> values{};
+    for (std::size_t i = 0; i < queries.size(); ++i) glGetQueryObjectui64v(queries[i].id(), GL_QUERY_RESULT, &values[i]);
+    context.throw_pending_errors("counting pipeline statistics");
+    return PipelineCounts{values[0], values[1], values[2], values[3]};
+}
+
+void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& r) {
+    const std::optional<PipelineCounts> counts = count_pipeline(context, renderer);
+    if (!counts || counts->fragment_invocations == 0) return;
+    r.vertex_invocations = counts->vertex_invocations, r.fragment_invocations = counts->fragment_invocations;
+    r.clipping_input_primitives = counts->clipping_input_primitives;
+    r.clipping_output_primitives = counts->clipping_output_primitives;
+    r.covered_pixels = coverage.covered_pixels();
+    r.lights = renderer.prepared().scene.lights.size();
+    derive_invocation_costs(r);
+}
+
+void derive_invocation_costs(CaseResult& r) {
+    const auto fragments = static_cast<double>(r.fragment_invocations);
+    r.ns_per_fragment = fragments > 0 ? r.median_ns / fragments : 0;
+    r.ns_per_fragment_light = r.lights > 0 ? r.ns_per_fragment / static_cast<double>(r.lights) : 0;
+    r.overdraw = r.covered_pixels > 0 ? fragments / static_cast<double>(r.covered_pixels) : 0;
+}
+
+}  // namespace litbench
