@@ -33,6 +33,23 @@ target_compile_definitions(litbench_lib PUBLIC
   LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}"
   LITBENCH_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_CXX17)
+# The offline compilers of the static instruction mix (program/instruction_mix.hpp):
+# optional, litbench says which is missing when one is.
+find_program(LITBENCH_GLSLANG_VALIDATOR glslangValidator)
+find_program(LITBENCH_SPIRV_OPT spirv-opt)
+find_program(LITBENCH_SPIRV_DIS spirv-dis)
+foreach(tool LITBENCH_GLSLANG_VALIDATOR LITBENCH_SPIRV_OPT LITBENCH_SPIRV_DIS)
+  if(${tool})
+    set(${tool}_PATH ${${tool}})
+  else()
+    set(${tool}_PATH "")
+    message(STATUS "${tool} not found: no static instruction mix (glslang-tools, spirv-tools)")
+  endif()
+endforeach()
+target_compile_definitions(litbench_lib PRIVATE
+  LITBENCH_GLSLANG_VALIDATOR="${LITBENCH_GLSLANG_VALIDATOR_PATH}"
+  LITBENCH_SPIRV_OPT="${LITBENCH_SPIRV_OPT_PATH}"
+  LITBENCH_SPIRV_DIS="${LITBENCH_SPIRV_DIS_PATH}")
 target_link_libraries(litbench_lib PUBLIC
   PkgConfig::EGL PkgConfig::EPOXY glm::glm OpenImageIO::OpenImageIO
   tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json

@@ -4,6 +4,7 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "draw/variant_mix.hpp"
 #include "spec/catalogue.hpp"
 
 namespace litbench::cli {
@@ -27,7 +28,7 @@ nlohmann::json params_json(const VariantSpec& v) {
     return j;
 }
 
-nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
+nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue, const DataPaths& paths, InstructionMixes& mixes) {
     nlohmann::json j = {{"id", v.id},           {"family", v.family},          {"description", v.description},
                         {"file", v.file.string()}, {"scenes", v.scenes},          {"vertex", v.vertex},
                         {"fragment", v.fragment}, {"slots", v.slots},            {"storage", to_string(v.storage)},
@@ -39,6 +40,8 @@ nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
                                   {"max_abs", r.tolerance.max_abs},
                                   {"mean_abs", r.tolerance.mean_abs},
                                   {"edge_fraction", r.tolerance.edge_fraction}});
+    const auto mix = variant_mix(mixes, catalogue, paths, v);
+    j["instruction_mix"] = mix ? to_json(*mix) : nlohmann::json(nullptr);
     j["skipped"] = nlohmann::json::object();
     for (const SceneSpec& s : catalogue.scenes())
         if (const auto why = why_not_applicable(v, s)) j["skipped"][s.name] = *why;
@@ -69,7 +72,14 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
                     if (family->empty() || v.family == *family) shown.push_back(&v);
                 if (*json) {
                     nlohmann::json j = {{"families", families}, {"variants", nlohmann::json::array()}};
-                    for (const auto* v : shown) j["variants"].push_back(variant_json(*v, catalogue));
+                    const OfflineTools tools = OfflineTools::found_at_build();
+                    if (const auto why = tools.unavailable()) {
+                        j["instruction_mix_unavailable"] = *why;
+                        fmt::print(stderr, "{}\n", *why);
+                    }
+                    InstructionMixes mixes(tools);
+                    const DataPaths paths = data_paths(common.data_root);
+                    for (const auto* v : shown) j["variants"].push_back(variant_json(*v, catalogue, paths, mixes));
                     fmt::print("{}\n", j.dump(2));
                     return 0;
                 }

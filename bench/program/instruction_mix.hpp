@@ -1,0 +1,72 @@
+#pragma once
+// The static instruction mix of a program: its assembled GLSL compiled
+// offline to SPIR-V (glslangValidator, OpenGL semantics), optimised
+// (spirv-opt -O) and disassembled (spirv-dis), then counted per class. The
+// driver compiles to something else, but the optimised SPIR-V is the same
+// for every driver, so it tells what differs between two variants' math.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "program/program.hpp"
+
+namespace litbench {
+
+struct InstructionMix {
+    int arithmetic = 0;      // float and integer arithmetic, comparisons, selects, conversions, cheap GLSL.std.450 functions
+    int transcendental = 0;  // pow, exp, log, sqrt, inversesqrt, trigonometry, and normalize/length/distance (a square root each)
+    int branches = 0;        // conditional branches and switches
+    int loops = 0;           // loop headers left after optimisation
+    int uniform_loads = 0;   // loads from default-block uniforms, UBOs, SSBOs and push constants
+    int instructions = 0;    // every instruction in the function bodies
+
+    bool operator==(const InstructionMix&) const = default;
+};
+
+struct ProgramMix {
+    InstructionMix vertex, fragment;
+    bool operator==(const ProgramMix&) const = default;
+};
+
+// The one name table of the counts, for every file that writes or reads them.
+struct MixField {
+    const char* key;
+    int InstructionMix::*member;
+};
+extern const MixField instruction_mix_fields[6];
+nlohmann::json to_json(const ProgramMix& mix);  // {"vertex": {...}, "fragment": {...}}
+
+// The counts of one module's disassembly, as spirv-dis prints it.
+InstructionMix count_instruction_mix(std::string_view disassembly);
+
+// The three tools, as CMake found them when litbench was configured.
+struct OfflineTools {
+    std::filesystem::path glslang, spirv_opt, spirv_dis;
+
+    static OfflineTools found_at_build();
+    // Why the mix cannot be counted (which tool is missing, from which
+    // Debian package); nullopt when all three are there.
+    std::optional<std::string> unavailable() const;
+};
+
+// InputError with the compiler's log when a stage does not compile offline;
+// std::runtime_error when a tool is missing.
+ProgramMix program_mix(const OfflineTools& tools, const ProgramSources& sources);
+
+// Each distinct program counted once: a sweep shares programs across scenes.
+class InstructionMixes {
+public:
+    explicit InstructionMixes(OfflineTools tools) : tools_(std::move(tools)) {}
+    // nullopt where the tools are not installed.
+    std::optional<ProgramMix> of(const ProgramSources& sources);
+
+private:
+    OfflineTools tools_;
+    std::map<std::string, ProgramMix> counted_;  // by vertex and fragment text
+};
+
+}  // namespace litbench
