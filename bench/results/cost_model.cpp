@@ -1,0 +1,317 @@
+#include "results/cost_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <optional>
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+namespace litbench {
+namespace {
+
+constexpr std::array<CostTermKind, 3> all_terms{CostTermKind::fixed, CostTermKind::per_fragment, CostTermKind::per_fragment_light};
+
+double regressor(CostTermKind kind, const CaseResult& c) {
+    const auto fragments = static_cast<double>(c.fragment_invocations);
+    switch (kind) {
+        case CostTermKind::fixed: return 1;
+        case CostTermKind::per_fragment: return fragments;
+        case CostTermKind::per_fragment_light: return fragments * static_cast<double>(c.lights);
+    }
+    return 0;
+}
+
+// The terms whose regressor varies over the cases: a constant one is the intercept's.
+std::vector<CostTermKind> terms_for(const std::vector<const CaseResult*>& cases) {
+    std::vector<CostTermKind> terms{CostTermKind::fixed};
+    const auto varies = [&](auto value) {
+        return std::ranges::any_of(cases, [&](const CaseResult* c) { return value(*c) != value(*cases.front()); });
+    };
+    if (varies([](const CaseResult& c) { return c.fragment_invocations; })) terms.push_back(CostTermKind::per_fragment);
+    if (varies([](const CaseResult& c) { return c.lights; })) terms.push_back(CostTermKind::per_fragment_light);
+    return terms;
+}
+
+using Matrix = std::vector<std::vector<double>>;
+
+// The inverse of a small symmetric positive definite matrix (Gauss-Jordan);
+// nullopt when it is singular.
+std::optional<Matrix> inverse(Matrix a) {
+    const std::size_t n = a.size();
+    Matrix inv(n, std::vector<double>(n, 0));
+    for (std::size_t i = 0; i < n; ++i) inv[i][i] = 1;
+    for (std::size_t col = 0; col < n; ++col) {
+        std::size_t pivot = col;
+        for (std::size_t r = col + 1; r < n; ++r)
+            if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
+        if (std::abs(a[pivot][col]) < 1e-12 * std::abs(a[col][col]) || a[pivot][col] == 0) return std::nullopt;
+        std::swap(a[col], a[pivot]), std::swap(inv[col], inv[pivot]);
+        const double d = a[col][col];
+        for (std::size_t k = 0; k < n; ++k) a[col][k] /= d, inv[col][k] /= d;
+        for (std::size_t r = 0; r < n; ++r) {
+            if (r == col) continue;
+            const double f = a[r][col];
+            for (std::size_t k = 0; k < n; ++k) a[r][k] -= f * a[col][k], inv[r][k] -= f * inv[col][k];
+        }
+    }
+    return inv;
+}
+
+struct Solution {
+    std::vector<double> beta;
+    Matrix unscaled_covariance;  // (X'X)^-1
+};
+
+// A case's weight: the inverse square of its CI's half-width, since times
+// over a sweep differ 50-fold and so does their noise; equal weights where
+// any case has no interval (an exact simulation, a hand-made file).
+std::vector<double> weights_of(const std::vector<const CaseResult*>& cases) {
+    std::vector<double> w;
+    for (const CaseResult* c : cases) w.push_back(std::pow((c->ci_high_ns - c->ci_low_ns) / 2, -2));
+    if (std::ranges::any_of(w, [](double x) { return !std::isfinite(x); })) std::ranges::fill(w, 1.0);
+    return w;
+}
+
+// Weighted least squares on regressors scaled to unit size, so the normal
+// equations stay well conditioned when fragments * lights reach 1e7.
+std::optional<Solution> least_squares(const std::vector<const CaseResult*>& cases, const std::vector<CostTermKind>& terms) {
+    const std::vector<double> w = weights_of(cases);
+    const std::size_t p = terms.size();
+    std::vector<double> scale(p, 0);
+    for (std::size_t j = 0; j < p; ++j)
+        for (const CaseResult* c : cases) scale[j] = std::max(scale[j], std::abs(regressor(terms[j], *c)));
+    Matrix xtx(p, std::vector<double>(p, 0));
+    std::vector<double> xty(p, 0);
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        for (std::size_t j = 0; j < p; ++j) {
+            const double xj = w[i] * regressor(terms[j], *cases[i]) / scale[j];
+            xty[j] += xj * cases[i]->median_ns;
+            for (std::size_t k = 0; k < p; ++k) xtx[j][k] += xj * regressor(terms[k], *cases[i]) / scale[k];
+        }
+    const auto inv = inverse(xtx);
+    if (!inv) return std::nullopt;
+    Solution s{std::vector<double>(p, 0), *inv};
+    for (std::size_t j = 0; j < p; ++j) {
+        for (std::size_t k = 0; k < p; ++k) s.beta[j] += (*inv)[j][k] * xty[k];
+        s.beta[j] /= scale[j];
+        for (std::size_t k = 0; k < p; ++k) s.unscaled_covariance[j][k] /= scale[j] * scale[k];
+    }
+    return s;
+}
+
+double predict(const Solution& s, const std::vector<CostTermKind>& terms, const CaseResult& c) {
+    double y = 0;
+    for (std::size_t j = 0; j < terms.size(); ++j) y += s.beta[j] * regressor(terms[j], c);
+    return y;
+}
+
+std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases) {
+    const std::vector<CostTermKind> terms = terms_for(cases);
+    const std::size_t n = cases.size(), p = terms.size();
+    if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
+    const auto s = least_squares(cases, terms);
+    if (!s) return std::nullopt;
+    CostFit fit{cases.front()->family, cases.front()->scene, cases.front()->variant, {}, {}, 0};
+    // The residuals' scale is estimated, not taken from the CIs: the intervals
+    // then also hold where the cases' CIs understate the spread between them.
+    const std::vector<double> w = weights_of(cases);
+    double rss = 0;
+    for (std::size_t i = 0; i < n; ++i) rss += w[i] * std::pow(cases[i]->median_ns - predict(*s, terms, *cases[i]), 2);
+    const double t = t_quantile_975(static_cast<int>(n - p)), s2 = rss / static_cast<double>(n - p);
+    for (std::size_t j = 0; j < p; ++j) {
+        const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
+        fit.terms.push_back({terms[j], s->beta[j], s->beta[j] - half, s->beta[j] + half});
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const CaseResult& c = *cases[i];
+        CaseFit f{c.id, c.median_ns, predict(*s, terms, c)};
+        f.residual = (c.median_ns - f.predicted_ns) / c.median_ns;
+        const bool outside_ci = f.predicted_ns < c.ci_low_ns || f.predicted_ns > c.ci_high_ns;
+        f.unexplained = outside_ci && std::abs(f.residual) > unexplained_residual;
+        std::vector<const CaseResult*> others = cases;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+        // Held out only where the rest still determine every term.
+        if (others.size() > p && terms_for(others).size() == p)
+            if (const auto without = least_squares(others, terms)) {
+                f.held_out_ns = predict(*without, terms, c);
+                fit.held_out_max_error = std::max(fit.held_out_max_error, std::abs(f.held_out_ns - c.median_ns) / c.median_ns);
+            }
+        fit.cases.push_back(f);
+    }
+    return fit;
+}
+
+}  // namespace
+
+const char* to_string(CostTermKind kind) {
+    switch (kind) {
+        case CostTermKind::fixed: return "ns";
+        case CostTermKind::per_fragment: return "ns/fragment";
+        case CostTermKind::per_fragment_light: return "ns/fragment/light";
+    }
+    return "?";
+}
+
+const CostTerm* CostFit::term(CostTermKind kind) const {
+    const auto it = std::ranges::find(terms, kind, &CostTerm::kind);
+    return it == terms.end() ? nullptr : &*it;
+}
+
+double t_quantile_975(int dof) {
+    // The expansion is within 0.2% from 3 degrees of freedom on; below, the exact values.
+    if (dof <= 1) return 12.706204736432095;
+    if (dof == 2) return 4.302652729911275;
+    const double z = 1.959963984540054, v = dof;
+    const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z, z9 = z7 * z * z;
+    return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+           (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v) +
+           (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
+}
+
+std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases) {
+    std::map<std::pair<std::string, std::string>, std::vector<const CaseResult*>> by_variant;
+    for (const CaseResult& c : cases)
+        if (!c.aa_copy && c.fragment_invocations > 0) by_variant[{c.variant, c.scene}].push_back(&c);
+    std::vector<CostFit> fits;
+    for (const auto& [key, members] : by_variant)
+        if (auto fit = fit_one(members)) fits.push_back(std::move(*fit));
+    return fits;
+}
+
+std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
+    // A variant's code: its fragment mix at its fewest lights (more may unroll a loop further).
+    const auto code_of = [&](const CostFit& f) -> std::optional<InstructionMix> {
+        const CaseResult* fewest = nullptr;
+        for (const CaseResult& c : cases)
+            if (c.variant == f.variant && c.scene == f.scene && c.instruction_mix && (!fewest || c.lights < fewest->lights)) fewest = &c;
+        if (!fewest) return std::nullopt;
+        return fewest->instruction_mix->fragment;
+    };
+    std::vector<PerLightAgreement> out;
+    for (std::size_t i = 0; i < fits.size(); ++i)
+        for (std::size_t j = i + 1; j < fits.size(); ++j) {
+            const CostFit &a = fits[i], &b = fits[j];
+            const CostTerm *ca = a.term(CostTermKind::per_fragment_light), *cb = b.term(CostTermKind::per_fragment_light);
+            if (a.scene != b.scene || a.family != b.family || !ca || !cb) continue;
+            const auto code_a = code_of(a), code_b = code_of(b);
+            if (!code_a || code_a != code_b) continue;
+            out.push_back({a.scene, a.variant, b.variant, ca->low <= cb->high && cb->low <= ca->high});
+        }
+    return out;
+}
+
+namespace {
+
+// Least-squares slope of y on x.
+double slope(const std::vector<double>& x, const std::vector<double>& y) {
+    const double n = static_cast<double>(x.size());
+    const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+    double sxy = 0, sxx = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+    return sxx > 0 ? sxy / sxx : 0;
+}
+
+}  // namespace
+
+ShaderClockCheck validate_shader_clock(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
+    ShaderClockCheck check;
+    std::vector<double> rates;
+    for (const CostFit& f : fits) {
+        const CostTerm* per_light = f.term(CostTermKind::per_fragment_light);
+        if (!per_light || per_light->value <= 0) continue;
+        std::vector<double> lights, ticks;
+        for (const CaseResult& c : cases)
+            if (c.variant == f.variant && c.scene == f.scene && !c.aa_copy && c.clock_ticks_per_fragment > 0)
+                lights.push_back(static_cast<double>(c.lights)), ticks.push_back(c.clock_ticks_per_fragment);
+        if (lights.size() < 3) continue;
+        rates.push_back(slope(lights, ticks) / per_light->value);
+    }
+    check.sweeps = static_cast<int>(rates.size());
+    if (rates.empty()) {
+        check.reason = "no clocked light sweep (run --shader-clock over a lights axis on a driver with GL_ARB_shader_clock)";
+        return check;
+    }
+    const auto [low, high] = std::ranges::minmax(rates);
+    check.ticks_per_ns_low = low, check.ticks_per_ns_high = high;
+    if (check.sweeps < 2) {
+        check.reason = "one clocked light sweep: nothing to agree with";
+    } else if (low <= 0) {
+        check.reason = fmt::format("on some sweep the clock does not rise with the lights (rate {:.3g} ticks/ns)", low);
+    } else if (high / low - 1 > clock_agreement) {
+        check.reason = fmt::format("its rate differs {:.0f}% between sweeps ({:.3g} to {:.3g} ticks per measured ns), more than {:.0f}%",
+                                   100 * (high / low - 1), low, high, 100 * clock_agreement);
+    } else {
+        check.trusted = true;
+        check.reason = fmt::format("{} sweeps agree within {:.0f}% ({:.3g} to {:.3g} ticks per measured ns)", check.sweeps,
+                                   100 * (high / low - 1), low, high);
+    }
+    return check;
+}
+
+nlohmann::json to_json(const ShaderClockCheck& c) {
+    return {{"sweeps", c.sweeps}, {"ticks_per_ns_low", c.ticks_per_ns_low}, {"ticks_per_ns_high", c.ticks_per_ns_high},
+            {"trusted", c.trusted}, {"reason", c.reason}};
+}
+
+nlohmann::json to_json(const std::vector<CostFit>& fits) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const CostFit& f : fits) {
+        nlohmann::json e = {{"family", f.family}, {"scene", f.scene}, {"variant", f.variant},
+                            {"held_out_max_error", f.held_out_max_error}, {"terms", nlohmann::json::array()},
+                            {"cases", nlohmann::json::array()}};
+        for (const CostTerm& t : f.terms) e["terms"].push_back({{"unit", to_string(t.kind)}, {"value", t.value}, {"low", t.low}, {"high", t.high}});
+        for (const CaseFit& c : f.cases)
+            e["cases"].push_back({{"id", c.id}, {"measured_ns", c.measured_ns}, {"predicted_ns", c.predicted_ns},
+                                  {"held_out_ns", c.held_out_ns}, {"residual", c.residual}, {"unexplained", c.unexplained}});
+        j.push_back(std::move(e));
+    }
+    return j;
+}
+
+std::string difference_from_baseline(const CaseResult& c, const CaseResult& baseline, bool clock_trusted) {
+    if (c.id == baseline.id) return {};
+    std::vector<std::string> parts;
+    if (c.fragment_invocations > 0 && baseline.fragment_invocations > 0) {
+        const double ratio = static_cast<double>(c.fragment_invocations) / static_cast<double>(baseline.fragment_invocations);
+        parts.push_back(c.fragment_invocations == baseline.fragment_invocations ? "same fragments" : fmt::format("fragments x{:.3f}", ratio));
+    }
+    if (c.instruction_mix && baseline.instruction_mix) {
+        const InstructionMix &a = c.instruction_mix->fragment, &b = baseline.instruction_mix->fragment;
+        std::vector<std::string> deltas;
+        for (const MixField& f : instruction_mix_fields)
+            if (const int d = a.*f.member - b.*f.member; d != 0) deltas.push_back(fmt::format("{:+d} {}", d, f.key));
+        parts.push_back(deltas.empty() ? "same fragment code" : fmt::format("{}", fmt::join(deltas, ", ")));
+    }
+    if (clock_trusted && c.clock_ticks_per_fragment > 0 && baseline.clock_ticks_per_fragment > 0)
+        parts.push_back(fmt::format("clock ticks/fragment x{:.3f}", c.clock_ticks_per_fragment / baseline.clock_ticks_per_fragment));
+    return fmt::format("{}", fmt::join(parts, "; "));
+}
+
+std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
+    if (fits.empty()) return {};
+    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights (the terms its axes vary)\n\n"
+                     "| variant | scene | terms (95% CI) | held-out max error | unexplained cases |\n|---|---|---|---:|---|\n";
+    for (const CostFit& f : fits) {
+        std::string terms, unexplained;
+        for (const CostTerm& t : f.terms)
+            terms += fmt::format("{}{:.4g} {} [{:.4g}, {:.4g}]", terms.empty() ? "" : "; ", t.value, to_string(t.kind), t.low, t.high);
+        for (const CaseFit& c : f.cases)
+            if (c.unexplained) unexplained += fmt::format("{}{} ({:+.0f}%)", unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
+        md += fmt::format("| {} | {} | {} | {:.1f}% | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,
+                          unexplained.empty() ? "-" : unexplained);
+    }
+    if (std::ranges::any_of(cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; })) {
+        const ShaderClockCheck clock = validate_shader_clock(fits, cases);
+        md += fmt::format("\nshader clock {} on this device: {}.\n", clock.trusted ? "trusted" : "NOT trusted", clock.reason);
+    }
+    for (const PerLightAgreement& a : same_code_agreement(fits, cases))
+        md += fmt::format("\n{} and {} on {} have the same fragment code: their ns/fragment/light {}.\n", a.a, a.b, a.scene,
+                          a.agree ? "agree within their intervals" : "do NOT agree within their intervals");
+    return md;
+}
+
+}  // namespace litbench

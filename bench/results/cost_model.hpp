@@ -1,0 +1,89 @@
+#pragma once
+// Why a case costs what it does, as a linear model per variant and scene:
+//   time = a + b * fragments + c * fragments * lights
+// over the cases its axes produce (fragments: the fragment shader invocations
+// counted, lights: drawn). A term is fitted only where its regressor varies:
+// on a light-count sweep the fragments are constant, so a absorbs b * fragments
+// and c is the cost of one light at one fragment. Weighted least squares,
+// coefficients with 95% t intervals; each case's residual, the case flagged
+// where the model does not explain it; and each case predicted from a fit
+// without it (held out), the model's test. Cases are weighted by their CIs.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "results/run_results.hpp"
+
+namespace litbench {
+
+enum class CostTermKind { fixed, per_fragment, per_fragment_light };
+const char* to_string(CostTermKind kind);  // "ns", "ns/fragment", "ns/fragment/light"
+
+struct CostTerm {
+    CostTermKind kind;
+    double value = 0, low = 0, high = 0;
+};
+
+struct CaseFit {
+    std::string id;
+    double measured_ns = 0, predicted_ns = 0, held_out_ns = 0;  // held out: predicted by a fit without this case
+    double residual = 0;                                           // (measured - predicted) / measured
+    bool unexplained = false;  // the prediction is outside the case's 95% CI and more than unexplained_residual off
+};
+
+struct CostFit {
+    std::string family, scene, variant;
+    std::vector<CostTerm> terms;
+    std::vector<CaseFit> cases;
+    double held_out_max_error = 0;  // max |held_out - measured| / measured; 0 when too few cases to hold one out
+    const CostTerm* term(CostTermKind kind) const;
+};
+
+inline constexpr double unexplained_residual = 0.10;
+
+// Student's t quantile for two-sided 95% intervals (the Cornish-Fisher
+// expansion of Abramowitz and Stegun 26.7.5 about the normal quantile, the
+// exact values for 1 and 2 degrees of freedom).
+double t_quantile_975(int degrees_of_freedom);
+
+// One fit per variant and scene with more counted cases than terms; cases
+// without fragment counts, and A/A copies, are left out.
+std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases);
+
+// Variants on one scene whose fragment stage has the same static mix
+// (the same code per light, storage aside) should cost the same per
+// fragment and light: whether their c intervals overlap.
+struct PerLightAgreement {
+    std::string scene, a, b;
+    bool agree = false;
+};
+std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases);
+
+// The shader clock validated as the timer query is: against the measured
+// time on the same work. On each clocked light sweep, the clock's ticks per
+// fragment rise by some ticks per light; divided by the fit's measured
+// ns/fragment/light that is the clock's rate in ticks per ns, which must be
+// the same on every sweep (within clock_agreement) for the clock to measure
+// what the time measures.
+struct ShaderClockCheck {
+    int sweeps = 0;
+    double ticks_per_ns_low = 0, ticks_per_ns_high = 0;  // over the sweeps
+    bool trusted = false;
+    std::string reason;
+};
+inline constexpr double clock_agreement = 0.15;  // high / low - 1 at most
+ShaderClockCheck validate_shader_clock(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases);
+nlohmann::json to_json(const ShaderClockCheck& check);
+
+nlohmann::json to_json(const std::vector<CostFit>& fits);
+
+// The report's "why": what differs between a case and its group's baseline
+// in counted fragments and in the fragment stage's static instruction mix,
+// e.g. "same fragments; +1 transcendental, +4 instructions". Empty for the
+// baseline itself and where neither was counted.
+// The clock's tick ratio joins it where `clock_trusted`.
+std::string difference_from_baseline(const CaseResult& c, const CaseResult& baseline, bool clock_trusted);
+std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases);
+
+}  // namespace litbench
