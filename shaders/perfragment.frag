@@ -14,6 +14,11 @@ layout(location = 0) out vec4 FragColor;
 #include "@unit_normal=unit_normal/normalize.glsl"
 #include "@surface_side=surface_side/one_sided.glsl"
 
+#include "common/shader_clock.glsl"
+
 void main() {
-    FragColor = vec4(apply_fog(shade(Position, facing_normal(unit_normal(Normal))), Position), 1.0);
+    LITBENCH_CLOCK_BEGIN
+    vec3 lit = shade(Position, facing_normal(unit_normal(Normal)));
+    LITBENCH_CLOCK_END
+    FragColor = vec4(apply_fog(lit, Position), 1.0);
 }

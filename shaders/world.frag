@@ -19,8 +19,12 @@ layout(location = 0) out vec4 FragColor;
 #include "@fog=fog/none.glsl"
 #include "@unit_normal=unit_normal/normalize.glsl"
 #include "@surface_side=surface_side/one_sided.glsl"
+#include "common/shader_clock.glsl"
 
 void main() {
     vec3 p = WorldPosition - CameraPosition;
-    FragColor = vec4(apply_fog(shade(p, facing_normal(unit_normal(WorldNormal))), p), 1.0);
+    LITBENCH_CLOCK_BEGIN
+    vec3 lit = shade(p, facing_normal(unit_normal(WorldNormal)));
+    LITBENCH_CLOCK_END
+    FragColor = vec4(apply_fog(lit, p), 1.0);
 }
