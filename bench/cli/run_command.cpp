@@ -31,6 +31,7 @@ struct RunOptions {
     std::string aa;  // regex on baseline ids: their groups measure an A/A copy
     std::uint32_t seed = 1;
     bool resume = false, no_reference = false, images = false, no_chart = false, force = false, list = false, wait = false;
+    bool shader_clock = false;
     std::string cache = "results/.cache";
 };
 
@@ -130,9 +131,12 @@ nlohmann::json self_test_json(const SelfTest& t) {
 void print_accounting(const RunAccounting& a) {
     const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
     fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
-               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), other {:.2f} s ({:.1f}%)\n",
+               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), counting {:.2f} s ({:.1f}%), static mix {:.2f} s ({:.1f}%), "
+               "other {:.2f} s ({:.1f}%)\n",
                a.total_s, a.measured_s, pct(a.measured_s), a.warmup_s, pct(a.warmup_s), a.compile_s, pct(a.compile_s), a.timer_check_s,
-               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
+               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.counting.pipeline_s, pct(a.counting.pipeline_s),
+               a.counting.static_mix_s, pct(a.counting.static_mix_s), a.other_s(), pct(a.other_s()));
+    if (a.counting.clock_s > 0) fmt::print("shader clock's instrumented frames {:.2f} s ({:.1f}%)\n", a.counting.clock_s, pct(a.counting.clock_s));
 }
 
 // Every option before any work: a bad one must not wait for the catalogue or the GPU.
@@ -187,6 +191,7 @@ int run(const CommonOptions& common, RunOptions o) {
     if (o.images) settings.images = out / "images";
     settings.cache = o.cache;
     settings.force = o.force;
+    settings.shader_clock = o.shader_clock;
     SweepRunner runner(context, catalogue, paths, settings);
     const ProgressLine progress;
     runner.run(sweep, results,
@@ -204,7 +209,13 @@ int run(const CommonOptions& common, RunOptions o) {
     const SelfTest aa = self_test(results.cases);
     results.context["self_test"] = self_test_json(aa);
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
-                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
+                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s},
+                                     {"counting_s", a.counting.pipeline_s}, {"static_mix_s", a.counting.static_mix_s},
+                                     {"shader_clock_s", a.counting.clock_s}};
+    if (const auto why = OfflineTools::found_at_build().unavailable()) {
+        results.context["instruction_mix"] = *why;
+        fmt::print("{}\n", *why);
+    }
     write_results(out, results);
     fmt::print("{}", summary_markdown(results));
     fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);
@@ -260,6 +271,8 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
     sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();
     sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
+    sub->add_flag("--shader-clock", o->shader_clock,
+                  "also clock the lighting code (GL_ARB_shader_clock) in an instrumented build of each program, and validate it");
     sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
     sub->add_flag("--list", o->list, "print the ids of the cases the sweep (or --shard) would measure, and exit; no GL context");
     sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");

@@ -147,6 +147,7 @@ SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const D
     if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
     references_ = std::make_unique<ReferenceCache>(*context_, *paths_);
     cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
+    counters_ = std::make_unique<CostCounters>(*context_, *catalogue_, *paths_, settings_.shader_clock);
 }
 
 SweepRunner::~SweepRunner() = default;
@@ -297,6 +298,8 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
         r.cpu_iterations = cpu.iterations;
         r.cpu_bound = is_cpu_bound(group.clock.mode, r.submit_ns, r.median_ns);
+
+        counters_->count(*m.renderer, references_->gbuffer(*m.prepared), r, accounting_.counting);
 
         if (settings_.reference || !settings_.images.empty()) {
             const auto reference_start = steady::now();

@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 
+#include "measure/cost_counters.hpp"
 #include "measure/group_sampler.hpp"
 #include "measure/statistics.hpp"
 #include "measure/timer_mode.hpp"
@@ -36,6 +37,7 @@ struct RunSettings {
     std::filesystem::path images;  // non-empty: each case's PNG, EXR and reference heatmap go here
     std::filesystem::path cache;   // non-empty: reuse measurements whose inputs are unchanged
     bool force = false;            // measure again even when the cache has the case
+    bool shader_clock = false;     // also clock the lighting code in an instrumented build (shader_clock.hpp)
     // Set: groups whose baseline id matches also measure a byte-identical
     // copy of the baseline, the A/A self-test.
     std::optional<std::regex> aa_groups;
@@ -44,7 +46,10 @@ struct RunSettings {
 // Where the wall time went: the harness must spend it drawing measured frames.
 struct RunAccounting {
     double total_s = 0, measured_s = 0, warmup_s = 0, compile_s = 0, reference_s = 0, timer_check_s = 0;
-    double other_s() const { return total_s - measured_s - warmup_s - compile_s - reference_s - timer_check_s; }
+    CountingSeconds counting;  // after each case's measured batches: what explains its time
+    double other_s() const {
+        return total_s - measured_s - warmup_s - compile_s - reference_s - timer_check_s - counting.total();
+    }
 };
 
 struct RunEvents {
@@ -95,6 +100,7 @@ private:
     std::unique_ptr<ProgramCache> program_cache() const;  // a visit's: programs afresh, binaries from disk
     std::unique_ptr<ReferenceCache> references_;
     std::unique_ptr<CpuClock> cpu_clock_;
+    std::unique_ptr<CostCounters> counters_;
     std::mt19937 layout_random_;  // allocation orders and padding
 };
 

@@ -107,6 +107,7 @@ class Case:
     samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
     anchor_ratio: float = 0.0  # time relative to the anchor workload (0: results older than the anchor)
     visits: int = 1
+    why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
 
     @property
     def is_baseline(self):
@@ -209,6 +210,8 @@ def case_from(entry, where):
     values.update({attr: math.inf for key, (attr, kind) in CASE_KEYS.items() if kind == "number" and values[attr] is None})
     if "visits" in entry:
         values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
+    if "why" in entry:
+        values["why"] = required(entry, "why", "string", where)
     for name, value in values["axes"].items():
         if not isinstance(value, str):
             raise ResultsError(f"{where}: key 'axes.{name}' should be a string")
@@ -746,7 +749,7 @@ def percent(c):
 
 
 SUMMARY_HEAD = ["variant", "scene", "axes", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop",
-                "ref max", "pareto"]
+                "ref max", "pareto", "why"]
 
 
 def summary_row(c):
@@ -756,7 +759,8 @@ def summary_row(c):
             (f"{ms(c.median_ns):.3f}", True), (f"{percent(c):.1f}", True),
             (f"{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", True),
             (f"{c.anchor_ratio:.3f}" if c.anchor_ratio else "-", True), (str(c.sample_count), True), (str(c.visits), True),
-            (e(c.stop_reason), False), (f"{c.ref_max_abs:.2e}", True), ("★" if c.pareto else "", False)]
+            (e(c.stop_reason), False), (f"{c.ref_max_abs:.2e}", True), ("★" if c.pareto else "", False),
+            (f"<small>{e(c.why)}</small>", False)]
 
 
 def summary_table(run):
@@ -767,7 +771,9 @@ def summary_table(run):
         rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
     head = "".join(f"<th>{e(h)}</th>" for h in SUMMARY_HEAD)
     return (f"<table><tr>{head}</tr>{''.join(rows)}</table>"
-            "<p><small>Shaded: noisier than the run's precision target (noisy). ★: on its group's Pareto front.</small></p>")
+            "<p><small>Shaded: noisier than the run's precision target (noisy). ★: on its group's Pareto front. "
+            "why: against the baseline, the fragment shader invocations counted and the fragment stage's static "
+            "instruction mix (optimised SPIR-V).</small></p>")
 
 
 def chart_figure(folder, c):

@@ -1,5 +1,6 @@
 #include "results/run_results.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -9,6 +10,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "results/cost_model.hpp"
 
 namespace litbench {
 namespace {
@@ -56,6 +58,22 @@ const Field<std::vector<int>> paired_label_fields[] = {
     {"sample_visits", &CaseResult::sample_visits}, {"block_visits", &CaseResult::block_visits}};
 const Field<bool> paired_bool_fields[] = {{"aa_copy", &CaseResult::aa_copy}, {"cpu_bound", &CaseResult::cpu_bound}};
 
+// Written only where the driver counted (fragment_invocations > 0); read where present.
+const Field<std::uint64_t> count_fields[] = {
+    {"vertex_invocations", &CaseResult::vertex_invocations},
+    {"fragment_invocations", &CaseResult::fragment_invocations},
+    {"clipping_input_primitives", &CaseResult::clipping_input_primitives},
+    {"clipping_output_primitives", &CaseResult::clipping_output_primitives},
+    {"covered_pixels", &CaseResult::covered_pixels},
+    {"lights", &CaseResult::lights},
+};
+const Field<double> count_number_fields[] = {
+    {"ns_per_fragment", &CaseResult::ns_per_fragment},
+    {"ns_per_fragment_light", &CaseResult::ns_per_fragment_light},
+    {"overdraw", &CaseResult::overdraw},
+    {"clock_ticks_per_fragment", &CaseResult::clock_ticks_per_fragment},
+};
+
 // JSON has no infinity: a perfect PSNR is written as null and read back as inf.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -80,6 +98,11 @@ json aggregate_entry(const CaseResult& c) {
     for (const auto& f : paired_series_fields) e[f.key] = c.*f.member;
     for (const auto& f : paired_label_fields) e[f.key] = c.*f.member;
     for (const auto& f : paired_bool_fields) e[f.key] = c.*f.member;
+    if (c.fragment_invocations > 0) {
+        for (const auto& f : count_fields) e[f.key] = c.*f.member;
+        for (const auto& f : count_number_fields) e[f.key] = c.*f.member;
+    }
+    if (c.instruction_mix) e["instruction_mix"] = to_json(*c.instruction_mix);
     return e;
 }
 
@@ -137,6 +160,15 @@ double number_or_inf(const json& e, const char* key, const std::string& where) {
     return field<double>(e, key, where);
 }
 
+ProgramMix mix_from(const json& j, const std::string& where) {
+    ProgramMix mix;
+    for (const auto& [stage, counts] : {std::pair{"vertex", &mix.vertex}, {"fragment", &mix.fragment}}) {
+        const json& s = present(j, stage, where);
+        for (const MixField& f : instruction_mix_fields) counts->*f.member = field<int>(s, f.key, where + "." + stage);
+    }
+    return mix;
+}
+
 CaseResult case_from(const json& e, const std::string& where) {
     CaseResult c;
     c.id = field<std::string>(e, "run_name", where);
@@ -159,6 +191,11 @@ CaseResult case_from(const json& e, const std::string& where) {
         for (const auto& f : paired_label_fields) c.*f.member = field<std::vector<int>>(e, f.key, where);
         for (const auto& f : paired_bool_fields) c.*f.member = field<bool>(e, f.key, where);
     }
+    if (e.contains("fragment_invocations")) {
+        for (const auto& f : count_fields) c.*f.member = field<std::uint64_t>(e, f.key, where);
+        for (const auto& f : count_number_fields) c.*f.member = field<double>(e, f.key, where);
+    }
+    if (e.contains("instruction_mix")) c.instruction_mix = mix_from(e.at("instruction_mix"), where + ": instruction_mix");
     return c;
 }
 
@@ -166,14 +203,23 @@ CaseResult case_from(const json& e, const std::string& where) {
 
 json to_json(const RunResults& results) {
     json j = {{"context", results.context}, {"benchmarks", json::array()}};
+    const std::vector<CostFit> fits = fit_cost_models(results.cases);
+    const ShaderClockCheck clock = validate_shader_clock(fits, results.cases);
     for (const CaseResult& c : results.cases) {
         for (std::size_t i = 0; i < c.samples_ns.size(); ++i)
             j["benchmarks"].push_back({{"name", c.id}, {"run_name", c.id}, {"run_type", "iteration"},
                                        {"repetitions", c.samples_ns.size()}, {"repetition_index", i}, {"threads", 1},
                                        {"iterations", c.frames_per_sample}, {"real_time", c.samples_ns[i]},
                                        {"cpu_time", c.samples_ns[i]}, {"time_unit", "ns"}});
-        j["benchmarks"].push_back(aggregate_entry(c));
+        json entry = aggregate_entry(c);
+        if (const auto baseline = std::ranges::find(results.cases, c.baseline, &CaseResult::id); baseline != results.cases.end())
+            if (const std::string why = difference_from_baseline(c, *baseline, clock.trusted); !why.empty()) entry["why"] = why;
+        j["benchmarks"].push_back(std::move(entry));
     }
+    // Derived from the cases, so never read back: written for the report and other tools.
+    j["cost_model"] = to_json(fits);
+    if (clock.sweeps > 0 || std::ranges::any_of(results.cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; }))
+        j["shader_clock"] = to_json(clock);
     return j;
 }
 
@@ -237,6 +283,18 @@ void write_results(const std::filesystem::path& folder, const RunResults& result
     write_text(folder / "summary.md", summary_markdown(results));
 }
 
+namespace {
+
+// A zero derived figure was not counted (no pipeline statistics, or no lights).
+std::string counted(double value, const char* format) { return value > 0 ? fmt::format(fmt::runtime(format), value) : "-"; }
+
+std::string counts_cells(const CaseResult& c) {
+    return fmt::format("{} | {} | {}", counted(c.ns_per_fragment, "{:.3g}"), counted(c.ns_per_fragment_light, "{:.3g}"),
+                       counted(c.overdraw, "{:.3f}"));
+}
+
+}  // namespace
+
 std::string summary_markdown(const RunResults& results) {
     std::string md;
     if (const SelfTest t = self_test(results.cases); t.pairs > 0)
@@ -247,21 +305,22 @@ std::string summary_markdown(const RunResults& results) {
     for (const CaseResult& c : results.cases) {
         if (c.group != group) {
             group = c.group;
-            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front |\n"
-                              "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|\n",
+            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front "
+                              "| ns/frag | ns/frag/light | overdraw |\n"
+                              "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|---:|---:|---:|\n",
                               group, c.baseline.substr(0, c.baseline.find('@')));
         }
         const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
         // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
         const bool scored = c.ref_psnr_db != 0;
         const std::string anchor = c.anchor_ratio > 0 ? fmt::format("{:.3f}", c.anchor_ratio) : "-";
-        md += fmt::format("| {}{} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} |\n", c.variant,
+        md += fmt::format("| {}{} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
                           c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low,
                           c.ratio_high, anchor, c.samples_ns.size(), c.visits, c.stop_reason, c.reused ? " (reused)" : "",
                           scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
-                          c.pareto ? "*" : "");
+                          c.pareto ? "*" : "", counts_cells(c));
     }
-    return md;
+    return md + cost_model_markdown(fit_cost_models(results.cases), results.cases);
 }
 
 SelfTest self_test(const std::vector<CaseResult>& cases) {

@@ -4,11 +4,15 @@
 // compare.py loads it: every sample is an "iteration" entry named by the case
 // id, and one "aggregate" entry `<id>_median` carries litbench's fields.
 #include <filesystem>
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "program/instruction_mix.hpp"
 
 namespace litbench {
 
@@ -56,6 +60,25 @@ struct CaseResult {
     // Against the float64 reference.
     double ref_max_abs = 0, ref_p99_abs = 0, ref_mean_abs = 0, ref_psnr_db = 0;
     bool pareto = false;  // no other variant of the family on this scene is both faster and more accurate
+
+    // Pipeline statistics of one frame counted outside the measured batches,
+    // each mesh drawn once; all 0 where the driver has no such queries.
+    std::uint64_t vertex_invocations = 0, fragment_invocations = 0;
+    std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
+    std::uint64_t covered_pixels = 0;  // of the G-buffer: pixels some mesh covers
+    std::uint64_t lights = 0;          // drawn in the case
+    // Derived from them and median_ns; 0 where a count needed is 0.
+    double ns_per_fragment = 0, ns_per_fragment_light = 0;
+    double overdraw = 0;  // fragment invocations per covered pixel
+    // GL_ARB_shader_clock around the lighting code of an instrumented build
+    // of the same program (run --shader-clock): clock ticks per fragment
+    // invocation, 0 where not clocked. Trust it only where the run's
+    // validation (shader_clock in its context) says so.
+    double clock_ticks_per_fragment = 0;
+
+    // Of its variant's GLSL compiled offline, as `list --json` gives it;
+    // absent where the tools are not installed.
+    std::optional<ProgramMix> instruction_mix;
 
     bool reused = false;  // taken from an earlier run (--resume or the results cache)
     std::string measured_at;

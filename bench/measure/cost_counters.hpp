@@ -1,0 +1,36 @@
+#pragma once
+// The counting phase after a case's measured batches, never inside them:
+// what explains its time. Pipeline statistics (pipeline_statistics.hpp), the
+// static instruction mix of its variant (draw/variant_mix.hpp: the same as
+// `list --json` shows, once per variant, since each offline compile costs a
+// few tenths of a second) and, when asked, the shader clock of an
+// instrumented build (draw/shader_clock.hpp).
+#include <map>
+
+#include "measure/pipeline_statistics.hpp"
+#include "program/instruction_mix.hpp"
+
+namespace litbench {
+
+// Where the counting phase's wall time went.
+struct CountingSeconds {
+    double pipeline_s = 0, static_mix_s = 0, clock_s = 0;
+    double total() const { return pipeline_s + static_mix_s + clock_s; }
+};
+
+class CostCounters {
+public:
+    CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock);
+    // Fills `result`'s counts; its median_ns must be final (the derived costs divide it).
+    void count(CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result, CountingSeconds& seconds);
+
+private:
+    GlContext* context_;
+    const Catalogue* catalogue_;
+    const DataPaths* paths_;
+    bool shader_clock_;
+    InstructionMixes mixes_;
+    std::map<std::string, std::optional<ProgramMix>> variant_mixes_;  // by variant id
+};
+
+}  // namespace litbench
