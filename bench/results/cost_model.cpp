@@ -1,7 +1,6 @@
 #include "results/cost_model.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -13,7 +12,6 @@
 namespace litbench {
 namespace {
 
-constexpr std::array<CostTermKind, 3> all_terms{CostTermKind::fixed, CostTermKind::per_fragment, CostTermKind::per_fragment_light};
 
 double regressor(CostTermKind kind, const CaseResult& c) {
     const auto fragments = static_cast<double>(c.fragment_invocations);
