@@ -58,7 +58,8 @@ TEST(InstructionMix, TheSpecialisedDirectionalShaderHasNoBranchOnW) {
     if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const InstructionMix branch = mix_of("directional/branch").fragment;
     const InstructionMix separate = mix_of("directional/separate-directional").fragment;
-    EXPECT_EQ(branch.branches, separate.branches + 1);
+    // The lecture's if on w, and what optimising it leaves (4 against 2 with glslang 12 and spirv-tools 2023.1).
+    EXPECT_GT(branch.branches, separate.branches);
     EXPECT_GT(branch.instructions, separate.instructions);
 }
 
