@@ -148,6 +148,7 @@ SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const D
     if (!settings_.cache.empty()) cache_.emplace(settings_.cache);
     references_ = std::make_unique<ReferenceCache>(*context_, *paths_);
     cpu_clock_ = std::make_unique<CpuClock>(settings_.cpu_min_time_s);
+    counters_ = std::make_unique<CostCounters>(*context_, *catalogue_, *paths_, settings_.shader_clock);
 }
 
 SweepRunner::~SweepRunner() {
@@ -363,7 +364,12 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
 
         out.push_back(std::move(r));
     }
-    if (settings_.reference || !settings_.images.empty()) start_writing(score_images(group, out));
+    // Scored first: the counting frames would replace the last measured one in the targets.
+    std::vector<CaseImages> images;
+    if (settings_.reference || !settings_.images.empty()) images = score_images(group, out);
+    for (std::size_t i = 0; i < out.size(); ++i)
+        counters_->count(*group.members[i].renderer, references_->gbuffer(*group.members[i].prepared), out[i], accounting_.counting);
+    start_writing(std::move(images));
     mark_pareto_front(out);
     if (cache_)
         for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);
