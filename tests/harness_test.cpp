@@ -188,6 +188,10 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     EXPECT_FALSE(r.context["anchor"]["hash"].get<std::string>().empty());
     EXPECT_GT(r.context["anchor"]["median_ns"].get<double>(), 0);
     EXPECT_EQ(r.context["self_test"]["pairs"].get<int>(), 1);
+    // llvmpipe: its "GPU" is the CPU, so the wall clock, decided without a
+    // calibration that heavy load could tip from one run to the next.
+    EXPECT_EQ(r.context["timer"]["mode"], "wall-clock");
+    EXPECT_NE(r.context["timer"]["reason"].get<std::string>().find("software renderer"), std::string::npos) << r.context["timer"];
     // Identical runs are identical on every basis.
     const auto same = lt::run_litbench("compare " + out.string() + " " + out.string() + " --json -");
     EXPECT_EQ(same.exit_code, 0) << same.output;

@@ -194,7 +194,16 @@ void SweepRunner::decide_timer(int width, int height) {
     std::ifstream scene(anchor_spec_.scene.file, std::ios::binary);
     anchor_hash_ = fmt::format("{:016x}", fnv1a_64(fmt::format("{}\x1f{}x{}\x1f{}", source_hash(anchor_->sources), width, height,
                                                                std::string(std::istreambuf_iterator<char>(scene), {}))));
-    timer_ = calibrate_timer(*paths_, width, height, settings_.sampling.sample_target_s).decision;
+    // A software renderer's "GPU" is this machine's CPU, which the wall clock
+    // measures; its timer queries do not bracket the frame (gpu/wall 0.006 to
+    // 0.03 on llvmpipe), and under heavy load a calibration could still pass
+    // one, changing the clock, and with it the cache key, from run to run.
+    const GlInfo& info = context_->info();
+    if (is_software_renderer(info.device_extensions, info.renderer))
+        timer_ = {.mode = TimerMode::wall, .agreement = 1,
+                  .reason = fmt::format("a software renderer ({}): its GPU is this CPU, which the wall clock measures", info.renderer)};
+    else
+        timer_ = calibrate_timer(*paths_, width, height, settings_.sampling.sample_target_s).decision;
     timer_decided_ = true;
     accounting_.timer_check_s += seconds_since(check_start);
 }
