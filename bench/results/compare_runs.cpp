@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include <fmt/core.h>
 
@@ -65,15 +66,14 @@ Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, 
     return Basis::time;
 }
 
-// A case's series on `basis`, split by visit (one cluster for older results without visits).
+}  // namespace
+
 Clusters series(const CaseResult& c, Basis basis) {
     const auto& values = basis == Basis::baseline ? c.ratio_blocks : basis == Basis::anchor ? c.anchor_blocks : c.samples_ns;
     const auto& visits = basis == Basis::time ? c.sample_visits : c.block_visits;
     if (visits.size() != values.size()) return {values};
     return split_by_cluster(values, visits);
 }
-
-}  // namespace
 
 const char* to_string(Basis basis) {
     switch (basis) {
@@ -82,6 +82,27 @@ const char* to_string(Basis basis) {
         case Basis::time: return "time";
     }
     return "?";
+}
+
+std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after) {
+    std::vector<RunDifference> out;
+    const auto differ = [&](const std::string& what, const nlohmann::json& a, const nlohmann::json& b) {
+        if (!a.is_null() && !b.is_null() && a != b)
+            out.push_back({what, a.is_string() ? a.get<std::string>() : a.dump(), b.is_string() ? b.get<std::string>() : b.dump()});
+    };
+    const auto at = [](const nlohmann::json& context, const char* key) {
+        return context.is_object() && context.contains(key) ? context.at(key) : nlohmann::json();
+    };
+    for (const char* key : {"size", "gl_renderer", "driver"}) differ(key, at(before.context, key), at(after.context, key));
+    const nlohmann::json a_scenes = at(before.context, "scene_files"), b_scenes = at(after.context, "scene_files");
+    if (a_scenes.is_object() && b_scenes.is_object())
+        for (const auto& [scene, hash] : a_scenes.items()) differ("scene file " + scene, hash, at(b_scenes, scene.c_str()));
+    const nlohmann::json a_settings = at(before.context, "settings"), b_settings = at(after.context, "settings");
+    static const std::set<std::string> selecting = {"filter", "family", "shard", "axes", "sets", "aa"};
+    if (a_settings.is_object() && b_settings.is_object())
+        for (const auto& [key, value] : a_settings.items())
+            if (!selecting.contains(key)) differ("setting " + key, value, at(b_settings, key.c_str()));
+    return out;
 }
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings) {

@@ -60,6 +60,18 @@ struct RunComparison {
     bool anchors_match = false;
 };
 
+// A case's series on `basis`, split by visit (one cluster for older results without visits).
+Clusters series(const CaseResult& c, Basis basis);
+
+// What makes two runs' numbers incomparable: a different size, scene file,
+// device, driver or harness setting. Keys only one run records (older
+// results) and the ones that only select cases (filter, family, shard, axes,
+// sets, aa) are not differences.
+struct RunDifference {
+    std::string what, before, after;
+};
+std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after);
+
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);
 Verdict judge(const Ratio& ratio, const CompareSettings& settings);
 

@@ -56,6 +56,23 @@ const Field<std::vector<int>> paired_label_fields[] = {
     {"sample_visits", &CaseResult::sample_visits}, {"block_visits", &CaseResult::block_visits}};
 const Field<bool> paired_bool_fields[] = {{"aa_copy", &CaseResult::aa_copy}, {"cpu_bound", &CaseResult::cpu_bound}};
 
+template <class T>
+struct FindingField {
+    const char* key;
+    T Finding::*member;
+};
+const FindingField<std::string> finding_strings[] = {
+    {"family", &Finding::family},         {"where", &Finding::where},           {"against", &Finding::against},
+    {"recommended", &Finding::recommended}, {"why", &Finding::why},             {"shown_group", &Finding::shown_group},
+    {"verdict", &Finding::verdict},       {"stress", &Finding::stress},         {"stress_case", &Finding::stress_case},
+    {"passed_over", &Finding::passed_over},
+};
+const FindingField<double> finding_numbers[] = {
+    {"ratio", &Finding::ratio},         {"ratio_low", &Finding::ratio_low},     {"ratio_high", &Finding::ratio_high},
+    {"ratio_min", &Finding::ratio_min}, {"ratio_max", &Finding::ratio_max},     {"floor", &Finding::floor},
+    {"ref_p99_abs", &Finding::ref_p99_abs}, {"ref_max_abs", &Finding::ref_max_abs},
+};
+
 // JSON has no infinity: a perfect PSNR is written as null and read back as inf.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
@@ -162,10 +179,28 @@ CaseResult case_from(const json& e, const std::string& where) {
     return c;
 }
 
+json finding_json(const Finding& f) {
+    json e = {{"groups", f.groups}, {"scored", f.scored}};
+    for (const auto& k : finding_strings) e[k.key] = f.*k.member;
+    for (const auto& k : finding_numbers) e[k.key] = finite_or_null(f.*k.member);
+    return e;
+}
+
+Finding finding_from(const json& e, const std::string& where) {
+    if (!e.is_object()) throw InputError(where + ": expected an object");
+    Finding f;
+    f.groups = field<std::vector<std::string>>(e, "groups", where);
+    f.scored = field<bool>(e, "scored", where);
+    for (const auto& k : finding_strings) f.*k.member = field<std::string>(e, k.key, where);
+    for (const auto& k : finding_numbers) f.*k.member = number_or_inf(e, k.key, where);
+    return f;
+}
+
 }  // namespace
 
 json to_json(const RunResults& results) {
-    json j = {{"context", results.context}, {"benchmarks", json::array()}};
+    json j = {{"context", results.context}, {"benchmarks", json::array()}, {"findings", json::array()}};
+    for (const Finding& f : results.findings) j["findings"].push_back(finding_json(f));
     for (const CaseResult& c : results.cases) {
         for (std::size_t i = 0; i < c.samples_ns.size(); ++i)
             j["benchmarks"].push_back({{"name", c.id}, {"run_name", c.id}, {"run_type", "iteration"},
@@ -179,7 +214,7 @@ json to_json(const RunResults& results) {
 
 RunResults from_json(const json& j, const std::string& source) {
     if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
-        throw InputError(fmt::format("{}: not a litbench results file (no benchmarks[] array)", source));
+        throw InputError(fmt::format("{}: missing key 'benchmarks' (not a litbench results file: no benchmarks[] array)", source));
     RunResults r;
     r.context = j.value("context", json::object());
     std::map<std::string, std::vector<double>> samples;
@@ -192,6 +227,11 @@ RunResults from_json(const json& j, const std::string& source) {
         else if (type == "aggregate" && field<std::string>(e, "aggregate_name", where) == "median") r.cases.push_back(case_from(e, where));
     }
     for (CaseResult& c : r.cases) c.samples_ns = samples[c.id];
+    if (j.contains("findings")) {  // since litbench recommended a variant per family
+        if (!j["findings"].is_array()) throw InputError(fmt::format("{}: key 'findings' has the wrong type, expected an array", source));
+        for (std::size_t i = 0; i < j["findings"].size(); ++i)
+            r.findings.push_back(finding_from(j["findings"][i], fmt::format("{}: findings[{}]", source, i)));
+    }
     return r;
 }
 
@@ -203,7 +243,7 @@ RunResults read_results(const std::filesystem::path& file_or_folder) {
     try {
         j = json::parse(in);
     } catch (const json::parse_error& e) {
-        throw InputError(fmt::format("{}: malformed JSON at byte {}: {}", file.string(), e.byte, e.what()));
+        throw InputError(fmt::format("{}: not JSON, malformed at byte {}: {}", file.string(), e.byte, e.what()));
     } catch (const json::out_of_range& e) {
         // A number past double's range ("1e999"): nlohmann refuses it while parsing.
         throw InputError(fmt::format("{}: {}", file.string(), e.what()));
@@ -238,6 +278,15 @@ void write_results(const std::filesystem::path& folder, const RunResults& result
 }
 
 std::string summary_markdown(const RunResults& results) {
+    std::string md;
+    if (!results.findings.empty()) {
+        md += "\n### Findings\n\n";
+        for (const Finding& f : results.findings) md += "- " + finding_line(f) + "\n";
+    }
+    return md + group_tables_markdown(results);
+}
+
+std::string group_tables_markdown(const RunResults& results) {
     std::string md;
     if (const SelfTest t = self_test(results.cases); t.pairs > 0)
         md += fmt::format("\nA/A self-test, measured on this machine: {} of {} identical pairs called different (95% CI excludes 1); "

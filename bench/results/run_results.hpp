@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "results/findings.hpp"
+
 namespace litbench {
 
 struct CaseResult {
@@ -64,6 +66,7 @@ struct CaseResult {
 struct RunResults {
     nlohmann::json context;  // host, GL, EGL device, size, litbench version, settings, timer decision
     std::vector<CaseResult> cases;
+    std::vector<Finding> findings;  // recommend()'s answer; empty in files written before it
 };
 
 nlohmann::json to_json(const RunResults& results);
@@ -74,7 +77,10 @@ RunResults read_results(const std::filesystem::path& file_or_folder);
 // results.json, samples.csv and summary.md, each written atomically.
 void write_results(const std::filesystem::path& folder, const RunResults& results);
 
+// summary.md: the findings, then group_tables_markdown().
 std::string summary_markdown(const RunResults& results);
+// The A/A self-test's line and one table per group.
+std::string group_tables_markdown(const RunResults& results);
 
 // The A/A self-test: how many byte-identical copies (run --aa) came out with a
 // ratio CI that excludes 1, and the worst |ratio - 1| among them.

@@ -17,16 +17,6 @@ using nlohmann::json;
 // JSON has no infinity: a NaN pixel's error is written as null.
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
-int severity(StressVerdict v) {
-    switch (v) {
-        case StressVerdict::skipped: return 0;
-        case StressVerdict::robust: return 1;
-        case StressVerdict::fragile: return 2;
-        case StressVerdict::broken: return 3;
-    }
-    return 0;
-}
-
 json score_json(const StressScore& s) {
     return {{"variant", s.variant},
             {"case", s.stress_case},
@@ -55,7 +45,45 @@ json case_json(const StressCase& c) {
             {"holds", c.holds}};
 }
 
+StressVerdict verdict_named(const std::string& name, const std::string& where) {
+    for (const StressVerdict v : {StressVerdict::robust, StressVerdict::fragile, StressVerdict::broken, StressVerdict::skipped})
+        if (name == to_string(v)) return v;
+    throw InputError(fmt::format("{}: unknown verdict '{}' (robust, fragile, broken or skipped)", where, name));
+}
+
+std::string text_at(const json& score, const char* key, const std::string& where) {
+    if (!score.contains(key) || !score[key].is_string()) throw InputError(fmt::format("{}: key '{}' missing or not a string", where, key));
+    return score[key].get<std::string>();
+}
+
 }  // namespace
+
+int severity(StressVerdict v) {
+    switch (v) {
+        case StressVerdict::skipped: return 0;
+        case StressVerdict::robust: return 1;
+        case StressVerdict::fragile: return 2;
+        case StressVerdict::broken: return 3;
+    }
+    return 0;
+}
+
+std::vector<StressScore> read_stress_scores(const std::filesystem::path& stress_json) {
+    std::ifstream in(stress_json);
+    if (!in) throw InputError(fmt::format("{}: cannot read", stress_json.string()));
+    const json j = json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j.contains("scores") || !j["scores"].is_array())
+        throw InputError(fmt::format("{}: not a litbench stress.json (no scores[] array)", stress_json.string()));
+    std::vector<StressScore> scores;
+    for (std::size_t i = 0; i < j["scores"].size(); ++i) {
+        const std::string where = fmt::format("{}: scores[{}]", stress_json.string(), i);
+        const json& s = j["scores"][i];
+        if (!s.is_object()) throw InputError(where + ": expected an object");
+        scores.push_back({.variant = text_at(s, "variant", where), .stress_case = text_at(s, "case", where),
+                          .verdict = verdict_named(text_at(s, "verdict", where), where)});
+    }
+    return scores;
+}
 
 std::vector<VariantStressSummary> summarise_by_variant(const StressReport& report) {
     std::vector<VariantStressSummary> out;

@@ -18,6 +18,13 @@ struct VariantStressSummary {
 
 std::vector<VariantStressSummary> summarise_by_variant(const StressReport& report);
 
+// How bad a verdict is: skipped 0, robust 1, fragile 2, broken 3.
+int severity(StressVerdict verdict);
+
+// The variant, case and verdict of every score in a stress.json (the rest of
+// each score is left at its default); InputError naming the file and key.
+std::vector<StressScore> read_stress_scores(const std::filesystem::path& stress_json);
+
 nlohmann::json to_json(const StressReport& report, const nlohmann::json& context);
 
 // <folder>/stress.json, written atomically.

@@ -1,0 +1,36 @@
+#pragma once
+// The answer a run gives, one row per family (more where the answer changes
+// along an axis): which variant to use, how much faster it is than the
+// family's baseline and whether that is real (compare's verdict and floor),
+// how accurate it is, how it fares under stress, and why a faster variant
+// was passed over. Computed by recommend(); kept in results.json as "findings"
+// (run_results.cpp reads and writes them).
+#include <string>
+#include <vector>
+
+namespace litbench {
+
+struct Finding {
+    std::string family;
+    std::vector<std::string> groups;  // the groups this row answers, sorted by scene, then axis values as numbers
+    std::string where;                // those groups in words: "lightfield, lights=8, 32, 64"
+    std::string against;              // the variant the ratio is to: the group's baseline, or run/chart --baseline
+    std::string recommended;          // variant id; empty when no member passes
+    std::string why;                  // why this one
+    // Of the row's group where the recommended variant's claim is weakest (its largest ratio).
+    std::string shown_group;
+    double ratio = 1, ratio_low = 1, ratio_high = 1;
+    double ratio_min = 1, ratio_max = 1;  // over the row's groups
+    std::string verdict;                  // FASTER, SAME, SLOWER, UNSURE or "-" for the variant against itself
+    double floor = 0;                     // compare's effect floor the verdict used
+    bool scored = false;                  // the run compared images against the float64 reference
+    double ref_p99_abs = 0, ref_max_abs = 0;  // the worst over the row's groups
+    std::string stress;       // worst stress verdict, "" when the folder has no stress.json
+    std::string stress_case;  // the case that gave it
+    std::string passed_over;  // one line on the fastest faster variant not recommended, if any
+};
+
+// "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] FASTER ..." for the terminal.
+std::string finding_line(const Finding& f);
+
+}  // namespace litbench

@@ -1,0 +1,315 @@
+#include "results/recommend.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "results/stress_results.hpp"
+
+namespace litbench {
+namespace {
+
+struct Edge {
+    std::string a, b;
+    RelationKind kind;
+    double max_abs;
+};
+
+std::vector<Edge> relation_edges(const std::vector<VariantSpec>& variants) {
+    std::vector<Edge> edges;
+    for (const VariantSpec& v : variants)
+        for (const Relation& r : v.relations) edges.push_back({v.id, r.other, r.kind, r.tolerance.max_abs});
+    return edges;
+}
+
+// The declared image distance from `member` to `baseline`: the chain of
+// identical or approximates relations (either direction) whose loosest
+// max_abs is smallest; nothing when no chain exists or a must_differ links them.
+struct Allowance {
+    std::optional<double> max_abs;
+    std::string refusal;
+};
+
+Allowance allowance(const std::vector<Edge>& edges, const std::string& member, const std::string& baseline) {
+    if (member == baseline) return {0.0, ""};
+    for (const Edge& e : edges)
+        if (e.kind == RelationKind::must_differ && ((e.a == member && e.b == baseline) || (e.b == member && e.a == baseline)))
+            return {std::nullopt, fmt::format("renders differently from {} by declaration (must_differ)", baseline)};
+    std::map<std::string, double> loosest = {{member, 0.0}};
+    for (bool changed = true; changed;) {  // Bellman-Ford on the bottleneck: a catalogue's family is a handful of edges
+        changed = false;
+        for (const Edge& e : edges) {
+            if (e.kind == RelationKind::must_differ) continue;
+            for (const auto& [from, to] : {std::pair{e.a, e.b}, std::pair{e.b, e.a}}) {
+                const auto at = loosest.find(from);
+                if (at == loosest.end()) continue;
+                const double through = std::max(at->second, e.max_abs);
+                const auto [it, inserted] = loosest.try_emplace(to, through);
+                if (inserted || through < it->second) it->second = through, changed = true;
+            }
+        }
+    }
+    if (const auto it = loosest.find(baseline); it != loosest.end()) return {it->second, ""};
+    return {std::nullopt, fmt::format("no declared relation to {}", baseline)};
+}
+
+bool scored(const CaseResult& c) { return c.ref_psnr_db != 0; }  // --no-reference leaves the error fields at zero
+
+// Why `member` may not replace `base` (the group's baseline or --baseline), or "" when it may.
+std::string accuracy_refusal(const std::vector<Edge>& edges, const CaseResult& member, const CaseResult& base) {
+    const Allowance a = allowance(edges, member.variant, base.variant);
+    if (!a.max_abs) return a.refusal;
+    if (scored(member) && scored(base) && member.ref_max_abs > base.ref_max_abs + *a.max_abs)
+        return fmt::format("max error {:.3g} is over the {:.3g} its relations to {} allow", member.ref_max_abs,
+                           base.ref_max_abs + *a.max_abs, base.variant);
+    return "";
+}
+
+std::map<std::string, StressVerdict> stress_of(const std::vector<StressScore>& scores, const std::string& variant) {
+    std::map<std::string, StressVerdict> out;
+    for (const StressScore& s : scores)
+        if (s.variant == variant) out[s.stress_case] = s.verdict;
+    return out;
+}
+
+std::string stress_refusal(const std::vector<StressScore>* scores, const std::string& member, const std::string& base) {
+    if (!scores || member == base) return "";
+    const auto of_base = stress_of(*scores, base);
+    for (const auto& [stress_case, verdict] : stress_of(*scores, member)) {
+        const auto b = of_base.find(stress_case);
+        const StressVerdict base_verdict = b == of_base.end() ? StressVerdict::robust : b->second;
+        if (severity(verdict) > std::max(severity(base_verdict), severity(StressVerdict::robust)))
+            return fmt::format("{} at {} where {} is {}", to_string(verdict), stress_case, base, to_string(base_verdict));
+    }
+    return "";
+}
+
+struct Member {
+    const CaseResult* c;
+    Ratio ratio;
+    std::string verdict;
+    std::string refusal;
+};
+
+struct GroupAnswer {
+    std::string family, group, scene, against;
+    std::map<std::string, std::string> axes;
+    std::optional<Member> recommended;
+    std::string why, passed_over;
+};
+
+const CaseResult* member_named(const std::vector<const CaseResult*>& group, const std::string& variant) {
+    for (const CaseResult* c : group)
+        if (c->variant == variant) return c;
+    return nullptr;
+}
+
+std::string passed_over_line(const std::vector<Member>& members, const Member* chosen) {
+    std::vector<const Member*> faster;
+    for (const Member& m : members)
+        if (!m.refusal.empty() && m.verdict == "FASTER" && (!chosen || m.ratio.value < chosen->ratio.value)) faster.push_back(&m);
+    if (faster.empty()) return "";
+    const Member* best = *std::ranges::min_element(faster, {}, [](const Member* m) { return m->ratio.value; });
+    std::string line = fmt::format("{} ({:.3g}x) not recommended: {}", best->c->variant, best->ratio.value, best->refusal);
+    if (faster.size() > 1) line += fmt::format(" (and {} more)", faster.size() - 1);
+    return line;
+}
+
+GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const RecommendInputs& in, const std::vector<Edge>& edges) {
+    const CaseResult& first = *group.front();
+    const CaseResult* base = nullptr;
+    for (const CaseResult* c : group)
+        if (c->id == first.baseline) base = c;
+    GroupAnswer g{.family = first.family, .group = first.group, .scene = first.scene, .axes = first.axes};
+    if (!base) return g;  // a filtered or merged run without the baseline: no ratio means anything
+    const auto chosen_baseline = in.baselines.find(first.family);
+    const CaseResult* against = chosen_baseline == in.baselines.end() ? nullptr : member_named(group, chosen_baseline->second);
+    if (!against) against = base;
+    g.against = against->variant;
+    std::vector<Member> members;
+    for (const CaseResult* c : group) {
+        Member m{.c = c, .ratio = c == against ? Ratio{1, {1, 1}} : member_ratio(*c, *against)};
+        m.verdict = c == against ? "-" : to_string(judge(m.ratio, in.settings));
+        m.refusal = accuracy_refusal(edges, *c, *against);
+        if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against->variant);
+        members.push_back(m);
+    }
+    std::vector<const Member*> allowed, faster;
+    for (const Member& m : members)
+        if (m.refusal.empty()) {
+            allowed.push_back(&m);
+            if (m.verdict == "FASTER") faster.push_back(&m);
+        }
+    const auto by_ratio = [](const Member* m) { return m->ratio.value; };
+    const Member* against_member = nullptr;
+    for (const Member& m : members)
+        if (m.c == against) against_member = &m;
+    const Member* chosen = nullptr;
+    if (!faster.empty()) {
+        chosen = *std::ranges::min_element(faster, {}, by_ratio);
+        g.why = fmt::format("the fastest of {} allowed members, FASTER than {}", allowed.size(), against->variant);
+    } else if (against_member->refusal.empty()) {
+        chosen = against_member;
+        g.why = fmt::format("no allowed member is FASTER than {}", against->variant);
+    } else if (!allowed.empty()) {
+        chosen = *std::ranges::min_element(allowed, {}, by_ratio);
+        g.why = fmt::format("the fastest allowed member; {} itself is not allowed", against->variant);
+    }
+    if (chosen) g.recommended = *chosen;
+    g.passed_over = passed_over_line(members, chosen);
+    return g;
+}
+
+std::vector<double> numbers_in(const std::string& text) {
+    std::vector<double> out;
+    for (std::size_t i = 0; i < text.size();) {
+        if (!std::isdigit(static_cast<unsigned char>(text[i]))) {
+            ++i;
+            continue;
+        }
+        std::size_t used = 0;
+        out.push_back(std::stod(text.substr(i), &used));
+        i += used;
+    }
+    return out;
+}
+
+bool groups_in_order(const GroupAnswer& a, const GroupAnswer& b) {
+    if (a.scene != b.scene) return a.scene < b.scene;
+    for (auto ia = a.axes.begin(), ib = b.axes.begin(); ia != a.axes.end() && ib != b.axes.end(); ++ia, ++ib) {
+        if (ia->first != ib->first) return ia->first < ib->first;
+        if (ia->second != ib->second) return axis_value_less(ia->second, ib->second);
+    }
+    return a.axes.size() < b.axes.size();
+}
+
+std::string group_place(const GroupAnswer& g) {
+    std::string text = g.scene;
+    for (const auto& [axis, value] : g.axes) text += fmt::format(", {}={}", axis, value);
+    return text;
+}
+
+// "lightfield, lights=8, 32, 64" when the groups differ in one axis, else each group's place.
+std::string place_of(const std::vector<const GroupAnswer*>& groups) {
+    const GroupAnswer& first = *groups.front();
+    std::set<std::string> varying;
+    bool same_frame = true;
+    for (const GroupAnswer* g : groups) {
+        same_frame &= g->scene == first.scene && g->axes.size() == first.axes.size();
+        for (const auto& [axis, value] : g->axes)
+            if (!first.axes.contains(axis)) same_frame = false;
+            else if (first.axes.at(axis) != value) varying.insert(axis);
+    }
+    if (groups.size() == 1 || !same_frame || varying.size() != 1) {
+        std::vector<std::string> places;
+        for (const GroupAnswer* g : groups) places.push_back(group_place(*g));
+        return fmt::format("{}", fmt::join(places, "; "));
+    }
+    const std::string& axis = *varying.begin();
+    std::string text = first.scene;
+    for (const auto& [name, value] : first.axes)
+        if (name != axis) text += fmt::format(", {}={}", name, value);
+    std::vector<std::string> values;
+    for (const GroupAnswer* g : groups) values.push_back(g->axes.at(axis));
+    return text + fmt::format(", {}={}", axis, fmt::join(values, ", "));
+}
+
+std::string recommended_of(const GroupAnswer& g) { return g.recommended ? g.recommended->c->variant : ""; }
+
+Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendInputs& in) {
+    const GroupAnswer* shown = run.front();
+    for (const GroupAnswer* g : run)
+        if (g->recommended && g->recommended->ratio.value > shown->recommended->ratio.value) shown = g;
+    Finding f{.family = shown->family, .where = place_of(run), .against = shown->against, .recommended = recommended_of(*shown),
+              .why = shown->why, .shown_group = shown->group, .floor = in.settings.effect_floor, .passed_over = shown->passed_over};
+    for (const GroupAnswer* g : run) {
+        f.groups.push_back(g->group);
+        if (f.passed_over.empty()) f.passed_over = g->passed_over;
+    }
+    if (!shown->recommended) return f;
+    const Member& m = *shown->recommended;
+    f.ratio = m.ratio.value, f.ratio_low = m.ratio.ci.low, f.ratio_high = m.ratio.ci.high;
+    f.verdict = m.verdict;
+    f.ratio_min = f.ratio_max = f.ratio;
+    f.scored = scored(*m.c);
+    for (const GroupAnswer* g : run) {
+        const Member& r = *g->recommended;
+        f.ratio_min = std::min(f.ratio_min, r.ratio.value), f.ratio_max = std::max(f.ratio_max, r.ratio.value);
+        f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->ref_p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->ref_max_abs);
+    }
+    if (in.stress) {
+        StressReport report;
+        for (const StressScore& s : *in.stress)
+            if (s.variant == f.recommended) report.scores.push_back(s);
+        const auto summary = summarise_by_variant(report);
+        f.stress = summary.empty() ? "not stressed" : to_string(summary.front().worst);
+        if (!summary.empty() && severity(summary.front().worst) > severity(StressVerdict::robust)) f.stress_case = summary.front().worst_case;
+    }
+    return f;
+}
+
+}  // namespace
+
+bool axis_value_less(const std::string& a, const std::string& b) {
+    const std::vector<double> x = numbers_in(a), y = numbers_in(b);
+    if (x.empty() || y.empty() || x == y) return a < b;
+    return std::ranges::lexicographical_compare(x, y);
+}
+
+Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
+    if (b.id == a.baseline) return {a.ratio, {a.ratio_low, a.ratio_high}};
+    // The baseline's own blocks are all 1: its time over itself.
+    const auto blocks = [](const CaseResult& c, const CaseResult& other) {
+        if (c.id != other.baseline || !c.ratio_blocks.empty()) return series(c, Basis::baseline);
+        Clusters ones = series(other, Basis::baseline);
+        for (auto& cluster : ones) std::ranges::fill(cluster, 1.0);
+        return ones;
+    };
+    const Clusters x = blocks(a, b), y = blocks(b, a);
+    // Results from before paired blocks: a ratio of ratios, no interval.
+    if (pooled(x).empty() || pooled(y).empty()) return {a.ratio / b.ratio, {0, INFINITY}};
+    const bool paired = std::ranges::equal(x, y, {}, &std::vector<double>::size, &std::vector<double>::size);
+    if (!paired) return clustered_median_ratio(x, y);
+    Clusters quotient = x;
+    for (std::size_t k = 0; k < x.size(); ++k)
+        for (std::size_t i = 0; i < x[k].size(); ++i) quotient[k][i] = x[k][i] / y[k][i];
+    const Estimate e = clustered_median(quotient);
+    return {e.value, e.ci};
+}
+
+std::vector<Finding> recommend(const RunResults& results, const RecommendInputs& in) {
+    static const std::vector<VariantSpec> no_variants;
+    const std::vector<Edge> edges = relation_edges(in.variants ? *in.variants : no_variants);
+    std::map<std::string, std::vector<const CaseResult*>> groups;
+    for (const CaseResult& c : results.cases)
+        if (!c.aa_copy) groups[c.group].push_back(&c);
+    std::map<std::string, std::vector<GroupAnswer>> by_family;
+    for (const auto& [name, members] : groups) by_family[members.front()->family].push_back(answer_group(members, in, edges));
+    std::vector<Finding> findings;
+    for (auto& [family, answers] : by_family) {
+        std::ranges::sort(answers, groups_in_order);
+        std::vector<const GroupAnswer*> run;  // consecutive groups with the same answer
+        for (std::size_t i = 0; i <= answers.size(); ++i) {
+            if (!run.empty() && (i == answers.size() || recommended_of(answers[i]) != recommended_of(*run.front()) ||
+                                 answers[i].against != run.front()->against)) {
+                findings.push_back(finding_of(run, in));
+                run.clear();
+            }
+            if (i < answers.size()) run.push_back(&answers[i]);
+        }
+    }
+    return findings;
+}
+
+std::vector<Finding> recommend_in_folder(const std::filesystem::path& folder, const RunResults& results, RecommendInputs inputs) {
+    const std::filesystem::path stress_json = folder / "stress.json";
+    if (!std::filesystem::exists(stress_json)) return recommend(results, inputs);
+    const std::vector<StressScore> scores = read_stress_scores(stress_json);
+    inputs.stress = &scores;
+    return recommend(results, inputs);
+}
+
+}  // namespace litbench

@@ -1,0 +1,153 @@
+// The findings: the recommended variant of each family, computed from a small
+// fixed run (tests/data/findings-run, results.json and stress.json written by
+// hand with ratios chosen to exercise each rule) and the shipped catalogue's
+// relations.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "results/recommend.hpp"
+#include "results/stress_results.hpp"
+#include "test_support.hpp"
+
+using namespace litbench;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path findings_run = fs::path(LITBENCH_TEST_DATA) / "findings-run";
+
+std::vector<Finding> findings_of(const RecommendInputs& inputs) { return recommend(read_results(findings_run), inputs); }
+
+std::vector<const Finding*> rows_of(const std::vector<Finding>& findings, const std::string& family) {
+    std::vector<const Finding*> rows;
+    for (const Finding& f : findings)
+        if (f.family == family) rows.push_back(&f);
+    return rows;
+}
+
+bool says(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+TEST(Findings, TheFastestAllowedRobustMemberIsRecommendedAndAFasterFragileOneIsPassedOverWithItsReason) {
+    const std::vector<StressScore> stress = read_stress_scores(findings_run / "stress.json");
+    const auto findings = findings_of({.variants = &testing::catalogue().variants(), .stress = &stress});
+    const auto directional = rows_of(findings, "directional");
+    ASSERT_EQ(directional.size(), 1u);
+    const Finding& d = *directional.front();
+    // separate-point (0.80) is faster but broken at shininess 0 where wmul is robust;
+    // separate-directional (0.70) is declared identical but its error is over the tolerance.
+    EXPECT_EQ(d.recommended, "directional/branch");
+    EXPECT_EQ(d.against, "directional/wmul");
+    EXPECT_EQ(d.verdict, "FASTER");
+    EXPECT_DOUBLE_EQ(d.ratio, 0.95);
+    EXPECT_DOUBLE_EQ(d.floor, CompareSettings{}.effect_floor);
+    EXPECT_EQ(d.stress, "robust");
+    EXPECT_TRUE(d.scored);
+    EXPECT_TRUE(says(d.passed_over, "directional/separate-directional")) << d.passed_over;
+    EXPECT_TRUE(says(d.passed_over, "max error")) << d.passed_over;
+    EXPECT_TRUE(says(d.passed_over, "and 1 more")) << d.passed_over;
+    EXPECT_TRUE(says(finding_line(d), "directional/branch 0.95 [0.94, 0.96] vs directional/wmul FASTER (floor 2%)")) << finding_line(d);
+
+    // Without the stress results the broken variant would have been the answer.
+    const auto unstressed = findings_of({.variants = &testing::catalogue().variants()});
+    EXPECT_EQ(rows_of(unstressed, "directional").front()->recommended, "directional/separate-point");
+    EXPECT_EQ(rows_of(unstressed, "directional").front()->stress, "") << "no stress.json, no stress column";
+}
+
+TEST(Findings, TheErrorRuleAndTheStressRuleEachGiveTheirReason) {
+    const std::vector<StressScore> stress = read_stress_scores(findings_run / "stress.json");
+    // separate-directional's error is what keeps it out: allowed a looser tolerance, it is the answer.
+    std::vector<VariantSpec> loose = testing::catalogue().variants();
+    for (VariantSpec& v : loose)
+        if (v.id == "directional/separate-directional")
+            for (Relation& r : v.relations) r.tolerance.max_abs = 1;
+    EXPECT_EQ(rows_of(findings_of({.variants = &loose, .stress = &stress}), "directional").front()->recommended,
+              "directional/separate-directional");
+    // Without it in the run, separate-point is the fastest passed over, for its stress verdict.
+    RunResults run = read_results(findings_run);
+    std::erase_if(run.cases, [](const CaseResult& c) { return c.variant == "directional/separate-directional"; });
+    const Finding& d = *rows_of(recommend(run, {.variants = &testing::catalogue().variants(), .stress = &stress}), "directional").front();
+    EXPECT_EQ(d.recommended, "directional/branch");
+    EXPECT_EQ(d.passed_over, "directional/separate-point (0.8x) not recommended: broken at shininess-0 where directional/wmul is robust");
+}
+
+TEST(Findings, AMustDifferMemberIsNeverTheAnswer) {
+    const auto findings = findings_of({.variants = &testing::catalogue().variants()});
+    const auto rows = rows_of(findings, "interpolation");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows.front()->recommended, "interpolation/perfragment");
+    EXPECT_EQ(rows.front()->verdict, "-");
+    EXPECT_TRUE(says(rows.front()->why, "no allowed member is FASTER")) << rows.front()->why;
+    EXPECT_TRUE(says(rows.front()->passed_over, "interpolation/gouraud (0.6x)")) << rows.front()->passed_over;
+    EXPECT_TRUE(says(rows.front()->passed_over, "must_differ")) << rows.front()->passed_over;
+}
+
+TEST(Findings, OneRowPerStretchOfAxisValuesWithTheSameAnswerInNumericOrder) {
+    const auto rows = rows_of(findings_of({.variants = &testing::catalogue().variants()}), "multilight");
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0]->recommended, "multilight/array") << "ubo at one light is 0.995: UNSURE, no win";
+    EXPECT_EQ(rows[0]->where, "lightfield, lights=1");
+    EXPECT_EQ(rows[1]->recommended, "multilight/ubo");
+    EXPECT_EQ(rows[1]->where, "lightfield, lights=8, 32") << "8 before 32, as numbers";
+    EXPECT_EQ(rows[1]->groups.size(), 2u);
+    EXPECT_DOUBLE_EQ(rows[1]->ratio, 0.90) << "the weakest claim of the stretch is shown";
+    EXPECT_DOUBLE_EQ(rows[1]->ratio_min, 0.85);
+    // ssbo-windowed-culled is the largest win but shades with windowed attenuation: nothing relates it to array.
+    EXPECT_TRUE(says(rows[1]->passed_over, "multilight/ssbo-windowed-culled (0.36x) not recommended: no declared relation to multilight/array"))
+        << rows[1]->passed_over;
+}
+
+TEST(Findings, AnotherBaselineOnRequestAnswersCulledAgainstNotCulled) {
+    const auto rows = rows_of(findings_of({.variants = &testing::catalogue().variants(),
+                                           .baselines = {{"multilight", "multilight/ssbo-windowed"}}}),
+                              "multilight");
+    ASSERT_EQ(rows.size(), 3u) << "lights=1 and 8 have no ssbo-windowed: they keep array";
+    const Finding& culled = *rows[2];
+    EXPECT_EQ(culled.where, "lightfield, lights=32");
+    EXPECT_EQ(culled.against, "multilight/ssbo-windowed");
+    EXPECT_EQ(culled.recommended, "multilight/ssbo-windowed-culled");
+    // Paired blocks 0.36 (1 + j) over 0.5 (1 + j): the same rounds' noise cancels.
+    EXPECT_NEAR(culled.ratio, 0.72, 1e-9);
+    EXPECT_NEAR(culled.ratio_low, 0.72, 1e-9);
+    EXPECT_EQ(culled.verdict, "FASTER");
+    EXPECT_EQ(rows[1]->recommended, "multilight/ubo");
+}
+
+TEST(Findings, MemberRatioRecoversTheTrueRatioOfTwoNonBaselineMembers) {
+    std::mt19937 random(7);
+    std::lognormal_distribution<double> round_noise(0.0, 0.05), own_noise(0.0, 0.01);
+    CaseResult a, b;
+    a.id = "f/a@s", b.id = "f/b@s", a.baseline = b.baseline = "f/base@s";
+    for (int i = 0; i < 60; ++i) {
+        const double shared = round_noise(random);  // the rounds' machine state, common to both members
+        a.ratio_blocks.push_back(0.5 * shared * own_noise(random));
+        b.ratio_blocks.push_back(0.8 * shared * own_noise(random));
+        a.block_visits.push_back(i / 20), b.block_visits.push_back(i / 20);
+    }
+    const Ratio r = member_ratio(a, b);
+    EXPECT_LT(r.ci.low, 0.625);
+    EXPECT_GT(r.ci.high, 0.625);
+    EXPECT_LT(r.ci.high - r.ci.low, 0.03) << "pairing cancels the 5% round noise";
+    EXPECT_EQ(judge(r, {}), Verdict::faster);
+}
+
+TEST(Findings, SurviveResultsJsonAndOlderFilesReadWithout) {
+    RunResults run = read_results(findings_run);
+    EXPECT_TRUE(run.findings.empty());
+    run.findings = recommend(run, {.variants = &testing::catalogue().variants()});
+    const fs::path folder = testing::temporary_folder("findings-round-trip");
+    write_results(folder, run);
+    const RunResults back = read_results(folder);
+    ASSERT_EQ(back.findings.size(), run.findings.size());
+    for (std::size_t i = 0; i < run.findings.size(); ++i) EXPECT_EQ(finding_line(back.findings[i]), finding_line(run.findings[i]));
+    EXPECT_TRUE(read_results(fs::path(LITBENCH_TEST_DATA) / "small-run").findings.empty());
+}
+
+TEST(Findings, AxisValuesSortAsNumbers) {
+    EXPECT_TRUE(axis_value_less("8", "32"));
+    EXPECT_FALSE(axis_value_less("32", "8"));
+    EXPECT_TRUE(axis_value_less("32x24", "128x96"));
+    EXPECT_TRUE(axis_value_less("eye", "world")) << "text without numbers sorts as text";
+}
