@@ -120,18 +120,19 @@ TEST(ChartCache, UnchangedChartsAreCopiedChangedOnesRedrawn) {
     for (const auto& entry : fs::directory_iterator(first / "charts"))
         EXPECT_EQ(read_bytes(entry.path()), read_bytes(second / "charts" / entry.path().filename())) << entry.path().filename();
 
-    // One case of the spot group twice as slow: its group chart and the all-cases chart change, the others do not.
+    // One case of the spot group twice as slow: its family's forest plot and the all-cases chart change, the others do not.
     const fs::path third = charted("third");
     nlohmann::json j = nlohmann::json::parse(read_bytes(third / "results.json"));
     for (auto& e : j["benchmarks"])
-        if (e["run_name"] == "spot/cos@spot" && e["run_type"] == "aggregate") e["real_time"] = e["real_time"].get<double>() * 2;
+        if (e["run_name"] == "spot/acos@spot" && e["run_type"] == "aggregate")
+            for (const char* key : {"real_time", "ratio", "ratio_low", "ratio_high"}) e[key] = e[key].get<double>() * 2;
     std::ofstream(third / "results.json") << j.dump();
     const auto redrawn = lt::run_litbench("chart --cache " + cache.string() + " " + third.string());
     ASSERT_EQ(redrawn.exit_code, 0) << redrawn.output;
     ASSERT_TRUE(std::regex_search(redrawn.output, m, std::regex(R"(\((\d+) unchanged)"))) << redrawn.output;
     const int unchanged = std::stoi(m[1]);
     EXPECT_LT(unchanged, charts);
-    EXPECT_GE(unchanged, charts - 3) << "only the spot group's bars, time-vs-error and spot's precision chart may change";
-    EXPECT_NE(read_bytes(third / "charts/group-spot@spot.png"), read_bytes(first / "charts/group-spot@spot.png"));
+    EXPECT_GE(unchanged, charts - 3) << "only spot's forest plot, time-vs-error and spot's precision chart may change";
+    EXPECT_NE(read_bytes(third / "charts/forest-spot.png"), read_bytes(first / "charts/forest-spot.png"));
     EXPECT_EQ(read_bytes(third / "charts/lights-multilight@multilight.png"), read_bytes(first / "charts/lights-multilight@multilight.png"));
 }

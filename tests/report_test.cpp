@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
@@ -42,11 +43,11 @@ fs::path charted_small_run(const std::string& name) {
     return folder;
 }
 
-// One chart of each kind, named after what the checked-in run holds: a group of
-// three variants, a light-count sweep, every case against its error, a family's
+// One chart of each kind, named after what the checked-in run holds: a family's
+// forest plot of ratios, a light-count sweep, every case against its error, a family's
 // precision history, a resolution sweep and a tessellation sweep.
 const char* const one_chart_per_kind[] = {
-    "group-spot@spot",          "lights-multilight@multilight",     "time-vs-error",
+    "forest-spot",              "lights-multilight@multilight",     "time-vs-error",
     "precision-spot",           "resolution-point@pointlight",      "tessellation-interpolation@gouraud",
 };
 
@@ -77,23 +78,36 @@ TEST(Report, ChartsOfEveryKindAsPngAndSvgAndTheReportShowsThem) {
     EXPECT_NE(report.find("llvmpipe"), std::string::npos) << "the device is named";
 }
 
-// The one test that needs a browser: optional on a desktop, mandatory in CI
+// The tests that need a browser: optional on a desktop, mandatory in CI
 // (.ci/run installs chromium and sets LITBENCH_REQUIRE_CHROMIUM=1).
-TEST(Report, EveryImageLoadsInHeadlessChromium) {
-    if (!fs::exists("/usr/bin/chromium")) {
-        const std::string how = "/usr/bin/chromium is not installed: on Debian `apt-get install chromium` (docs/setup.md)";
-        if (std::getenv("LITBENCH_REQUIRE_CHROMIUM")) FAIL() << how << "; LITBENCH_REQUIRE_CHROMIUM is set, so this test must run";
-        GTEST_SKIP() << how;
+#define LITBENCH_NEEDS_CHROMIUM()                                                                                            \
+    if (!fs::exists("/usr/bin/chromium")) {                                                                                 \
+        const std::string how = "/usr/bin/chromium is not installed: on Debian `apt-get install chromium` (docs/setup.md)"; \
+        if (std::getenv("LITBENCH_REQUIRE_CHROMIUM")) FAIL() << how << "; LITBENCH_REQUIRE_CHROMIUM is set, so this test must run"; \
+        GTEST_SKIP() << how;                                                                                                 \
     }
+
+namespace {
+
+// Headless Chromium on `page` in a 1400x900 window: `flag` is --dump-dom (with `to` the file it prints into) or --screenshot=FILE.
+lt::CommandResult chromium(const fs::path& page, const std::string& flag, const fs::path& to = {}) {
+    const fs::path profile = page.parent_path().parent_path() / "chromium-profile";
+    return lt::run_shell(
+        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+        "--disable-background-networking --disable-component-update --disable-sync --hide-scrollbars --user-data-dir=" +
+        profile.string() + " --window-size=1400,900 --virtual-time-budget=5000 " + flag + " file://" + page.string() +
+        (to.empty() ? "" : " > " + to.string()));
+}
+
+}  // namespace
+
+TEST(Report, EveryImageLoadsInHeadlessChromium) {
+    LITBENCH_NEEDS_CHROMIUM();
     const fs::path folder = charted_small_run("browser");
-    const fs::path profile = folder.parent_path() / "chromium-profile";
     const fs::path dom = folder.parent_path() / "dom.html";
     // The report's one script writes the verdict into the page once everything
     // loaded; --dump-dom prints the page after that.
-    const lt::CommandResult r = lt::run_shell(
-        "timeout 120 /usr/bin/chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
-        "--disable-background-networking --disable-component-update --disable-sync --user-data-dir=" + profile.string() +
-        " --virtual-time-budget=5000 --dump-dom file://" + (folder / "report.html").string() + " > " + dom.string());
+    const lt::CommandResult r = chromium(folder / "report.html", "--dump-dom", dom);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const std::string page = read_text(dom);
     std::smatch m;
@@ -107,6 +121,48 @@ TEST(Report, EveryImageLoadsInHeadlessChromium) {
     int images = 0;
     for (auto at = report.find("<img "); at != std::string::npos; at = report.find("<img ", at + 1)) ++images;
     EXPECT_EQ(loaded, images);
+}
+
+// The first screen is the answer: in a 1400x900 window the findings table
+// ends above the fold and has one row per family the run measured.
+TEST(Report, TheFindingsTableIsTheFirstScreenOneRowPerFamily) {
+    LITBENCH_NEEDS_CHROMIUM();
+    const fs::path folder = charted_small_run("first-screen");
+    const std::string report = read_text(folder / "report.html");
+    EXPECT_LT(report.find("id=\"findings\""), report.find("<h2>Per group")) << "the findings come before the details";
+    EXPECT_LT(report.find("<h2>Appendix</h2>"), report.find("<h2>Device and settings</h2>")) << "and the device and settings last";
+    const fs::path dom = folder.parent_path() / "first-screen.html";
+    const lt::CommandResult r = chromium(folder / "report.html", "--dump-dom", dom);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::smatch m;
+    const std::string page = read_text(dom);
+    ASSERT_TRUE(std::regex_search(page, m, std::regex(R"(findings table from (\d+) to (\d+) px of a (\d+)x(\d+) window; (\d+) families)")))
+        << page.substr(0, 3000);
+    EXPECT_EQ(m[3], "1400");
+    EXPECT_EQ(m[4], "900");
+    EXPECT_LT(std::stoi(m[2]), 900) << "the findings table's bottom is above the fold";
+    // small-run measured four families: interpolation, multilight, point and spot.
+    EXPECT_EQ(std::stoi(m[5]), 4);
+    for (const char* family : {"interpolation", "multilight", "point", "spot"})
+        EXPECT_NE(page.find(std::string("<th class=\"family\">") + family + "</th>"), std::string::npos) << family;
+    // And the screenshot a reader would see: 1400x900, as the window was.
+    const fs::path png = folder.parent_path() / "first-screen.png";
+    ASSERT_EQ(chromium(folder / "report.html", "--screenshot=" + png.string()).exit_code, 0);
+    const auto input = OIIO::ImageInput::open(png.string());
+    ASSERT_TRUE(input) << png;
+    EXPECT_EQ(input->spec().width, 1400);
+    EXPECT_EQ(input->spec().height, 900);
+}
+
+TEST(Report, EveryNumberInTheReportIsFormatted) {
+    const fs::path folder = charted_small_run("formatted");
+    std::string text = std::regex_replace(read_text(folder / "report.html"), std::regex("<style>[^]*?</style>|<script>[^]*?</script>"), "");
+    text = std::regex_replace(text, std::regex("<[^>]*>"), " ");  // attributes hold file names, not numbers a reader reads
+    EXPECT_EQ(text.find("None"), std::string::npos);
+    std::smatch m;
+    // No float with more than three significant figures (a raw 5.569966059999999 or 0.7277543849999999), no exponent notation.
+    EXPECT_FALSE(std::regex_search(text, m, std::regex(R"((^|[^\w.])\d*[1-9]\d*\.\d{4,}|\d\.\d+e[-+]\d+)"))) << m[0];
+    EXPECT_FALSE(std::regex_search(text, m, std::regex(R"(0\.0*[1-9]\d{3,})"))) << m[0];
 }
 
 TEST(Report, MalformedResultsExitTwoNamingTheFileAndTheKey) {

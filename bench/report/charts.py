@@ -30,6 +30,7 @@ import html
 import json
 import math
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -122,6 +123,7 @@ class Run:
     source: Path
     context: dict
     cases: list
+    findings: list = field(default_factory=list)  # litbench's recommendation per family (empty in older results)
 
     @property
     def device(self):
@@ -167,6 +169,11 @@ CASE_KEYS = {
 # Written since litbench measured in visits with an anchor; older results lack them.
 PAIRED_KEYS = {"anchor_ratio": ("anchor_ratio", "number"), "visits": ("visits", "integer")}
 CONTEXT_KEYS = ("gl_renderer", "gl_version", "size")  # every chart title needs them
+# What results.json's "findings" rows hold (recommend() in bench/results writes them).
+FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "against": "string", "recommended": "string",
+                "why": "string", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "ratio_min": "number",
+                "ratio_max": "number", "verdict": "string", "floor": "number", "scored": "boolean", "ref_p99_abs": "number",
+                "ref_max_abs": "number", "stress": "string", "stress_case": "string", "passed_over": "string"}
 
 
 def is_kind(value, kind):
@@ -242,7 +249,12 @@ def read_run(path):
         required(context, key, "string", f"{file}: context")
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
-    return Run(file, context, cases)
+    findings = data.get("findings", [])
+    if not isinstance(findings, list):
+        raise ResultsError(f"{file}: key 'findings' should be an array")
+    findings = [{key: required(f if isinstance(f, dict) else {}, key, kind, f"{file}: findings[{i}]") for key, kind in FINDING_KEYS.items()}
+                for i, f in enumerate(findings)]
+    return Run(file, context, cases, findings)
 
 
 # ---------------------------------------------------------------- writing
@@ -289,6 +301,14 @@ def set_title(ax, run, what, cases):
 
 def ms(ns):
     return ns * 1e-6
+
+
+def duration_text(ns):
+    """A duration in the unit that gives it 1 to 999 of them, three significant figures: 3.92 ms, not 3.92e+03 µs."""
+    for unit, scale in (("s", 1e9), ("ms", 1e6), ("µs", 1e3)):
+        if abs(ns) >= scale:
+            return f"{ns / scale:.3g} {unit}"
+    return f"{ns:.3g} ns"
 
 
 def ci_whiskers(cases):
@@ -398,35 +418,54 @@ def drawn_once(all_cases=False):
     return decorate
 
 
-# ---------------------------------------------------------------- per group: bars
+# ---------------------------------------------------------------- per family: forest plots of ratios
+
+
+def forest(ax, rows, floor=None):
+    """Ratios as points with their 95% CIs on a log axis around 1 (the forest plot `compare --chart` draws):
+    rows are (label, ratio, low, high, note). Red: the CI is above 1; green: below; grey: it holds 1."""
+    y = np.arange(len(rows))
+    if floor:
+        ax.axvspan(1 - floor, 1 + floor, color="#eeeeee", zorder=0, label=f"within the ±{100 * floor:g}% floor")
+    for yi, (_, r, lo, hi, note) in zip(y, rows):
+        colour = "#c0392b" if lo > 1 else "#27ae60" if hi < 1 else "#7f8c8d"
+        whiskers = [[max(0.0, r - lo)], [max(0.0, hi - r) if math.isfinite(hi) else 0.0]]
+        ax.errorbar([r], [yi], xerr=whiskers, fmt="o", color=colour, capsize=3, markersize=4)
+        ax.annotate(f"×{r:.3g} [{lo:.3g}, {hi:.3g}]{note}", (r, yi), textcoords="offset points", xytext=(0, 5), ha="center", fontsize=7)
+    ax.axvline(1, color="black", linewidth=0.8)
+    ax.set_xscale("log")
+    ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%.3g"))
+    ax.xaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
+    ax.tick_params(axis="x", which="minor", labelsize=6)
+    ax.set_yticks(y, [label for label, *_ in rows], fontsize=7)
+    ax.set_ylim(len(rows) - 0.5, -0.7)
+    ax.grid(True, axis="x", which="both", alpha=0.3)
 
 
 @drawn_once()
-def group_chart(run, group, cases, folder):
-    cases = sorted(cases, key=lambda c: c.median_ns)
-    fig, ax = plt.subplots(figsize=(8, 1.4 + 0.45 * len(cases)))
-    y = np.arange(len(cases))
-    times = np.array([ms(c.median_ns) for c in cases])
-    colours = ["#d9a441" if c.is_baseline else "#4c78a8" for c in cases]
-    ax.barh(y, times, xerr=ci_whiskers(cases), color=colours, capsize=3, error_kw={"elinewidth": 1})
-    ax.set_yticks(y, [c.variant + (" (baseline)" if c.is_baseline else "") for c in cases], fontsize=8)
-    ax.invert_yaxis()  # fastest on top
-    right = max(ms(c.ci_high_ns if math.isfinite(c.ci_high_ns) else c.median_ns) for c in cases)
-    for yi, c in zip(y, cases):
-        ax.text(ms(c.ci_high_ns if math.isfinite(c.ci_high_ns) else c.median_ns) + 0.02 * right, yi, f"×{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", va="center", fontsize=7)
-    ax.set_xlim(0, right * 1.45)  # room for the ratio text
-    ax.set_xlabel("ms per frame (median, 95% CI)")
-    set_title(ax, run, f"{group}: time per variant, ratio against the baseline", cases)
+def forest_chart(run, family, cases, floor, folder):
+    members = [c for c in cases if not c.is_baseline]
+    rows = [(f"{c.variant} @ {c.group.split('@', 1)[-1]}", c.ratio, c.ratio_low, c.ratio_high, "") for c in members]
+    fig, ax = plt.subplots(figsize=(9, 1.5 + 0.34 * len(rows)))
+    forest(ax, rows, floor)
+    ax.set_xlabel("time over the group's baseline (median of paired blocks, 95% CI); log scale")
+    if floor:
+        ax.legend(fontsize=7, loc="lower right")
+    set_title(ax, run, f"{family}: every member against its group's baseline", cases)
     fig.tight_layout()
-    return Chart("groups", save_figure(fig, folder / f"group-{file_stem(group)}"),
-                 f"{group}: median ms/frame with its 95% CI; × is the ratio to the baseline with its CI.")
+    return Chart("groups", save_figure(fig, folder / f"forest-{file_stem(family)}"),
+                 f"{family}: each member's ratio to its group's baseline with its 95% CI; left of 1 is faster. "
+                 "Green: the CI is below 1, red: above, grey: it holds 1; shaded: within compare's floor.")
 
 
-def group_charts(run, folder):
-    groups = {}
-    for c in run.cases:
-        groups.setdefault(c.group, []).append(c)
-    return [group_chart(run, g, cs, folder) for g, cs in groups.items()]
+def forest_charts(run, folder):
+    floors = {f["family"]: f["floor"] for f in run.findings}
+    charts, groups = [], groups_in_order(run)
+    for family in sorted({c.family for c in run.cases}):
+        cases = [c for cases in groups.values() for c in sorted(cases, key=lambda c: c.ratio) if c.family == family]
+        if any(not c.is_baseline for c in cases):
+            charts.append(forest_chart(run, family, cases, floors.get(family), folder))
+    return charts
 
 
 # ---------------------------------------------------------------- sweeps
@@ -521,7 +560,7 @@ def draw_sweep_lines(ax, lines, sweep, colours):
         label = variant
         if fit:
             fits[variant] = fit
-            label += f": {fit[1] * 1e-3:.3g} µs/{sweep.fit_unit}"
+            label += f": {duration_text(fit[1])} per {sweep.fit_unit}"
         ax.errorbar([x for x, _ in points], [ms(c.median_ns) for c in cs], yerr=ci_whiskers(cs),
                     marker="o", markersize=4, capsize=2, color=colours[variant], label=label)
     return fits
@@ -554,7 +593,7 @@ def sweep_chart(run, sweep, key, lines, folder):
     fig.tight_layout()
     caption = f"{name}: median ms/frame against {sweep.x_label}, log-log"
     if sweep.fit_unit:
-        caption += (f"; dashed: least-squares time = a + b·N, b in µs per {sweep.fit_unit} in the legend; "
+        caption += (f"; dashed: least-squares time = a + b·N, b per {sweep.fit_unit} in the legend; "
                     "X: where two fits cross inside the measured range")
     return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
 
@@ -604,6 +643,9 @@ def error_chart(run, folder):
         front = [c.pareto for c in cs]
         ax.scatter([ms(c.median_ns) for c in cs], [error_of(c) for c in cs], s=[36 if p else 18 for p in front],
                    color=colours[family], edgecolors=["black" if p else "none" for p in front], label=family, zorder=3)
+        for c in cs:  # each point says which variant it is: the legend only says the family
+            ax.annotate(c.variant.split("/")[-1], (ms(c.median_ns), error_of(c)), textcoords="offset points", xytext=(3, 2),
+                        fontsize=5.5, color=colours[family])
     draw_pareto_fronts(ax, run, error_of, colours)
     clamped = sum(c.ref_max_abs < ERROR_FLOOR for c in scored)
     if clamped:
@@ -661,14 +703,14 @@ def precision_charts(run, folder):
 # ---------------------------------------------------------------- the report
 
 
-SECTIONS = [  # report section -> heading; also the order of the charts
+DETAIL_SECTIONS = [  # report section -> heading; also the order of the charts
     ("groups", "Time per variant, per group"),
     ("lights", "Light-count sweeps"),
-    ("error", "Run time against error"),
-    ("precision", "Precision against measuring time"),
     ("resolution", "Resolution sweeps"),
     ("tessellation", "Tessellation sweeps"),
+    ("error", "Run time against error"),
 ]
+APPENDIX_SECTIONS = [("precision", "Precision against measuring time")]
 
 STYLE = """
 body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1400px; }
@@ -684,13 +726,25 @@ figure.frame img { width: 192px; image-rendering: pixelated; border: 1px solid #
 .case { margin: 0 1.5em 1em 0; }
 .case p { font-size: 0.85em; margin: 0; font-weight: bold; }
 figcaption { font-size: 0.8em; max-width: 60em; }
+h1 { font-size: 1.3em; margin: 0 0 0.3em; }
+#findings { font-size: 0.8em; }
+#findings td, #findings th { padding: 0.15em 0.4em; }
+#findings td:nth-last-child(-n+2) { max-width: 22em; }
+p.legend, p.self-test { font-size: 0.85em; margin: 0.3em 0; }
 .grid { display: flex; flex-wrap: wrap; }
 """
 
 # The one script: it lets a headless browser (tests/report_test.cpp) say whether every
-# image really loaded. The report reads the same without it.
+# image really loaded and where the findings table sits. The report reads the same without it.
 IMAGE_CHECK = """
 window.addEventListener("load", function () {
+  var findings = document.getElementById("findings");
+  if (findings) {
+    var box = findings.getBoundingClientRect();
+    document.getElementById("layout-check").textContent = "findings table from " + Math.round(box.top + window.scrollY) +
+      " to " + Math.round(box.bottom + window.scrollY) + " px of a " + window.innerWidth + "x" + window.innerHeight +
+      " window; " + findings.querySelectorAll("th.family").length + " families";
+  }
   var images = Array.prototype.slice.call(document.images);
   var broken = images.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });
   var loaded = images.length - broken.length;
@@ -722,14 +776,22 @@ def device_and_settings(context):
 
 
 def context_table(value):
-    """Nested objects as nested tables, lists one item a line."""
+    """Nested objects as nested tables, lists one item a line, numbers formatted, nothing printed as None."""
     if isinstance(value, dict):
         rows = "".join(f"<tr><th>{e(k)}</th><td>{context_table(v)}</td></tr>" for k, v in value.items())
         return f"<table>{rows}</table>" if rows else "none"
     if value and isinstance(value, list) and all(isinstance(v, dict) for v in value):
         return records_table(value)
+    if value and isinstance(value, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        return ", ".join(num(v) for v in value)
     if isinstance(value, list):
-        return "<br>".join(context_table(v) for v in value) if value else "none"
+        return "<br>".join(context_table(v) for v in sorted(value, key=lambda v: natural_key(str(v)))) if value else "none"
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, (int, float)):
+        return num(value)
     return e(value)
 
 
@@ -741,33 +803,116 @@ def records_table(records):
     return f"<table><tr>{head}</tr>{rows}</table>"
 
 
+def num(value):
+    """Every number the report prints: three significant figures, powers of ten outside [0.001, 10^6), ∞ for infinity."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, type(None))):
+        return e(value)
+    if value is None or math.isinf(value):
+        return "∞"  # litbench writes infinity as null
+    if isinstance(value, int) or value == 0:
+        return str(value)
+    if math.isnan(value):
+        return "–"
+    if not 1e-3 <= abs(value) < 1e6:
+        mantissa, exponent = f"{value:.2e}".split("e")
+        return f"{mantissa}×10<sup>{int(exponent)}</sup>"
+    digits = max(0, 2 - math.floor(math.log10(abs(value))))
+    return f"{float(f'{value:.3g}'):.{digits}f}"
+
+
+def interval(value, low, high):
+    return f"{num(value)} [{num(low)}, {num(high)}]"
+
+
+def natural_key(text):
+    """Axis values and the groups named by them ordered as numbers: lights=1, 8, 32, not 1, 32, 8."""
+    return [(0, float(part), "") if part.replace(".", "", 1).isdigit() else (1, 0.0, part)
+            for part in re.split(r"(\d+(?:\.\d+)?)", text) if part]
+
+
 def percent(c):
     return 100 * (c.ci_high_ns - c.ci_low_ns) / 2 / c.median_ns if c.median_ns else math.nan
 
 
-SUMMARY_HEAD = ["variant", "scene", "axes", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop",
-                "ref max", "pareto"]
+FINDINGS_HEAD = ["family", "where", "recommended", "ratio [95% CI]", "vs", "verdict", "ref p99", "ref max", "stress",
+                 "why", "not recommended"]
 
 
-def summary_row(c):
-    """One case as (html, is_number) cells, in SUMMARY_HEAD's order."""
-    baseline = " <small>(baseline)</small>" if c.is_baseline else ""
-    return [(e(c.variant) + baseline, False), (e(c.scene), False), (e(c.axes_text), False),
-            (f"{ms(c.median_ns):.3f}", True), (f"{percent(c):.1f}", True),
-            (f"{c.ratio:.3f} [{c.ratio_low:.3f}, {c.ratio_high:.3f}]", True),
-            (f"{c.anchor_ratio:.3f}" if c.anchor_ratio else "-", True), (str(c.sample_count), True), (str(c.visits), True),
-            (e(c.stop_reason), False), (f"{c.ref_max_abs:.2e}", True), ("★" if c.pareto else "", False)]
+def finding_cells(f):
+    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order (the names `litbench run` prints)."""
+    if not f["recommended"]:
+        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
+    same = f["recommended"] == f["against"]
+    ratio = "1 (the baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
+    if not same and len(f["groups"]) > 1 and f["ratio_min"] != f["ratio_max"]:
+        ratio += f"<br><small>{num(f['ratio_min'])} to {num(f['ratio_max'])} over {len(f['groups'])} groups</small>"
+    verdict = "–" if same else f"<strong>{e(f['verdict'])}</strong> <small>(floor {num(100 * f['floor'])}%)</small>"
+    stress = e(f["stress"] or "not run") + (f" <small>({e(f['stress_case'])})</small>" if f["stress_case"] else "")
+    error = (lambda v: num(v)) if f["scored"] else (lambda v: "not scored")
+    return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
+            (verdict, False), (error(f["ref_p99_abs"]), True), (error(f["ref_max_abs"]), True), (stress, False),
+            (e(f["why"]), False), (e(f["passed_over"]) or "–", False)]
 
 
-def summary_table(run):
+def findings_table(run):
+    if not run.findings:
+        return ("<p>No findings in this results file (written before litbench computed them): "
+                "<code>litbench chart DIR</code> computes them.</p>")
     rows = []
-    for c in run.cases:
-        cells = "".join(f'<td class="num">{text}</td>' if number else f"<td>{text}</td>" for text, number in summary_row(c))
-        # A CI wider than the run asked for: the row says so before its numbers are trusted.
-        rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
-    head = "".join(f"<th>{e(h)}</th>" for h in SUMMARY_HEAD)
-    return (f"<table><tr>{head}</tr>{''.join(rows)}</table>"
-            "<p><small>Shaded: noisier than the run's precision target (noisy). ★: on its group's Pareto front.</small></p>")
+    by_family = {}
+    for f in run.findings:
+        by_family.setdefault(f["family"], []).append(f)
+    for family, findings in by_family.items():
+        # One row per family: a family whose answer changes along an axis spans several lines of that row.
+        span = f' rowspan="{len(findings)}"' if len(findings) > 1 else ""
+        for i, f in enumerate(findings):
+            cells = "".join(f'<td class="num">{t}</td>' if n else f"<td>{t}</td>" for t, n in finding_cells(f))
+            head = f'<th class="family"{span}>{e(family)}</th>' if i == 0 else ""
+            rows.append(f"<tr>{head}{cells}</tr>")
+    head = "".join(f"<th>{e(h)}</th>" for h in FINDINGS_HEAD)
+    return (f'<table id="findings"><thead><tr>{head}</tr></thead><tbody>{"".join(rows)}</tbody></table>'
+            f"<p class=\"legend\"><small>{FINDINGS_LEGEND}</small></p>")
+
+
+FINDINGS_LEGEND = ("Recommended: the fastest member whose image the family's declared relations allow and that no stress case "
+                   "found worse than the baseline. ratio: its time over the one in “vs”, the median of paired blocks with its "
+                   "95% CI. FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: under the floor, the CI "
+                   "within twice it; UNSURE: neither. ref p99 and ref max: its error against the float64 reference. stress: "
+                   "its worst verdict in <code>litbench stress</code>.")
+
+GROUP_HEAD = ["variant", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front"]
+
+
+def group_row(c):
+    """One case as (html, is_number) cells, in GROUP_HEAD's order."""
+    baseline = " <small>(baseline)</small>" if c.is_baseline else ""
+    return [(e(c.variant) + baseline, False), (num(ms(c.median_ns)), True), (num(percent(c)), True),
+            (interval(c.ratio, c.ratio_low, c.ratio_high), True), (num(c.anchor_ratio) if c.anchor_ratio else "–", True),
+            (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (num(c.ref_p99_abs), True),
+            (num(c.ref_max_abs), True), ("★" if c.pareto else "", False)]
+
+
+def groups_in_order(run):
+    """{group: its cases}, groups by family, scene and axis values as numbers."""
+    groups = {}
+    for c in sorted(run.cases, key=lambda c: (c.family, c.scene, natural_key(c.axes_text))):
+        groups.setdefault(c.group, []).append(c)
+    return groups
+
+
+def group_tables(run):
+    """Per group, its members fastest first."""
+    head = "".join(f"<th>{e(h)}</th>" for h in GROUP_HEAD)
+    parts = []
+    for group, cases in groups_in_order(run).items():
+        rows = []
+        for c in sorted(cases, key=lambda c: c.ratio):
+            cells = "".join(f'<td class="num">{text}</td>' if number else f"<td>{text}</td>" for text, number in group_row(c))
+            # A CI wider than the run asked for: the row says so before its numbers are trusted.
+            rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
+        parts.append(f"<h3>{e(group)}</h3><table><tr>{head}</tr>{''.join(rows)}</table>")
+    return ("".join(parts) + "<p><small>Sorted by ratio to the group's baseline. Shaded: noisier than the run's precision "
+            "target (noisy). ★: on its group's Pareto front (no member both faster and more accurate).</small></p>")
 
 
 def chart_figure(folder, c):
@@ -776,9 +921,9 @@ def chart_figure(folder, c):
             f'<figcaption>{e(c.caption)} (<a href="{svg}">SVG</a>)</figcaption></figure>')
 
 
-def chart_sections(folder, charts):
+def chart_sections(folder, charts, sections):
     parts = []
-    for kind, heading in SECTIONS:
+    for kind, heading in sections:
         figures = [chart_figure(folder, c) for c in charts if c.kind == kind]
         if figures:
             parts.append(f"<h2>{e(heading)}</h2>" + "".join(figures))
@@ -897,16 +1042,21 @@ def report_html(folder, run, charts, stress):
 <style>{STYLE}</style><script>{IMAGE_CHECK}</script></head>
 <body>
 <h1>{e(title)}</h1>
+<h2>Findings</h2>
+{findings_table(run)}
 {self_test_paragraph(run.context)}
-<h2>Device and settings</h2>
-{device_and_settings(run.context)}
-<h2>Summary</h2>
-{summary_table(run)}
-{chart_sections(folder, charts)}
+<h2>Per group, fastest first</h2>
+{group_tables(run)}
+{chart_sections(folder, charts, DETAIL_SECTIONS)}
 {stress_section(folder, stress, charts)}
 <h2>Images and heatmaps against the float64 reference</h2>
 {image_sections(folder, run)}
+<h2>Appendix</h2>
+{chart_sections(folder, charts, APPENDIX_SECTIONS)}
+<h2>Device and settings</h2>
+{device_and_settings(run.context)}
 <p id="image-check">image check not run (it needs JavaScript; the report does not)</p>
+<p id="layout-check"></p>
 </body></html>
 """
 
@@ -927,7 +1077,7 @@ def report(folder, cache=None):
         raise ResultsError(f"{folder}: {'not a folder' if folder.exists() else 'no such folder'} (give the results folder holding results.json)")
     run = read_run(folder)
     charts_folder = folder / "charts"
-    charts = group_charts(run, charts_folder)
+    charts = forest_charts(run, charts_folder)
     charts += error_chart(run, charts_folder)
     charts += precision_charts(run, charts_folder)
     for sweep in SWEEPS:
@@ -965,17 +1115,8 @@ def compare(verdicts_path, out_stem):
     if not rows:
         raise ResultsError(f"{before.source} and {after.source}: the two runs share no benchmark (key 'run_name')")
     fig, ax = plt.subplots(figsize=(9, 1.6 + 0.32 * len(rows)))
-    y = np.arange(len(rows))
-    # Colour says whether the interval leaves 1: slower, faster, or no difference shown.
-    colours = ["#c0392b" if lo > 1 else "#27ae60" if hi < 1 else "#7f8c8d" for _, _, lo, hi, _ in rows]
-    for yi, (_, r, lo, hi, basis), colour in zip(y, rows, colours):
-        ax.errorbar([r], [yi], xerr=[[max(0.0, r - lo)], [max(0.0, hi - r)]], fmt="o", color=colour, capsize=3)
-        ax.annotate(f"×{r:.3f} [{lo:.3f}, {hi:.3f}] on {basis}", (r, yi), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=7)
-    ax.axvline(1, color="black", linewidth=0.8)
-    ax.set_yticks(y, [i for i, *_ in rows], fontsize=7)
-    ax.invert_yaxis()
+    forest(ax, [(i, r, lo, hi, f" on {basis}") for i, r, lo, hi, basis in rows])
     ax.set_xlabel("after / before on the basis `litbench compare` judged (ratio to the baseline, to the anchor, or time), 95% CI")
-    ax.grid(True, axis="x", alpha=0.3)
     device = after.device if after.device == before.device else f"{before.device} → {after.device}"
     ax.set_title(f"{after.source.parent.name} against {before.source.parent.name}: red slower, green faster\n"
                  f"{device} · {after.driver} · {sizes_text(after, after.cases)}", fontsize=9, loc="left")
