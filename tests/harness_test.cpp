@@ -124,10 +124,10 @@ TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     EXPECT_THROW(from_json(nlohmann::json::array(), "x"), InputError);
 }
 
-// The acceptance run: files written, summary printed, Google Benchmark's compare.py loads it.
+// The acceptance run: files written, the tables printed (--verbose), Google Benchmark's compare.py loads it.
 TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto out = lt::temporary_folder("run-directional");
-    const auto result = lt::run_litbench("run --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
+    const auto result = lt::run_litbench("run --verbose --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
                                          "--cpu-min-time 0.01 --no-chart --cache '' --out " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     for (const char* f : {"results.json", "samples.csv", "summary.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "compare/catalogue_check.hpp"
+#include "core/error.hpp"
 
 namespace litbench::cli {
 namespace {
@@ -36,18 +37,23 @@ void print_report(const CheckReport& report) {
 Command add_check(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand("check", "gate every variant's image, score it against the float64 reference, check relations");
     struct Options {
-        std::string filter, size = "800x600", images;
+        std::string filter, family, size = "800x600";
+        ImagesOption images;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("--filter", o->filter, "regex on variant ids");
+    sub->add_option("--family", o->family, "only this family's variants (see `litbench list`)");
     sub->add_option("--size", o->size, "WIDTHxHEIGHT")->capture_default_str();
-    sub->add_option("--images", o->images, "write each variant's PNG and EXR and each pair's heatmap into this folder");
+    add_images_option(sub, o->images, "each variant's PNG and EXR and each pair's heatmap", "results/check");
     return {sub, [&common, o] {
                 const DataPaths paths = data_paths(common.data_root);
                 const Catalogue catalogue = load_catalogue(common);
-                CheckOptions options{.filter = o->filter};
+                check_family(catalogue, o->family);
+                CheckOptions options{.filter = o->filter, .family = o->family};
                 std::tie(options.width, options.height) = size_argument(o->size);
-                if (!o->images.empty()) options.images_dir = o->images;
+                // Checked before the GL context: like run and stress, a selection of nothing is a usage error.
+                if (checked_variants(catalogue, options).empty()) throw InputError("no variant matches --filter and --family");
+                options.images_dir = o->images.folder("results/check");
                 GlContext context(context_options(common));
                 const CheckReport report = check_catalogue(context, catalogue, paths, options, progress_printer());
                 end_progress();

@@ -1,13 +1,17 @@
 #pragma once
 // Subcommands: each adds itself to the CLI11 app and returns the action to
 // run once parsing succeeded. The actions throw; main() catches once.
+#include <filesystem>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
 #include "gl/context.hpp"
+#include "results/run_results.hpp"
 
 #include "spec/catalogue.hpp"
 #include "sweep/sweep_arguments.hpp"
@@ -44,6 +48,27 @@ Command add_export(CLI::App& app, const CommonOptions& common);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);
+
+// InputError naming the families unless `family` is one of the catalogue's ("did you mean" for a typo).
+void check_family(const Catalogue& catalogue, const std::string& family);
+
+// --images [DIR], the same in run, check and stress: write what `what` says
+// into DIR, by default into images/ beside the command's results.
+struct ImagesOption {
+    CLI::Option* option = nullptr;
+    std::string dir;
+    // Where to write, or nothing when --images was not given.
+    std::optional<std::filesystem::path> folder(const std::filesystem::path& results_folder) const;
+};
+void add_images_option(CLI::App* sub, ImagesOption& images, const std::string& what, const std::string& default_folder);
+
+// --baseline VARIANT (repeatable): per family, the member its findings are
+// taken against instead of each group's baseline; InputError for an unknown id.
+std::map<std::string, std::string> baseline_choices(const Catalogue& catalogue, const std::vector<std::string>& variant_ids);
+
+// The findings of `results` (recommend(), with the stress.json in `folder` if any), stored into them.
+void add_findings(const std::filesystem::path& folder, RunResults& results, const Catalogue& catalogue,
+                  const std::map<std::string, std::string>& baselines);
 
 // When and with what a result was made: date, litbench version and commit, GL and EGL identity.
 nlohmann::json device_context(const GlInfo& info);

@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
@@ -22,6 +22,24 @@ std::filesystem::path results_folder(const std::string& folder_or_file) {
 }
 
 void write_comparison_json(const std::string& path, const RunComparison& cmp, const std::string& before, const std::string& after);
+
+// Numbers from runs set up differently differ for that reason: refused unless allowed, and then each difference is named.
+void check_comparable(const std::vector<RunDifference>& differences, bool allowed) {
+    std::vector<std::string> named;
+    for (const RunDifference& d : differences) named.push_back(fmt::format("{} ({} before, {} after)", d.what, d.before, d.after));
+    if (named.empty()) return;
+    if (!allowed)
+        throw InputError(fmt::format("the runs differ in {}; --allow-different compares them anyway", fmt::join(named, ", ")));
+    for (const std::string& n : named) fmt::print("allowed difference: {}\n", n);
+}
+
+// One line, not one per benchmark: a run over more of the catalogue adds dozens.
+void print_only_in(const std::string& run, const std::vector<std::string>& ids) {
+    if (ids.empty()) return;
+    const std::size_t shown = std::min<std::size_t>(ids.size(), 3);
+    fmt::print("{} benchmarks only in {} (not compared): {}{}\n", ids.size(), run,
+               fmt::join(ids.begin(), ids.begin() + static_cast<std::ptrdiff_t>(shown), ", "), ids.size() > shown ? ", ..." : "");
+}
 
 // AFTER/compare-vs-<BEFORE's folder name>.png and .svg, drawn from the
 // verdicts written beside them as .json; returns the script's exit code.
@@ -75,7 +93,7 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
     struct Options {
         std::string before, after;
         CompareSettings settings;
-        bool chart = false;
+        bool chart = false, allow_different = false;
         std::string json;
     };
     auto o = std::make_shared<Options>();
@@ -87,12 +105,12 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                     "movement between runs")
         ->capture_default_str();
     sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
+    sub->add_flag("--allow-different", o->allow_different,
+                  "compare runs whose size, scene files, device, driver or settings differ (refused otherwise), listing the differences");
     sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");
     return {sub, [o, &common] {
                 const RunResults before = read_results(o->before), after = read_results(o->after);
-                if (before.context.value("gl_renderer", "") != after.context.value("gl_renderer", ""))
-                    fmt::print(stderr, "note: the runs come from different devices ({} vs {})\n", before.context.value("gl_renderer", "?"),
-                               after.context.value("gl_renderer", "?"));
+                check_comparable(run_differences(before, after), o->allow_different);
                 const RunComparison cmp = compare_runs(before, after, o->settings);
                 if (cmp.common.empty()) throw InputError("the two runs share no benchmark");
                 Table table({"benchmark", "before ms", "after ms", "basis", "ratio", "95% CI", "U-test p", "verdict"});
@@ -107,8 +125,8 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 print_machine_movement(cmp);
                 for (const auto& c : cmp.common)
                     if (!c.caveat.empty()) fmt::print("{}: no verdict beyond {}: {}\n", c.id, to_string(c.verdict), c.caveat);
-                for (const auto& id : cmp.only_before) fmt::print("only in {}: {}\n", o->before, id);
-                for (const auto& id : cmp.only_after) fmt::print("only in {}: {}\n", o->after, id);
+                print_only_in(o->before, cmp.only_before);
+                print_only_in(o->after, cmp.only_after);
                 if (!o->json.empty()) write_comparison_json(o->json, cmp, o->before, o->after);
                 const int verdict = slower ? 1 : 0;
                 return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after, cmp)) : verdict;

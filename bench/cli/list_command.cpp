@@ -9,18 +9,6 @@
 namespace litbench::cli {
 namespace {
 
-std::string axes_text(const VariantSpec& v) {
-    std::vector<std::string> parts;
-    for (const auto& [name, values] : v.axes) parts.push_back(fmt::format("{}={}", name, fmt::join(values, ",")));
-    return parts.empty() ? "-" : fmt::format("{}", fmt::join(parts, " "));
-}
-
-std::string relations_text(const VariantSpec& v) {
-    std::vector<std::string> parts;
-    for (const auto& r : v.relations) parts.push_back(fmt::format("{} {}", to_string(r.kind), r.other));
-    return parts.empty() ? "-" : fmt::format("{}", fmt::join(parts, "; "));
-}
-
 nlohmann::json params_json(const VariantSpec& v) {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& [name, p] : v.params) j[name] = {{"value", p.value}, {"min", p.min}, {"max", p.max}};
@@ -45,10 +33,12 @@ nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue) {
     return j;
 }
 
+// A terminal's 100 columns: the id, whether it is its family's baseline, and
+// as much of its description as fits; --json has scenes, axes and relations.
 void print_table(const std::vector<const VariantSpec*>& shown) {
-    Table table({"variant", "family", "scenes", "axes", "relations"});
-    for (const auto* v : shown) table.add({v->id, v->family, fmt::format("{}", fmt::join(v->scenes, ",")), axes_text(*v), relations_text(*v)});
-    table.print();
+    Table table({"variant", "baseline", "description"});
+    for (const auto* v : shown) table.add({v->id, v->baseline ? "yes" : "", v->description});
+    table.print(100);
 }
 
 }  // namespace
@@ -61,9 +51,8 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--json", *json, "print JSON");
     return {sub, [&common, family, json] {
                 const Catalogue catalogue = load_catalogue(common);
+                check_family(catalogue, *family);
                 const auto families = catalogue.families();
-                if (!family->empty() && std::ranges::find(families, *family) == families.end())
-                    throw InputError(fmt::format("unknown family '{}'; families: {}", *family, fmt::join(families, ", ")));
                 std::vector<const VariantSpec*> shown;
                 for (const auto& v : catalogue.variants())
                     if (family->empty() || v.family == *family) shown.push_back(&v);
@@ -74,7 +63,9 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
                     return 0;
                 }
                 print_table(shown);
-                fmt::print("{} variants in {} families\n", shown.size(), families.size());
+                if (family->empty()) fmt::print("{} variants in {} families", shown.size(), families.size());
+                else fmt::print("{} variants in family {}", shown.size(), *family);
+                fmt::print("; `litbench list --json` adds scenes, axes and relations\n");
                 return 0;
             }};
 }

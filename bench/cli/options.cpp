@@ -1,13 +1,15 @@
 #include <ctime>
 
 #include <fmt/chrono.h>
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "core/build_info.hpp"
 #include "core/error.hpp"
+#include "core/nearest.hpp"
 #include "core/parse.hpp"
 #include "draw/light_upload.hpp"
+#include "results/recommend.hpp"
 
 namespace litbench::cli {
 
@@ -20,6 +22,38 @@ ContextOptions context_options(const CommonOptions& common) {
     ContextOptions options{.device = common.device};
     if (!common.max_memory.empty()) options.memory_budget_bytes = parse_bytes("--max-memory", common.max_memory);
     return options;
+}
+
+std::optional<std::filesystem::path> ImagesOption::folder(const std::filesystem::path& results_folder) const {
+    if (option->count() == 0) return std::nullopt;
+    return dir.empty() ? results_folder / "images" : std::filesystem::path(dir);
+}
+
+void add_images_option(CLI::App* sub, ImagesOption& images, const std::string& what, const std::string& default_folder) {
+    images.option = sub->add_option("--images", images.dir, fmt::format("write {} into DIR (default {}/images)", what, default_folder))
+                        ->expected(0, 1)
+                        ->type_name("[DIR]");
+}
+
+void check_family(const Catalogue& catalogue, const std::string& family) {
+    const auto families = catalogue.families();
+    if (family.empty() || std::ranges::find(families, family) != families.end()) return;
+    throw InputError(fmt::format("unknown family '{}'{}; families: {}", family, did_you_mean(family, families), fmt::join(families, ", ")));
+}
+
+std::map<std::string, std::string> baseline_choices(const Catalogue& catalogue, const std::vector<std::string>& variant_ids) {
+    std::map<std::string, std::string> chosen;
+    for (const std::string& id : variant_ids) {
+        const VariantSpec& v = catalogue.variant(id);
+        if (const auto [it, inserted] = chosen.try_emplace(v.family, id); !inserted)
+            throw InputError(fmt::format("--baseline {} and --baseline {}: one per family ({})", it->second, id, v.family));
+    }
+    return chosen;
+}
+
+void add_findings(const std::filesystem::path& folder, RunResults& results, const Catalogue& catalogue,
+                  const std::map<std::string, std::string>& baselines) {
+    results.findings = recommend_in_folder(folder, results, {.variants = &catalogue.variants(), .baselines = baselines});
 }
 
 nlohmann::json device_context(const GlInfo& info) {

@@ -6,6 +6,8 @@
 #include <optional>
 #include <set>
 #include <ctime>
+#include <fstream>
+#include <iterator>
 
 #include <fmt/chrono.h>
 #include <fmt/core.h>
@@ -15,22 +17,26 @@
 #include "core/error.hpp"
 #include "core/filter_pattern.hpp"
 #include "core/folder_lock.hpp"
+#include "core/machine_load.hpp"
 #include "core/parse.hpp"
 #include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
+#include "sweep/shard.hpp"
 
 namespace litbench::cli {
 namespace {
 
 struct RunOptions {
-    std::string filter, size = "800x600", out, shard = "1/1", max_noise_text = "0.01";
-    std::vector<std::string> axes, sets;
+    std::string filter, family, size = "800x600", out, shard = "1/1", max_noise_text = "0.01";
+    std::vector<std::string> axes, sets, baselines;
     double max_noise = 0.01, timeout_s = 5, cpu_min_time_s = 0.05, sample_ms = 1;
     std::size_t min_samples = 10;
     int visits = 1;
     std::string aa;  // regex on baseline ids: their groups measure an A/A copy
     std::uint32_t seed = 1;
-    bool resume = false, no_reference = false, images = false, no_chart = false, force = false, list = false, wait = false;
+    ImagesOption images;
+    bool resume = false, no_reference = false, no_chart = false, force = false, list = false, wait = false;
+    bool verbose = false, quiet = false;
     std::string cache = "results/.cache";
 };
 
@@ -46,7 +52,7 @@ std::filesystem::path default_out(const GlInfo& info) {
 }
 
 SweepOptions sweep_options(const RunOptions& o, const Shard& shard) {
-    SweepOptions s{.filter = o.filter};
+    SweepOptions s{.filter = o.filter, .family = o.family};
     std::tie(s.width, s.height) = size_argument(o.size);
     for (const auto& a : o.axes) add_axis_argument(a, s.axes);
     for (const auto& set : o.sets) s.sets.insert(assignment_argument(set));
@@ -72,6 +78,11 @@ int list_cases(const Catalogue& catalogue, const SweepOptions& sweep_opts, const
     return 0;
 }
 
+nlohmann::json load_json(const MachineLoad& load) {
+    return {{"load_average", {load.load_1min, load.load_5min, load.load_15min}},
+            {"cpu_mhz", load.cpu_mhz ? nlohmann::json(*load.cpu_mhz) : nlohmann::json(nullptr)}};
+}
+
 nlohmann::json run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard) {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
@@ -83,11 +94,23 @@ nlohmann::json run_context(const GlInfo& info, const RunOptions& o, const Schedu
                     {"size", o.size},
                     {"settings",
                      {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s},
-                      {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter},
+                      {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter}, {"family", o.family},
                       {"visits", o.visits}, {"aa", o.aa},
                       {"axes", o.axes}, {"sets", o.sets}, {"shard", to_string(shard.shard)}, {"reference", !o.no_reference}}},
-                    {"shard_source", shard.source}});
+                    {"shard_source", shard.source},
+                    {"machine", {{"start", load_json(machine_load())}}}});
     return context;
+}
+
+// Per scene the sweep draws, a hash of its file: compare refuses runs whose scenes differ.
+nlohmann::json scene_file_hashes(const Catalogue& catalogue, const Sweep& sweep) {
+    nlohmann::json hashes = nlohmann::json::object();
+    for (const SweepCase& c : sweep.cases) {
+        const SceneSpec scene = catalogue.scene(c.request.scene);
+        std::ifstream in(scene.file, std::ios::binary);
+        hashes[scene.name] = fmt::format("{:016x}", fnv1a_64(std::string(std::istreambuf_iterator<char>(in), {})));
+    }
+    return hashes;
 }
 
 class ProgressLine {
@@ -135,8 +158,64 @@ void print_accounting(const RunAccounting& a) {
                pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.other_s(), pct(a.other_s()));
 }
 
+// Printed once under the findings: what their columns mean (the report's names).
+constexpr const char* findings_legend =
+    "legend: ratio = time over the baseline's (vs ...), the median of paired blocks with its 95% CI; FASTER or SLOWER: the CI "
+    "excludes 1 and the change is over the floor; SAME: under the floor, the CI within twice it; UNSURE: neither; ref p99 and "
+    "max = error against the float64 reference; stress = the worst `litbench stress` verdict; `--verbose` prints every group's table";
+
+// What a reader must know before trusting the numbers: cases that ran out of
+// time, a machine that was busy or changed speed, and the clock that measured.
+void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer) {
+    std::size_t measured = 0, timed_out = 0;
+    for (const CaseResult& c : results.cases)
+        if (!c.reused) ++measured, timed_out += c.stop_reason == "timed out";
+    if (timed_out > 0)
+        fmt::print("warning: {} of {} measured cases timed out (--timeout {} s) before reaching --max-noise {}: their intervals are wider\n",
+                   timed_out == measured ? "all" : std::to_string(timed_out), measured, o.timeout_s, o.max_noise_text);
+    const nlohmann::json machine = results.context.value("machine", nlohmann::json::object());
+    const double cpus = results.context.value("num_cpus", 1.0);
+    const auto load = [&](const char* when) { return machine.contains(when) ? machine[when]["load_average"][0].get<double>() : 0.0; };
+    const auto mhz = [&](const char* when) {
+        return machine.contains(when) && machine[when]["cpu_mhz"].is_number() ? fmt::format("{:.0f} MHz", machine[when]["cpu_mhz"].get<double>())
+                                                                               : std::string("unknown");
+    };
+    // The run itself adds up to about one CPU's load; more than half the others busy before it started is someone else.
+    if (load("start") > 0.5 * cpus)
+        fmt::print("warning: the machine was busy: load average {:.2f} at the start, {:.2f} at the end, on {} CPUs; CPU clock {} at the start, {} at the end\n",
+                   load("start"), load("end"), cpus, mhz("start"), mhz("end"));
+    if (measured > 0 && !timer.reason.empty()) fmt::print("clock: {} ({})\n", to_string(timer.mode), timer.reason);
+}
+
+void print_findings(const RunResults& results) {
+    for (const Finding& f : results.findings) fmt::print("{}\n", finding_line(f));
+}
+
+// The end of a run: the findings first; the tables only when asked for.
+void print_end(const RunResults& results, const RunOptions& o, const SweepRunner& runner, const std::filesystem::path& out) {
+    if (o.quiet) return print_findings(results);
+    if (o.verbose) {
+        fmt::print("{}", group_tables_markdown(results));
+        print_accounting(runner.accounting());
+        fmt::print("\n");
+    }
+    fmt::print("Findings, one line per family (the report has the details):\n");
+    print_findings(results);
+    fmt::print("{}\n", findings_legend);
+    print_warnings(results, o, runner.timer());
+    const auto reused = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.reused; });
+    if (reused > 0)
+        fmt::print("{} of {} reused (unchanged inputs, from the results cache or --resume; --force measures them again)\n", reused,
+                   results.cases.size());
+    if (const SelfTest aa = self_test(results.cases); aa.pairs > 0)
+        fmt::print("A/A self-test: {} of {} identical pairs called different (95% CI excludes 1), worst |ratio - 1| {:.1f}%\n",
+                   aa.called_different, aa.pairs, 100 * aa.worst);
+    fmt::print("results: {}\n", (out / "results.json").string());
+}
+
 // Every option before any work: a bad one must not wait for the catalogue or the GPU.
 void validate(const RunOptions& o) {
+    if (o.resume && o.out.empty()) throw InputError("--resume needs --out: the folder of the run to continue");
     for (const auto& [name, value] : {std::pair{"--max-noise", o.max_noise}, {"--timeout", o.timeout_s},
                                       {"--sample-ms", o.sample_ms}, {"--cpu-min-time", o.cpu_min_time_s}})
         if (!std::isfinite(value) || value <= 0) throw InputError(fmt::format("{} must be a positive number, got {}", name, value));
@@ -152,12 +231,14 @@ int run(const CommonOptions& common, RunOptions o) {
     context_opts.synchronous_debug_output = false;
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
+    check_family(catalogue, o.family);
+    const auto baselines = baseline_choices(catalogue, o.baselines);
     if (o.list) return list_cases(catalogue, sweep_opts, shard);
     GlContext context(context_opts);
     if (const std::string warning = software_renderer_warning(context.info()); !warning.empty()) fmt::print(stderr, "{}\n", warning);
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
-    if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --axis and --shard");
+    if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --family, --axis and --shard");
 
     const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
     const FileLock folder_lock = lock_results_folder(out, o.wait);
@@ -175,6 +256,7 @@ int run(const CommonOptions& common, RunOptions o) {
     nlohmann::json skipped = nlohmann::json::array();
     for (const auto& s : sweep.skipped) skipped.push_back({{"id", s.id}, {"reason", s.reason}});
     results.context["skipped"] = skipped;
+    results.context["scene_files"] = scene_file_hashes(catalogue, sweep);
 
     RunSettings settings;
     settings.sampling.stopping = {.max_noise = o.max_noise, .min_samples = o.min_samples, .timeout_s = o.timeout_s};
@@ -184,7 +266,7 @@ int run(const CommonOptions& common, RunOptions o) {
     settings.aa_groups = aa_groups;
     settings.cpu_min_time_s = o.cpu_min_time_s;
     settings.reference = !o.no_reference;
-    if (o.images) settings.images = out / "images";
+    if (const auto images = o.images.folder(out)) settings.images = *images;
     settings.cache = o.cache;
     settings.force = o.force;
     SweepRunner runner(context, catalogue, paths, settings);
@@ -205,19 +287,15 @@ int run(const CommonOptions& common, RunOptions o) {
     results.context["self_test"] = self_test_json(aa);
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
                                      {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"timer_check_s", a.timer_check_s}};
+    results.context["machine"]["end"] = load_json(machine_load());
+    add_findings(out, results, catalogue, baselines);
     write_results(out, results);
-    fmt::print("{}", summary_markdown(results));
-    fmt::print("\ntimer: {} ({})\n", to_string(runner.timer().mode), runner.timer().reason);
-    print_accounting(a);
-    if (aa.pairs > 0)
-        fmt::print("A/A self-test: {} of {} identical pairs called different (95% CI excludes 1), worst |ratio - 1| {:.1f}%\n",
-                   aa.called_different, aa.pairs, 100 * aa.worst);
-    fmt::print("results: {}\n", (out / "results.json").string());
+    print_end(results, o, runner, out);
     if (o.no_chart) return 0;
     std::vector<std::string> chart_arguments = {out.string()};
     if (!o.cache.empty()) chart_arguments.insert(chart_arguments.end(), {"--cache", o.cache});  // unchanged charts are copied, not drawn
     const int charted = run_python_script(chart_script(paths), chart_arguments);
-    if (charted == 0) fmt::print("report: {}\n", (out / "report.html").string());
+    if (charted == 0 && !o.quiet) fmt::print("report: {}\n", (out / "report.html").string());
     return charted;
 }
 
@@ -227,6 +305,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand("run", "measure a sweep of variants: GPU timer queries and Google Benchmark, to a precision target");
     auto o = std::make_shared<RunOptions>();
     sub->add_option("--filter", o->filter, "regex on case ids (variant@scene/axis=value...)");
+    sub->add_option("--family", o->family, "only this family's variants (see `litbench list`)");
     sub->add_option("--axis", o->axes,
                     "override an axis (lights, size, tessellation, or a parameter): name=v1,v2, nvbench's name=[start:stop:step] "
                     "(stop included) or name[pow2]=[0:6]");
@@ -262,7 +341,11 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
     sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
     sub->add_flag("--list", o->list, "print the ids of the cases the sweep (or --shard) would measure, and exit; no GL context");
-    sub->add_flag("--images", o->images, "write each case's PNG, EXR and heatmap against the reference into OUT/images/");
+    add_images_option(sub, o->images, "each case's PNG, EXR and heatmap against the reference", "OUT");
+    sub->add_option("--baseline", o->baselines,
+                    "take a family's findings against this variant instead of each group's baseline (one per family, repeatable)");
+    auto* verbose = sub->add_flag("--verbose", o->verbose, "end with every group's table and the time accounting, then the findings");
+    sub->add_flag("--quiet", o->quiet, "end with the findings only, one line per family")->excludes(verbose);
     return {sub, [&common, o] { return run(common, *o); }};
 }
 

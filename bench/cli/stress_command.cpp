@@ -44,22 +44,25 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
     auto* sub = app.add_subcommand(
         "stress", "drive every variant through the stress cases (variants/stress/) and score each against the float64 reference");
     struct Options {
-        std::string filter, cases, out = "results/stress", images;
+        std::string filter, family, cases, out = "results/stress";
+        ImagesOption images;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("--filter", o->filter, "regex on variant ids");
+    sub->add_option("--family", o->family, "only this family's variants (see `litbench list`)");
     sub->add_option("--cases", o->cases, "regex on stress case names");
     sub->add_option("--out", o->out, "folder for stress.json (rewritten after every case)")->capture_default_str();
-    sub->add_option("--images", o->images, "write the image and reference heatmap of every variant that is not robust here");
+    add_images_option(sub, o->images, "the image and reference heatmap of every variant that is not robust", "OUT");
     return {sub, [&common, o] {
                 const DataPaths paths = data_paths(common.data_root);
                 const Catalogue catalogue = load_catalogue(common);
                 const std::vector<StressCase> cases = load_stress_cases(paths, catalogue);
-                StressOptions options{.filter = o->filter, .case_filter = o->cases};
-                if (!o->images.empty()) options.images_dir = o->images;
+                check_family(catalogue, o->family);
+                StressOptions options{.filter = o->filter, .family = o->family, .case_filter = o->cases};
+                options.images_dir = o->images.folder(o->out);
                 // Checked before anything runs: an empty run would replace an earlier stress.json.
                 if (stress_plan(catalogue, cases, options).empty())
-                    throw InputError("no variant and stress case match --filter and --cases");
+                    throw InputError("no variant and stress case match --filter, --family and --cases");
                 GlContext context(context_options(common));
                 const nlohmann::json run_context = stress_context(context.info(), options);
                 const StressReport report =

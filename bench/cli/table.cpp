@@ -9,7 +9,7 @@
 
 namespace litbench::cli {
 
-void Table::print() const {
+void Table::print(std::size_t max_width) const {
     std::vector<std::size_t> widths;
     for (const auto& row : rows_)
         for (std::size_t c = 0; c < row.size(); ++c) {
@@ -20,6 +20,7 @@ void Table::print() const {
         std::string line;
         for (std::size_t c = 0; c < row.size(); ++c)
             line += c + 1 == row.size() ? row[c] : fmt::format("{:<{}}  ", row[c], widths[c]);
+        if (line.size() > max_width) line = line.substr(0, max_width - 3) + "...";
         fmt::print("{}\n", line);
     }
 }

@@ -11,7 +11,8 @@ class Table {
 public:
     explicit Table(std::vector<std::string> header) : rows_{std::move(header)} {}
     void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
-    void print() const;
+    // Lines of at most `max_width` characters: the last column is cut to fit, ending in "...".
+    void print(std::size_t max_width = std::string::npos) const;
 
 private:
     std::vector<std::vector<std::string>> rows_;

@@ -32,15 +32,22 @@ bool CheckReport::pass() const {
     return true;
 }
 
+std::vector<const VariantSpec*> checked_variants(const Catalogue& catalogue, const CheckOptions& options) {
+    const std::regex filter = filter_pattern("--filter", options.filter);
+    std::vector<const VariantSpec*> out;
+    for (const VariantSpec& v : catalogue.variants())
+        if (std::regex_search(v.id, filter) && (options.family.empty() || v.family == options.family)) out.push_back(&v);
+    return out;
+}
+
 CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
                             const CheckOptions& options, const Progress& progress) {
-    const std::regex filter = filter_pattern("--filter", options.filter);
     CheckReport report;
     ReferenceCache references(context, paths);
     std::map<std::pair<std::string, std::string>, Image> images;  // (variant, scene)
 
-    for (const VariantSpec& v : catalogue.variants()) {
-        if (!std::regex_search(v.id, filter)) continue;
+    for (const VariantSpec* checked : checked_variants(catalogue, options)) {
+        const VariantSpec& v = *checked;
         for (const std::string& scene : v.scenes) {
             const PreparedCase prepared = prepare_case(catalogue, paths, context.info().limits,
                                                        {.scene = scene, .variant = v.id, .width = options.width, .height = options.height});

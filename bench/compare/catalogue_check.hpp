@@ -18,6 +18,7 @@ namespace litbench {
 
 struct CheckOptions {
     std::string filter;  // regex on variant ids; empty: all
+    std::string family;  // only this family's variants; empty: all
     int width = 800, height = 600;
     std::optional<std::filesystem::path> images_dir;  // --images: PNG, EXR and heatmaps go here
 };
@@ -42,6 +43,9 @@ struct CheckReport {
 };
 
 using Progress = std::function<void(const std::string& line)>;
+
+// The variants --filter and --family select; InputError for a malformed filter.
+std::vector<const VariantSpec*> checked_variants(const Catalogue& catalogue, const CheckOptions& options);
 
 CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, const DataPaths& paths,
                             const CheckOptions& options, const Progress& progress = {});

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/nearest.hpp"
 
 namespace litbench {
 
@@ -55,8 +56,12 @@ const VariantSpec& Catalogue::variant(const std::string& id) const {
     const auto it = std::ranges::find_if(variants_, [&](const VariantSpec& v) { return v.id == id; });
     if (it != variants_.end()) return *it;
     std::string near;
-    for (const auto& v : variants_)
+    std::vector<std::string> ids;
+    for (const auto& v : variants_) {
+        ids.push_back(v.id);
         if (v.id.find(id) != std::string::npos) near += "\n  " + v.id;
+    }
+    if (const std::string typo = did_you_mean(id, ids); !typo.empty()) throw InputError(fmt::format("unknown variant '{}'{}", id, typo));
     throw InputError(fmt::format("unknown variant '{}'{}", id,
                                  near.empty() ? "; `litbench list` shows the catalogue" : "; did you mean one of:" + near));
 }

@@ -101,12 +101,13 @@ private:
 
 // The variants a case drives: those that run on its base scene and can shade
 // it, plus any it names in `catches` or `holds`.
-std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::regex& pattern) {
+std::vector<const VariantSpec*> stress_variants(const Catalogue& catalogue, const StressCase& c, const std::regex& pattern,
+                                                const std::string& family) {
     std::vector<const VariantSpec*> out;
     for (const VariantSpec& v : catalogue.variants()) {
         const bool named = named_in(c.catches, v.id) || named_in(c.holds, v.id);
         if (!named && !named_in(v.scenes, c.base_scene)) continue;
-        if (!std::regex_search(v.id, pattern) || why_not_applicable(v, c.scene)) continue;
+        if (!std::regex_search(v.id, pattern) || (!family.empty() && v.family != family) || why_not_applicable(v, c.scene)) continue;
         out.push_back(&v);
     }
     return out;
@@ -175,7 +176,7 @@ std::vector<StressPlanEntry> stress_plan(const Catalogue& catalogue, const std::
     std::vector<StressPlanEntry> plan;
     for (const StressCase& c : cases) {
         if (!std::regex_search(c.name, case_pattern)) continue;
-        std::vector<const VariantSpec*> variants = stress_variants(catalogue, c, variant_pattern);
+        std::vector<const VariantSpec*> variants = stress_variants(catalogue, c, variant_pattern, options.family);
         if (!variants.empty()) plan.push_back({&c, std::move(variants)});
     }
     return plan;

@@ -17,6 +17,7 @@ namespace litbench {
 
 struct StressOptions {
     std::string filter;       // regex on variant ids; empty: all
+    std::string family;       // only this family's variants; empty: all
     std::string case_filter;  // regex on case names; empty: all
     std::optional<std::filesystem::path> images_dir;  // --images: images and heatmaps of what is not robust
 };

@@ -97,6 +97,7 @@ Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const Swe
     Sweep sweep;
     for (const VariantSpec& v : catalogue.variants())
         for (const std::string& scene_name : v.scenes) {
+            if (!o.family.empty() && v.family != o.family) continue;
             const SceneSpec scene = catalogue.scene(scene_name);
             for (const auto& point : cartesian(axes_for(catalogue, v, scene, o))) {
                 SweepCase c;

@@ -15,6 +15,7 @@ namespace litbench {
 
 struct SweepOptions {
     std::string filter;                                       // regex on case ids
+    std::string family;                                       // only this family's variants; empty: all
     std::map<std::string, std::vector<std::string>> axes;     // --axis name=v1,v2: replaces the variants' values
     std::map<std::string, std::string> sets;                  // --set name=value: one value for every case
     int width = 800, height = 600;                            // unless a size axis says otherwise
