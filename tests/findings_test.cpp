@@ -12,6 +12,7 @@
 
 using namespace litbench;
 namespace fs = std::filesystem;
+namespace lt = litbench::testing;
 
 namespace {
 
@@ -19,10 +20,10 @@ const fs::path findings_run = fs::path(LITBENCH_TEST_DATA) / "findings-run";
 
 std::vector<Finding> findings_of(const RecommendInputs& inputs) { return recommend(read_results(findings_run), inputs); }
 
-std::vector<const Finding*> rows_of(const std::vector<Finding>& findings, const std::string& family) {
-    std::vector<const Finding*> rows;
+std::vector<Finding> rows_of(const std::vector<Finding>& findings, const std::string& family) {
+    std::vector<Finding> rows;
     for (const Finding& f : findings)
-        if (f.family == family) rows.push_back(&f);
+        if (f.family == family) rows.push_back(f);
     return rows;
 }
 
@@ -32,10 +33,10 @@ bool says(const std::string& text, const std::string& part) { return text.find(p
 
 TEST(Findings, TheFastestAllowedRobustMemberIsRecommendedAndAFasterFragileOneIsPassedOverWithItsReason) {
     const std::vector<StressScore> stress = read_stress_scores(findings_run / "stress.json");
-    const auto findings = findings_of({.variants = &testing::catalogue().variants(), .stress = &stress});
+    const auto findings = findings_of({.variants = &lt::catalogue().variants(), .stress = &stress});
     const auto directional = rows_of(findings, "directional");
     ASSERT_EQ(directional.size(), 1u);
-    const Finding& d = *directional.front();
+    const Finding d = directional.front();
     // separate-point (0.80) is faster but broken at shininess 0 where wmul is robust;
     // separate-directional (0.70) is declared identical but its error is over the tolerance.
     EXPECT_EQ(d.recommended, "directional/branch");
@@ -51,60 +52,60 @@ TEST(Findings, TheFastestAllowedRobustMemberIsRecommendedAndAFasterFragileOneIsP
     EXPECT_TRUE(says(finding_line(d), "directional/branch 0.95 [0.94, 0.96] vs directional/wmul FASTER (floor 2%)")) << finding_line(d);
 
     // Without the stress results the broken variant would have been the answer.
-    const auto unstressed = findings_of({.variants = &testing::catalogue().variants()});
-    EXPECT_EQ(rows_of(unstressed, "directional").front()->recommended, "directional/separate-point");
-    EXPECT_EQ(rows_of(unstressed, "directional").front()->stress, "") << "no stress.json, no stress column";
+    const auto unstressed = findings_of({.variants = &lt::catalogue().variants()});
+    EXPECT_EQ(rows_of(unstressed, "directional").front().recommended, "directional/separate-point");
+    EXPECT_EQ(rows_of(unstressed, "directional").front().stress, "") << "no stress.json, no stress column";
 }
 
 TEST(Findings, TheErrorRuleAndTheStressRuleEachGiveTheirReason) {
     const std::vector<StressScore> stress = read_stress_scores(findings_run / "stress.json");
     // separate-directional's error is what keeps it out: allowed a looser tolerance, it is the answer.
-    std::vector<VariantSpec> loose = testing::catalogue().variants();
+    std::vector<VariantSpec> loose = lt::catalogue().variants();
     for (VariantSpec& v : loose)
         if (v.id == "directional/separate-directional")
             for (Relation& r : v.relations) r.tolerance.max_abs = 1;
-    EXPECT_EQ(rows_of(findings_of({.variants = &loose, .stress = &stress}), "directional").front()->recommended,
+    EXPECT_EQ(rows_of(findings_of({.variants = &loose, .stress = &stress}), "directional").front().recommended,
               "directional/separate-directional");
     // Without it in the run, separate-point is the fastest passed over, for its stress verdict.
     RunResults run = read_results(findings_run);
     std::erase_if(run.cases, [](const CaseResult& c) { return c.variant == "directional/separate-directional"; });
-    const Finding& d = *rows_of(recommend(run, {.variants = &testing::catalogue().variants(), .stress = &stress}), "directional").front();
+    const Finding d = rows_of(recommend(run, {.variants = &lt::catalogue().variants(), .stress = &stress}), "directional").front();
     EXPECT_EQ(d.recommended, "directional/branch");
     EXPECT_EQ(d.passed_over, "directional/separate-point (0.8x) not recommended: broken at shininess-0 where directional/wmul is robust");
 }
 
 TEST(Findings, AMustDifferMemberIsNeverTheAnswer) {
-    const auto findings = findings_of({.variants = &testing::catalogue().variants()});
+    const auto findings = findings_of({.variants = &lt::catalogue().variants()});
     const auto rows = rows_of(findings, "interpolation");
     ASSERT_EQ(rows.size(), 1u);
-    EXPECT_EQ(rows.front()->recommended, "interpolation/perfragment");
-    EXPECT_EQ(rows.front()->verdict, "-");
-    EXPECT_TRUE(says(rows.front()->why, "no allowed member is FASTER")) << rows.front()->why;
-    EXPECT_TRUE(says(rows.front()->passed_over, "interpolation/gouraud (0.6x)")) << rows.front()->passed_over;
-    EXPECT_TRUE(says(rows.front()->passed_over, "must_differ")) << rows.front()->passed_over;
+    EXPECT_EQ(rows.front().recommended, "interpolation/perfragment");
+    EXPECT_EQ(rows.front().verdict, "-");
+    EXPECT_TRUE(says(rows.front().why, "no allowed member is FASTER")) << rows.front().why;
+    EXPECT_TRUE(says(rows.front().passed_over, "interpolation/gouraud (0.6x)")) << rows.front().passed_over;
+    EXPECT_TRUE(says(rows.front().passed_over, "must_differ")) << rows.front().passed_over;
 }
 
 TEST(Findings, OneRowPerStretchOfAxisValuesWithTheSameAnswerInNumericOrder) {
-    const auto rows = rows_of(findings_of({.variants = &testing::catalogue().variants()}), "multilight");
+    const auto rows = rows_of(findings_of({.variants = &lt::catalogue().variants()}), "multilight");
     ASSERT_EQ(rows.size(), 2u);
-    EXPECT_EQ(rows[0]->recommended, "multilight/array") << "ubo at one light is 0.995: UNSURE, no win";
-    EXPECT_EQ(rows[0]->where, "lightfield, lights=1");
-    EXPECT_EQ(rows[1]->recommended, "multilight/ubo");
-    EXPECT_EQ(rows[1]->where, "lightfield, lights=8, 32") << "8 before 32, as numbers";
-    EXPECT_EQ(rows[1]->groups.size(), 2u);
-    EXPECT_DOUBLE_EQ(rows[1]->ratio, 0.90) << "the weakest claim of the stretch is shown";
-    EXPECT_DOUBLE_EQ(rows[1]->ratio_min, 0.85);
+    EXPECT_EQ(rows[0].recommended, "multilight/array") << "ubo at one light is 0.995 [0.965, 1.025]: SAME, no win";
+    EXPECT_EQ(rows[0].where, "lightfield, lights=1");
+    EXPECT_EQ(rows[1].recommended, "multilight/ubo");
+    EXPECT_EQ(rows[1].where, "lightfield, lights=8, 32") << "8 before 32, as numbers";
+    EXPECT_EQ(rows[1].groups.size(), 2u);
+    EXPECT_DOUBLE_EQ(rows[1].ratio, 0.90) << "the weakest claim of the stretch is shown";
+    EXPECT_DOUBLE_EQ(rows[1].ratio_min, 0.85);
     // ssbo-windowed-culled is the largest win but shades with windowed attenuation: nothing relates it to array.
-    EXPECT_TRUE(says(rows[1]->passed_over, "multilight/ssbo-windowed-culled (0.36x) not recommended: no declared relation to multilight/array"))
-        << rows[1]->passed_over;
+    EXPECT_TRUE(says(rows[1].passed_over, "multilight/ssbo-windowed-culled (0.36x) not recommended: no declared relation to multilight/array"))
+        << rows[1].passed_over;
 }
 
 TEST(Findings, AnotherBaselineOnRequestAnswersCulledAgainstNotCulled) {
-    const auto rows = rows_of(findings_of({.variants = &testing::catalogue().variants(),
+    const auto rows = rows_of(findings_of({.variants = &lt::catalogue().variants(),
                                            .baselines = {{"multilight", "multilight/ssbo-windowed"}}}),
                               "multilight");
     ASSERT_EQ(rows.size(), 3u) << "lights=1 and 8 have no ssbo-windowed: they keep array";
-    const Finding& culled = *rows[2];
+    const Finding culled = rows[2];
     EXPECT_EQ(culled.where, "lightfield, lights=32");
     EXPECT_EQ(culled.against, "multilight/ssbo-windowed");
     EXPECT_EQ(culled.recommended, "multilight/ssbo-windowed-culled");
@@ -112,7 +113,7 @@ TEST(Findings, AnotherBaselineOnRequestAnswersCulledAgainstNotCulled) {
     EXPECT_NEAR(culled.ratio, 0.72, 1e-9);
     EXPECT_NEAR(culled.ratio_low, 0.72, 1e-9);
     EXPECT_EQ(culled.verdict, "FASTER");
-    EXPECT_EQ(rows[1]->recommended, "multilight/ubo");
+    EXPECT_EQ(rows[1].recommended, "multilight/ubo");
 }
 
 TEST(Findings, MemberRatioRecoversTheTrueRatioOfTwoNonBaselineMembers) {
@@ -136,8 +137,8 @@ TEST(Findings, MemberRatioRecoversTheTrueRatioOfTwoNonBaselineMembers) {
 TEST(Findings, SurviveResultsJsonAndOlderFilesReadWithout) {
     RunResults run = read_results(findings_run);
     EXPECT_TRUE(run.findings.empty());
-    run.findings = recommend(run, {.variants = &testing::catalogue().variants()});
-    const fs::path folder = testing::temporary_folder("findings-round-trip");
+    run.findings = recommend(run, {.variants = &lt::catalogue().variants()});
+    const fs::path folder = lt::temporary_folder("findings-round-trip");
     write_results(folder, run);
     const RunResults back = read_results(folder);
     ASSERT_EQ(back.findings.size(), run.findings.size());

@@ -148,7 +148,7 @@ TEST(Report, TheFindingsTableIsTheFirstScreenOneRowPerFamily) {
     // And the screenshot a reader would see: 1400x900, as the window was.
     const fs::path png = folder.parent_path() / "first-screen.png";
     ASSERT_EQ(chromium(folder / "report.html", "--screenshot=" + png.string()).exit_code, 0);
-    const auto input = OIIO::ImageInput::open(png.string());
+    const auto input = OIIO_NAMESPACE::ImageInput::open(png.string());
     ASSERT_TRUE(input) << png;
     EXPECT_EQ(input->spec().width, 1400);
     EXPECT_EQ(input->spec().height, 900);
@@ -156,7 +156,7 @@ TEST(Report, TheFindingsTableIsTheFirstScreenOneRowPerFamily) {
 
 TEST(Report, EveryNumberInTheReportIsFormatted) {
     const fs::path folder = charted_small_run("formatted");
-    std::string text = std::regex_replace(read_text(folder / "report.html"), std::regex("<style>[^]*?</style>|<script>[^]*?</script>"), "");
+    std::string text = std::regex_replace(read_text(folder / "report.html"), std::regex("<style>[\\s\\S]*?</style>|<script>[\\s\\S]*?</script>"), "");
     text = std::regex_replace(text, std::regex("<[^>]*>"), " ");  // attributes hold file names, not numbers a reader reads
     EXPECT_EQ(text.find("None"), std::string::npos);
     std::smatch m;

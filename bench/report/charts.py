@@ -945,7 +945,7 @@ def case_images(folder, case):
         figures.append(f'<figure class="frame"><img src="{href(folder, frame)}" alt="{e(case.id)}"><figcaption>image</figcaption></figure>')
     for h in heatmaps:
         figures.append(f'<figure class="frame"><img src="{href(folder, h)}" alt="{e(case.id)} heatmap">'
-                       f"<figcaption>|image − reference|, full scale {e(heat_scale(h, stem))}</figcaption></figure>")
+                       f"<figcaption>|image − reference|, full scale {num(float(heat_scale(h, stem)))}</figcaption></figure>")
     if not figures:
         return ""
     return f'<div class="case"><div>{"".join(figures)}</div><p>{e(case.id)}</p></div>'
