@@ -257,7 +257,7 @@ TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {
         EXPECT_EQ(again.cases[i].measured_at, first.cases[i].measured_at) << "a reused number keeps when it was measured";
         EXPECT_EQ(again.cases[i].samples_ns, first.cases[i].samples_ns);
     }
-    EXPECT_NE(second.output.find("(reused)"), std::string::npos) << second.output;
+    EXPECT_NE(second.output.find("2 of 2 reused"), std::string::npos) << second.output;
     ASSERT_EQ(lt::run_litbench(args + (folder / "forced").string() + " --force").exit_code, 0);
     for (const auto& c : read_results(folder / "forced").cases) EXPECT_FALSE(c.reused) << c.id;
 }

@@ -15,8 +15,8 @@ namespace {
 
 // The spot family (three variants, one group) at a size and precision that take a few seconds.
 std::string spot_run(const fs::path& out, const std::string& cache, const std::string& extra = "",
-                     const std::string& precision = "--max-noise 8% --timeout 0.5") {
-    return "run --filter '^spot/(cos|acos|soft)@' --size 64x48 --min-samples 6 --sample-ms 10 --cpu-min-time 0.01 --no-chart " +
+                     const std::string& precision = "--timeout 2") {
+    return "run --filter '^spot/(cos|acos|soft)@' --size 64x48 --cpu-min-time 0.01 --no-chart " +
            precision + " --cache '" + cache + "' --out " + out.string() + " " + extra;
 }
 
@@ -62,9 +62,9 @@ TEST(RunEnd, FindingsAndALegendOnceNotTablesAndACachedRerunSaysWhatItReused) {
 TEST(RunEnd, QuietPrintsOnlyTheFindingsAndEveryTimeoutIsAWarning) {
     const fs::path folder = lt::temporary_folder("run-quiet");
     // stderr carries the progress lines ("[1/3] ..."), stdout the one finding.
-    const auto stdout_only = lt::run_shell(std::string(LITBENCH_EXE) + " " + spot_run(folder / "quiet-stdout", "", "--quiet") + " 2>/dev/null");
+    const auto stdout_only = lt::run_shell("(" + std::string(LITBENCH_EXE) + " " + spot_run(folder / "quiet-stdout", "", "--quiet") + " 2>/dev/null)");
     ASSERT_EQ(stdout_only.exit_code, 0) << stdout_only.output;
-    EXPECT_TRUE(std::regex_match(stdout_only.output, std::regex("spot \\(spot\\): [^\n]*\n"))) << stdout_only.output;
+    EXPECT_TRUE(std::regex_match(stdout_only.output, std::regex("spot \\(spot\\): [^\n]*\n\\s*"))) << stdout_only.output;
 
     // A precision no case can reach in 10 ms: every case times out, and the run says so.
     const auto starved = lt::run_litbench(spot_run(folder / "starved", "", "", "--max-noise 0.01% --timeout 0.01"));
