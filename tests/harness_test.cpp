@@ -124,10 +124,10 @@ TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     EXPECT_THROW(from_json(nlohmann::json::array(), "x"), InputError);
 }
 
-// The acceptance run: files written, summary printed, Google Benchmark's compare.py loads it.
+// The acceptance run: files written, the tables printed (--verbose), Google Benchmark's compare.py loads it.
 TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto out = lt::temporary_folder("run-directional");
-    const auto result = lt::run_litbench("run --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
+    const auto result = lt::run_litbench("run --verbose --filter '^directional/(branch|wmul)@directional' --max-noise 0.02 --size 200x150 "
                                          "--cpu-min-time 0.01 --no-chart --cache '' --out " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     for (const char* f : {"results.json", "samples.csv", "summary.md"}) EXPECT_TRUE(fs::exists(out / f)) << f;
@@ -261,7 +261,7 @@ TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {
         EXPECT_EQ(again.cases[i].measured_at, first.cases[i].measured_at) << "a reused number keeps when it was measured";
         EXPECT_EQ(again.cases[i].samples_ns, first.cases[i].samples_ns);
     }
-    EXPECT_NE(second.output.find("(reused)"), std::string::npos) << second.output;
+    EXPECT_NE(second.output.find("2 of 2 reused"), std::string::npos) << second.output;
     ASSERT_EQ(lt::run_litbench(args + (folder / "forced").string() + " --force").exit_code, 0);
     for (const auto& c : read_results(folder / "forced").cases) EXPECT_FALSE(c.reused) << c.id;
 }
