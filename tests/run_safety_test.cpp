@@ -10,6 +10,7 @@
 
 #include <fmt/core.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "core/error.hpp"
 #include "core/folder_lock.hpp"
@@ -39,6 +40,20 @@ TEST(FileLock, OneHolderAtATimeAndTheHolderIsNamed) {
     EXPECT_FALSE(FileLock::acquire(file, false)) << "a moved-from lock releases nothing";
     { FileLock gone = std::move(moved); }
     EXPECT_TRUE(FileLock::acquire(file, false)) << "destroying the holder releases it";
+}
+
+// Found as a second user: root's device lock in /tmp, mode 0644, made every
+// other user's run exit 2 ("cannot open lock file: Permission denied").
+TEST(FileLock, TheLockFileIsWritableByEveryUserWhateverTheUmask) {
+    const fs::path file = lt::temporary_folder("lock-mode") / "device.lock";
+    const mode_t old = ::umask(022);
+    { ASSERT_TRUE(FileLock::acquire(file, false)); }
+    ::umask(old);
+    EXPECT_EQ(fs::status(file).permissions() & fs::perms::all,
+              fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read | fs::perms::group_write | fs::perms::others_read |
+                  fs::perms::others_write);
+    fs::permissions(file, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);  // as an older litbench left it
+    EXPECT_TRUE(FileLock::acquire(file, false)) << "a read-only lock file still locks (root reads it anyway; users by flock on O_RDONLY)";
 }
 
 TEST(FileLock, ABusyResultsFolderIsAnInputErrorNamingThePid) {

@@ -1,6 +1,7 @@
 #include "core/folder_lock.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/file.h>
 #include <unistd.h>
 
@@ -18,8 +19,15 @@
 namespace litbench {
 
 std::optional<FileLock> FileLock::acquire(const std::filesystem::path& file, bool wait) {
-    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // A device's lock lives in the shared temporary folder, and another user's
+    // run must be able to take it after this one: the file is left writable
+    // by all (a lock holds no data). One made read-only by an older litbench
+    // still locks: flock needs no write access; only the holder's pid is lost.
+    int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    const bool writable = fd >= 0;
+    if (!writable && errno == EACCES) fd = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) throw InputError(fmt::format("{}: cannot open lock file: {}", file.string(), std::strerror(errno)));
+    if (writable) ::fchmod(fd, 0666);  // past the umask; fails harmlessly on another user's file
     FileLock lock(fd);
     int taken = 0;
     do taken = ::flock(fd, LOCK_EX | (wait ? 0 : LOCK_NB));
@@ -30,6 +38,7 @@ std::optional<FileLock> FileLock::acquire(const std::filesystem::path& file, boo
     }
     // Who holds it, for the next run's message.
     const std::string pid = std::to_string(::getpid()) + "\n";
+    if (!writable) return lock;
     if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size()))
         throw InputError(fmt::format("{}: cannot write lock file: {}", file.string(), std::strerror(errno)));
     return lock;
