@@ -110,11 +110,8 @@ void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* bas
 // than the 8-bit colour map can show.
 void write_reference_heatmap(const std::filesystem::path& folder, const std::string& id, const Image& image,
                              const ReferenceImage& reference, double max_abs) {
-    Image as_float = image;
-    for (std::size_t p = 0; p < reference.rgb.size() / 3; ++p)
-        for (std::size_t c = 0; c < 3; ++c) as_float.pixels[p * 4 + c] = static_cast<float>(reference.rgb[p * 3 + c]);
     const double scale = std::isfinite(max_abs) && max_abs > 0 ? max_abs : 1.0;
-    write_heatmap(folder / fmt::format("{}.heat-{:.1e}.png", case_file_stem(id), scale), image, as_float, scale);
+    write_heatmap(folder / fmt::format("{}.heat-{:.1e}.png", case_file_stem(id), scale), image, to_image(reference), scale);
 }
 
 }  // namespace
