@@ -93,3 +93,68 @@ TEST(CompareBasis, RunsThatBatchedACaseDifferentlyGiveNoVerdict) {
         EXPECT_NE(c.caveat.find("1 vs 2"), std::string::npos) << c.caveat;
     }
 }
+
+namespace {
+
+// One run of `cases` members of one group, each ratio to the baseline
+// measured in 3 visits of 8 blocks: every visit off by its own few per cent
+// (code placement, layout), every block noisy on top. `slow` is the true
+// ratio of the first member; the others are 1.
+RunResults clustered_run(std::size_t cases, double slow, std::mt19937& random) {
+    std::normal_distribution<double> visit_effect(0.0, 0.02), block_noise(0.0, 0.03);
+    RunResults r;
+    r.context = {{"anchor", {{"hash", "a"}, {"median_ns", 5e6}}}};
+    CaseResult base;
+    base.id = base.baseline = "f/base@s", base.source_hash = "b";
+    for (int v = 0; v < 3; ++v)
+        for (int i = 0; i < 8; ++i) base.anchor_blocks.push_back(2 * std::exp(block_noise(random))), base.block_visits.push_back(v);
+    r.cases.push_back(base);
+    for (std::size_t k = 0; k < cases; ++k) {
+        CaseResult c;
+        c.id = "f/m" + std::to_string(k) + "@s", c.baseline = base.id, c.source_hash = "m";
+        for (int v = 0; v < 3; ++v) {
+            const double visit = visit_effect(random);
+            for (int i = 0; i < 8; ++i) {
+                c.ratio_blocks.push_back((k == 0 ? slow : 1.0) * std::exp(visit + block_noise(random)));
+                c.block_visits.push_back(v);
+            }
+        }
+        c.anchor_blocks = c.ratio_blocks;
+        r.cases.push_back(c);
+    }
+    return r;
+}
+
+struct GateRate {
+    int family = 0, case_by_case = 0, first_slower = 0;
+};
+
+GateRate gate_rate(int compares, std::size_t cases, double slow) {
+    std::mt19937 random(7);
+    GateRate rate;
+    for (int i = 0; i < compares; ++i) {
+        const RunResults before = clustered_run(cases, 1.0, random), after = clustered_run(cases, slow, random);
+        const RunComparison cmp = compare_runs(before, after, {});
+        rate.family += gate_fails(cmp, Gate::family);
+        rate.case_by_case += gate_fails(cmp, Gate::case_by_case);
+        rate.first_slower += find(cmp, "f/m0@s").verdict == Verdict::slower;
+    }
+    return rate;
+}
+
+}  // namespace
+
+// Identical builds, 40 cases a compare: a gate at 95% per case fails many
+// compares on chance alone (a third and more); the family gate about 5% of them.
+TEST(CompareGate, IdenticalBuildsFailTheFamilyGateAtMostAboutFivePercentOfTheTime) {
+    const GateRate rate = gate_rate(30, 40, 1.0);
+    EXPECT_LE(rate.family, 3) << "of 30 compares; case by case: " << rate.case_by_case;
+    EXPECT_GE(rate.case_by_case, 7) << "of 30 compares: the simulated noise is too small to test the correction; family " << rate.family;
+}
+
+// The correction costs some power, not much: a real 12% slowdown in one case of 40 (visits 2% apart) still fails the gate.
+TEST(CompareGate, ARealSlowdownStillFailsTheFamilyGate) {
+    const GateRate rate = gate_rate(20, 40, 1.12);
+    EXPECT_GE(rate.first_slower, 19) << "of 20 compares";
+    EXPECT_GE(rate.family, 18) << "of 20 compares; case by case " << rate.case_by_case;
+}

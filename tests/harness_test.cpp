@@ -150,6 +150,10 @@ TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto ours = lt::run_litbench("compare " + out.string() + " " + out.string());
     EXPECT_EQ(ours.exit_code, 0) << ours.output;
     EXPECT_EQ(ours.output.find("SLOWER"), std::string::npos) << ours.output;
+    EXPECT_NE(ours.output.find("gate: no case called faster or slower: exit 0"), std::string::npos) << ours.output;
+    const auto bad_gate = lt::run_litbench("compare --gate strict " + out.string() + " " + out.string());
+    EXPECT_EQ(bad_gate.exit_code, 2) << bad_gate.output;
+    EXPECT_NE(bad_gate.output.find("--gate"), std::string::npos) << bad_gate.output;
 }
 
 // Paired rounds over visits, with the anchor and an A/A copy: every member of

@@ -212,3 +212,40 @@ TEST(Statistics, MedianRatioAgreesWithScipyBootstrap) {
 TEST(Statistics, MedianRatioRejectsAZeroDenominator) {
     EXPECT_THROW(median_ratio(planted, std::vector<double>{0, 0, 1}), InputError);
 }
+
+// The p-value and the interval are one test: the 95% interval excludes 1
+// exactly when p < 0.05, but where quantile interpolation and the p-value's
+// discreteness differ at the boundary.
+TEST(ClusteredRatioPValue, AgreesWithTheInterval) {
+    std::mt19937 random(11);
+    std::normal_distribution<double> noise(0.0, 0.04);
+    int disagreements = 0, excluded = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const double shift = 0.0004 * trial;  // 0 to 8%: from clearly one to clearly not
+        Clusters a(3), b(3);
+        for (int v = 0; v < 3; ++v)
+            for (int i = 0; i < 10; ++i) {
+                a[v].push_back(std::exp(shift + noise(random)));
+                b[v].push_back(std::exp(noise(random)));
+            }
+        const Ratio r = clustered_median_ratio(a, b);
+        const double p = clustered_ratio_p_value(a, b, 2000);
+        const bool outside = r.ci.low > 1 || r.ci.high < 1;
+        excluded += outside;
+        if (outside != (p < 0.05)) {
+            ++disagreements;
+            EXPECT_NEAR(p, 0.05, 0.01) << "trial " << trial;
+        }
+    }
+    EXPECT_LE(disagreements, 4);
+    EXPECT_GT(excluded, 40);
+    EXPECT_LT(excluded, 190);
+}
+
+TEST(ClusteredRatioPValue, ResolvesSmallerValuesWithMoreResamples) {
+    Clusters a{{1.10, 1.11, 1.12, 1.09, 1.10, 1.11}, {1.10, 1.12, 1.11, 1.10, 1.09, 1.11}};
+    Clusters b{{1.00, 1.01, 0.99, 1.00, 1.01, 1.00}, {1.00, 0.99, 1.01, 1.00, 1.00, 1.01}};
+    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, b, 999), 2.0 / 1000);
+    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, b, 99999), 2.0 / 100000);
+    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, a, 999), 1.0);
+}

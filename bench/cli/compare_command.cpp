@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -63,12 +64,34 @@ void print_machine_movement(const RunComparison& cmp) {
                cmp.anchors_match ? "" : "; the anchors differ, so no verdict used them");
 }
 
+// Why the exit status is what it is: the 95% calls, and which of them hold for the comparison as a whole.
+void print_gate(const RunComparison& cmp, Gate gate) {
+    std::vector<std::string> called, held;
+    for (const auto& c : cmp.common) {
+        if (c.verdict != Verdict::slower && c.verdict != Verdict::faster) continue;
+        called.push_back(fmt::format("{} {}", c.id, to_string(c.verdict)));
+        if (c.holds) held.push_back(fmt::format("{} {} (p {:.2g})", c.id, to_string(c.verdict), c.family_p));
+    }
+    const bool fails = gate_fails(cmp, gate);
+    if (called.empty()) {
+        fmt::print("gate: no case called faster or slower: exit 0\n");
+    } else if (gate == Gate::case_by_case) {
+        fmt::print("gate (case by case): {} of {} cases called faster or slower at 95%: exit {}\n", called.size(), cmp.common.size(),
+                   fails ? 1 : 0);
+    } else {
+        fmt::print("gate: {} of {} cases called faster or slower at 95% each; over all {} (Holm), {}: exit {}\n", called.size(),
+                   cmp.common.size(), cmp.common.size(), held.empty() ? "none holds" : fmt::format("{} hold: {}", held.size(), fmt::join(held, ", ")),
+                   fails ? 1 : 0);
+    }
+}
+
 void write_comparison_json(const std::string& path, const RunComparison& cmp, const std::string& before, const std::string& after) {
     nlohmann::json benchmarks = nlohmann::json::array();
     for (const auto& c : cmp.common)
         benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
                               {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
-                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"caveat", c.caveat}});
+                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"family_p", c.family_p},
+                              {"holds", c.holds}, {"caveat", c.caveat}});
     const nlohmann::json j = {{"before", results_folder(before).string()},
                               {"after", results_folder(after).string()},
                               {"benchmarks", benchmarks},
@@ -89,7 +112,7 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
 }  // namespace
 
 Command add_compare(CLI::App& app, const CommonOptions& common) {
-    auto* sub = app.add_subcommand("compare", "compare two runs benchmark by benchmark; exit 1 when anything is SLOWER");
+    auto* sub = app.add_subcommand("compare", "compare two runs benchmark by benchmark; exit 1 when a case is SLOWER beyond chance over all the cases (see --gate)");
     struct Options {
         std::string before, after;
         CompareSettings settings;
@@ -104,6 +127,11 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                     "smallest relative change worth a verdict on the anchor or on absolute time, which carry the machine's own "
                     "movement between runs")
         ->capture_default_str();
+    sub->add_option("--gate", o->settings.gate,
+                    "what exit 1 means: family = a SLOWER case that holds over all the cases compared (Holm's correction, "
+                    "so identical builds fail at most 5% of compares however many cases); case = any SLOWER case at 95% alone")
+        ->transform(CLI::CheckedTransformer(std::map<std::string, Gate>{{"family", Gate::family}, {"case", Gate::case_by_case}}))
+        ->default_str("family");
     sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
     sub->add_flag("--allow-different", o->allow_different,
                   "compare runs whose size, scene files, device, driver or settings differ (refused otherwise), listing the differences");
@@ -114,12 +142,10 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 const RunComparison cmp = compare_runs(before, after, o->settings);
                 if (cmp.common.empty()) throw InputError("the two runs share no benchmark");
                 Table table({"benchmark", "before ms", "after ms", "basis", "ratio", "95% CI", "U-test p", "verdict"});
-                bool slower = false;
                 for (const auto& c : cmp.common) {
                     table.add({c.id, fmt::format("{:.3f}", c.before_ns * 1e-6), fmt::format("{:.3f}", c.after_ns * 1e-6), to_string(c.basis),
                                fmt::format("{:.3f}", c.ratio.value), fmt::format("[{:.3f}, {:.3f}]", c.ratio.ci.low, c.ratio.ci.high),
                                fmt::format("{:.3g}", c.test.p_value), to_string(c.verdict)});
-                    slower |= c.verdict == Verdict::slower;
                 }
                 table.print();
                 print_machine_movement(cmp);
@@ -128,7 +154,8 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 print_only_in(o->before, cmp.only_before);
                 print_only_in(o->after, cmp.only_after);
                 if (!o->json.empty()) write_comparison_json(o->json, cmp, o->before, o->after);
-                const int verdict = slower ? 1 : 0;
+                print_gate(cmp, o->settings.gate);
+                const int verdict = gate_fails(cmp, o->settings.gate) ? 1 : 0;
                 return o->chart ? std::max(verdict, chart_comparison(common, o->before, o->after, cmp)) : verdict;
             }};
 }

@@ -322,26 +322,58 @@ Estimate clustered_median(const Clusters& clusters, double confidence) {
     return {estimate, widened_for_clusters(percentile_interval(medians, confidence), estimate, clusters.size())};
 }
 
-Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence) {
-    check_clusters(a, "median ratio");
-    check_clusters(b, "median ratio");
-    check_confidence(confidence, "median ratio");
-    const double b_median = cluster_weighted_median(b);
-    if (b_median == 0.0) throw InputError("median ratio: the second set's median is 0");
-    const double estimate = cluster_weighted_median(a) / b_median;
-    const std::size_t least = median_ci_min_samples(confidence);
-    if (pooled(a).size() < least || pooled(b).size() < least)
-        return Ratio{.value = estimate, .ci = {0.0, std::numeric_limits<double>::infinity()}};
+namespace {
+
+// `resamples` two-level replicates of the ratio of a's median to b's, from the fixed seed.
+std::vector<double> ratio_replicates(const Clusters& a, const Clusters& b, int resamples) {
     std::mt19937_64 random = bootstrap_random();
     ClusterResampler resample_a(a), resample_b(b);
-    std::vector<double> ratios(bootstrap_resamples);
+    std::vector<double> ratios(static_cast<std::size_t>(resamples));
     for (double& r : ratios) {
         // Two statements: within one expression the order of the draws would be the compiler's.
         const double numerator = resample_a(random);
         r = numerator / resample_b(random);
     }
+    return ratios;
+}
+
+bool has_ratio_interval(const Clusters& a, const Clusters& b, double confidence) {
+    const std::size_t least = median_ci_min_samples(confidence);
+    return pooled(a).size() >= least && pooled(b).size() >= least;
+}
+
+double checked_ratio(const Clusters& a, const Clusters& b) {
+    check_clusters(a, "median ratio");
+    check_clusters(b, "median ratio");
+    const double b_median = cluster_weighted_median(b);
+    if (b_median == 0.0) throw InputError("median ratio: the second set's median is 0");
+    return cluster_weighted_median(a) / b_median;
+}
+
+}  // namespace
+
+Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence) {
+    const double estimate = checked_ratio(a, b);
+    check_confidence(confidence, "median ratio");
+    if (!has_ratio_interval(a, b, confidence)) return Ratio{.value = estimate, .ci = {0.0, std::numeric_limits<double>::infinity()}};
+    std::vector<double> ratios = ratio_replicates(a, b, bootstrap_resamples);
     return Ratio{.value = estimate,
                  .ci = widened_for_clusters(percentile_interval(ratios, confidence), estimate, std::min(a.size(), b.size()))};
+}
+
+// The widened interval's lower end is e - (e - q) * w for the replicates'
+// quantile q, so it clears 1 exactly when q > e - (e - 1) / w: the p-value is
+// twice the share of replicates at or beyond that point (the upper end likewise).
+double clustered_ratio_p_value(const Clusters& a, const Clusters& b, int resamples) {
+    const double estimate = checked_ratio(a, b);
+    if (resamples < 1) throw InputError(fmt::format("median ratio: {} resamples", resamples));
+    if (!has_ratio_interval(a, b, 0.95) || estimate == 1.0) return 1.0;
+    const std::size_t k = std::min(a.size(), b.size());
+    const double widen = k < 2 ? 1.0 : std::sqrt(static_cast<double>(k) / static_cast<double>(k - 1));
+    const double point = estimate - (estimate - 1.0) / widen;
+    const std::vector<double> ratios = ratio_replicates(a, b, resamples);
+    const auto beyond = std::count_if(ratios.begin(), ratios.end(), [&](double r) { return estimate > 1 ? r <= point : r >= point; });
+    return std::min(1.0, 2.0 * static_cast<double>(beyond + 1) / static_cast<double>(resamples + 1));
 }
 
 Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence) {

@@ -125,6 +125,13 @@ Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
 // few values for an interval.
 Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence = 0.95);
 
+// The two-sided p-value of "the ratio is 1" that goes with that interval:
+// the smallest 1 - confidence at which it excludes 1, from `resamples`
+// bootstrap replicates (so never below 2 / (resamples + 1): a test of many
+// cases at once needs more of them than one interval does). 1 where there
+// is no interval.
+double clustered_ratio_p_value(const Clusters& a, const Clusters& b, int resamples);
+
 // Two-sided Mann-Whitney U test, normal approximation with tie and continuity
 // corrections; matches scipy.stats.mannwhitneyu(a, b, method="asymptotic",
 // use_continuity=True): u is U of a (the number of pairs with a > b, ties

@@ -7,6 +7,8 @@
 
 #include <fmt/core.h>
 
+#include "core/parallel.hpp"
+
 namespace litbench {
 
 const char* to_string(Verdict verdict) {
@@ -66,6 +68,35 @@ Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, 
     return Basis::time;
 }
 
+constexpr double family_alpha = 0.05;
+
+struct SeriesPair {
+    Clusters after, before;
+};
+
+// Holm's step-down over every compared case: the i-th smallest p-value
+// (from 0) holds at alpha / (m - i), and the first that fails ends it. Only
+// FASTER and SLOWER cases can hold; the others are above 5% already, which
+// no step reaches past. Their p-values need resamples to resolve alpha / m:
+// 20 replicates below it.
+void hold_family_wise(std::vector<BenchmarkComparison>& cases, const std::vector<SeriesPair>& series) {
+    std::vector<std::size_t> called;
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        if (cases[i].verdict == Verdict::faster || cases[i].verdict == Verdict::slower) called.push_back(i);
+    const double m = static_cast<double>(cases.size());
+    const int resamples = static_cast<int>(std::ceil(20 * m / family_alpha));
+    run_in_parallel(called.size(), [&](std::size_t k) {
+        const std::size_t i = called[k];
+        cases[i].family_p = clustered_ratio_p_value(series[i].after, series[i].before, resamples);
+    });
+    std::ranges::sort(called, {}, [&](std::size_t i) { return cases[i].family_p; });
+    for (std::size_t step = 0; step < called.size(); ++step) {
+        BenchmarkComparison& c = cases[called[step]];
+        if (c.family_p > family_alpha / (m - static_cast<double>(step))) break;
+        c.holds = true;
+    }
+}
+
 }  // namespace
 
 Clusters series(const CaseResult& c, Basis basis) {
@@ -108,6 +139,7 @@ std::vector<RunDifference> run_differences(const RunResults& before, const RunRe
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings) {
     const RunView earlier(before), later(after);
     RunComparison out;
+    std::vector<SeriesPair> calls;  // each common case's series, after and before
     out.anchor_before_ns = anchor_median(before);
     out.anchor_after_ns = anchor_median(after);
     out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
@@ -130,10 +162,18 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
             cmp.verdict = Verdict::unsure;
         }
         out.common.push_back(cmp);
+        calls.push_back({a_series, b_series});
     }
     for (const auto& c : before.cases)
         if (!later.find(c.id)) out.only_before.push_back(c.id);
+    hold_family_wise(out.common, calls);
     return out;
+}
+
+bool gate_fails(const RunComparison& cmp, Gate gate) {
+    return std::ranges::any_of(cmp.common, [&](const BenchmarkComparison& c) {
+        return c.verdict == Verdict::slower && (gate == Gate::case_by_case || c.holds);
+    });
 }
 
 }  // namespace litbench

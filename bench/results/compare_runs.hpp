@@ -29,7 +29,18 @@ const char* to_string(Verdict verdict);
 enum class Basis { baseline, anchor, time };
 const char* to_string(Basis basis);
 
+// What compare's exit status answers. Each verdict is a 95% call about its
+// own case; a gate over m cases at 95% each would fail identical code on
+// about 5% of m by chance alone (0.8% of 128 cases, one a compare, was
+// measured on back-to-back runs of one build here). So by default the gate
+// asks one question of the whole comparison, with Holm's step-down
+// correction over the m cases (Holm, "A simple sequentially rejective
+// multiple test procedure", 1979): it fails at most 5% of comparisons of
+// identical builds, however many cases they hold.
+enum class Gate { family, case_by_case };
+
 struct CompareSettings {
+    Gate gate = Gate::family;
     double effect_floor = 0.02;  // changes under 2% are never FASTER or SLOWER
     // The same for verdicts on the anchor or on absolute time, which carry how
     // the machine moved between the runs, which no single run can measure:
@@ -45,6 +56,11 @@ struct BenchmarkComparison {
     RankTest test;
     Basis basis = Basis::time;
     Verdict verdict = Verdict::unsure;
+    // For a FASTER or SLOWER verdict: its bootstrap p-value, resolved finely
+    // enough for the correction, and whether it holds for the comparison as
+    // a whole (Holm). 1 and false for the other verdicts.
+    double family_p = 1;
+    bool holds = false;
     // Why no FASTER or SLOWER could be given whatever the numbers: the runs
     // batched the case differently (frames per sample), which moves
     // per-frame times on a driver that overlaps consecutive frames.
@@ -73,6 +89,9 @@ struct RunDifference {
 std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after);
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);
+// Whether the comparison fails its gate: a SLOWER case that holds (family)
+// or any SLOWER case (case_by_case).
+bool gate_fails(const RunComparison& cmp, Gate gate);
 Verdict judge(const Ratio& ratio, const CompareSettings& settings);
 
 }  // namespace litbench
