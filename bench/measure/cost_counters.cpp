@@ -1,6 +1,9 @@
 #include "measure/cost_counters.hpp"
 
+#include <algorithm>
 #include <chrono>
+
+#include "core/parallel.hpp"
 
 #include "draw/shader_clock.hpp"
 #include "draw/variant_mix.hpp"
@@ -18,16 +21,28 @@ void timed(double& seconds, Work work) {
 }  // namespace
 
 CostCounters::CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock)
-    : context_(&context), catalogue_(&catalogue), paths_(&paths), shader_clock_(shader_clock), mixes_(OfflineTools::found_at_build()) {}
+    : context_(&context), catalogue_(&catalogue), paths_(&paths), shader_clock_(shader_clock) {}
+
+void CostCounters::count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds) {
+    timed(seconds.static_mix_s, [&] {
+        std::vector<const VariantSpec*> missing;
+        for (const VariantSpec* v : variants)
+            if (!variant_mixes_.contains(v->id) && std::ranges::find(missing, v) == missing.end()) missing.push_back(v);
+        std::vector<std::optional<ProgramMix>> mixes(missing.size());
+        // One InstructionMixes each: its memo is not shared between threads.
+        run_in_parallel(missing.size(), [&](std::size_t i) {
+            InstructionMixes own(OfflineTools::found_at_build());
+            mixes[i] = variant_mix(own, *catalogue_, *paths_, *missing[i]);
+        });
+        for (std::size_t i = 0; i < missing.size(); ++i) variant_mixes_.emplace(missing[i]->id, std::move(mixes[i]));
+    });
+}
 
 void CostCounters::count(CaseRenderer& renderer, const GBuffer& coverage, CaseResult& r, CountingSeconds& seconds) {
     timed(seconds.pipeline_s, [&] { record_pipeline_counts(*context_, renderer, coverage, r); });
-    timed(seconds.static_mix_s, [&] {
-        const VariantSpec& variant = *renderer.prepared().variant;
-        auto it = variant_mixes_.find(variant.id);
-        if (it == variant_mixes_.end()) it = variant_mixes_.emplace(variant.id, variant_mix(mixes_, *catalogue_, *paths_, variant)).first;
-        r.instruction_mix = it->second;
-    });
+    const VariantSpec& variant = *renderer.prepared().variant;
+    count_mixes({&variant}, seconds);  // a no-op for the variants counted before measuring
+    r.instruction_mix = variant_mixes_.at(variant.id);
     if (shader_clock_)
         timed(seconds.clock_s, [&] { r.clock_ticks_per_fragment = clocked_ticks_per_fragment(*context_, renderer.prepared()).value_or(0); });
 }

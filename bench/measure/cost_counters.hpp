@@ -6,6 +6,7 @@
 // few tenths of a second) and, when asked, the shader clock of an
 // instrumented build (draw/shader_clock.hpp).
 #include <map>
+#include <vector>
 
 #include "measure/pipeline_statistics.hpp"
 #include "program/instruction_mix.hpp"
@@ -21,6 +22,10 @@ struct CountingSeconds {
 class CostCounters {
 public:
     CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock);
+    // The static mixes of `variants`, counted before anything is measured,
+    // on every core: their offline compiles were 5% of the main job's run
+    // when each waited its turn inside the counting phase.
+    void count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds);
     // Fills `result`'s counts; its median_ns must be final (the derived costs divide it).
     void count(CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result, CountingSeconds& seconds);
 
@@ -29,7 +34,6 @@ private:
     const Catalogue* catalogue_;
     const DataPaths* paths_;
     bool shader_clock_;
-    InstructionMixes mixes_;
     std::map<std::string, std::optional<ProgramMix>> variant_mixes_;  // by variant id
 };
 

@@ -214,9 +214,9 @@ double fenced_frame_ns(const CaseRenderer& renderer) {
 
 std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings& settings) {
     std::vector<double> frame_ns;
+    const double max_s = std::min(settings.warmup_max_s, visit_stopping(settings).timeout_s / 4);
     const auto start = steady::now();
-    while (!warmed_up(frame_ns) && static_cast<int>(frame_ns.size()) < settings.warmup_max_batches &&
-           seconds_since(start) < settings.warmup_max_s)
+    while (!warmed_up(frame_ns) && static_cast<int>(frame_ns.size()) < settings.warmup_max_batches && seconds_since(start) < max_s)
         frame_ns.push_back(fenced_frame_ns(renderer));
     return frame_ns;
 }

@@ -32,7 +32,12 @@ struct SamplingSettings {
     // queries stay small against the batch.
     double sample_target_s = 0.001;
     // Warm-up caps: the paired rounds' medians shrug off a slow first block,
-    // so warming up need not chase every last first-use cost.
+    // so warming up need not chase every last first-use cost. The time cap
+    // is also at most a quarter of what one visit may measure: on a 235 ms
+    // frame (64 lights on llvmpipe) three warm-up frames cost as much as the
+    // main job's whole visit, and warm-up was 5% of its run. (On llvmpipe
+    // the first full frame after the renderer's first one is no slower than
+    // the next: sweep_runner.cpp.)
     double warmup_max_s = 0.5;
     int warmup_max_batches = 10;
     std::uint32_t seed = 1;  // the shuffle: reproducible orders

@@ -427,6 +427,11 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         groups.push_back(std::move(g));
     }
 
+    std::vector<const VariantSpec*> variants;
+    for (const Group& g : groups)
+        for (const GroupMember& m : g.members) variants.push_back(m.prepared->variant);
+    counters_->count_mixes(variants, accounting_.counting);
+
     // Progress counts member visits: every visit of every member is one step.
     const auto visits = static_cast<std::size_t>(std::max(1, settings_.sampling.visits));
     std::size_t steps = finished * visits;
