@@ -275,20 +275,23 @@ int run(const CommonOptions& common, RunOptions o) {
     settings.shader_clock = o.shader_clock;
     SweepRunner runner(context, catalogue, paths, settings);
     const ProgressLine progress;
-    std::optional<std::chrono::steady_clock::time_point> last_snapshot;
+    using steady = std::chrono::steady_clock;
+    std::optional<steady::time_point> next_snapshot;
     runner.run(sweep, results,
                {.progress = progress,
                 .group_finished = [&](const RunResults& so_far) {
-                    // For --resume after a crash; written at most every few
-                    // seconds, as each costs more as the results grow.
-                    const auto now = std::chrono::steady_clock::now();
-                    if (last_snapshot && now - *last_snapshot < std::chrono::seconds(5)) return;
-                    last_snapshot = now;
+                    // For --resume after a crash. Each costs more as the
+                    // results grow (0.4 s at the end of the main job's run),
+                    // so the next waits 100 times as long as this one took
+                    // (and at least 5 s): snapshots stay under 1% of the run.
+                    const auto start = steady::now();
+                    if (next_snapshot && start < *next_snapshot) return;
                     RunResults snapshot = so_far;
                     snapshot.context["timer"] = timer_json(runner.timer());
                     snapshot.context["anchor"] = anchor_json(runner.anchor());
                     snapshot.context["self_test"] = self_test_json(self_test(snapshot.cases));
-                    write_results(out, snapshot);
+                    write_results_json(out, snapshot);
+                    next_snapshot = steady::now() + std::max<steady::duration>(std::chrono::seconds(5), 100 * (steady::now() - start));
                 }});
     const RunAccounting& a = runner.accounting();
     results.context["timer"] = timer_json(runner.timer());

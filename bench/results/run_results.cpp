@@ -317,8 +317,12 @@ std::string samples_csv(const RunResults& results) {
 
 }  // namespace
 
-void write_results(const std::filesystem::path& folder, const RunResults& results) {
+void write_results_json(const std::filesystem::path& folder, const RunResults& results) {
     write_text(folder / "results.json", to_json(results).dump(1));
+}
+
+void write_results(const std::filesystem::path& folder, const RunResults& results) {
+    write_results_json(folder, results);
     write_text(folder / "samples.csv", samples_csv(results));
     write_text(folder / "summary.md", summary_markdown(results));
 }

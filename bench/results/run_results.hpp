@@ -98,6 +98,10 @@ RunResults read_results(const std::filesystem::path& file_or_folder);
 
 // results.json, samples.csv and summary.md, each written atomically.
 void write_results(const std::filesystem::path& folder, const RunResults& results);
+// results.json alone, which is all --resume reads: the snapshot a run keeps
+// while measuring (samples.csv and summary.md tripled its cost, 4 s of the
+// main job's run).
+void write_results_json(const std::filesystem::path& folder, const RunResults& results);
 
 // summary.md: the findings, then group_tables_markdown().
 std::string summary_markdown(const RunResults& results);
