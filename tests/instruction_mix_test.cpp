@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
 #include "draw/variant_mix.hpp"
 #include "test_support.hpp"
 
@@ -96,5 +97,23 @@ TEST(InstructionMix, ListJsonGivesEveryVariantOfAFamilyItsMix) {
         ASSERT_TRUE(v["instruction_mix"].is_object()) << v["id"];
         EXPECT_GT(v["instruction_mix"]["fragment"]["instructions"].get<int>(), 0) << v["id"];
         EXPECT_GT(v["instruction_mix"]["fragment"]["transcendental"].get<int>(), 0) << v["id"];
+    }
+}
+
+// One glslangValidator compiles both stages; a stage that does not compile
+// still names the files it was assembled from and carries the compiler's log.
+TEST(InstructionMix, AStageThatDoesNotCompileOfflineNamesItsFilesAndTheLog) {
+    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
+    const PreparedCase prepared = prepare_case(lt::catalogue(), lt::data(), gl43_minimum_limits, {.variant = "spot/cos"});
+    ProgramSources broken = prepared.sources;
+    broken.fragment.text += "\nvoid not_glsl( {\n";
+    try {
+        program_mix(OfflineTools::found_at_build(), broken);
+        FAIL() << "a broken fragment stage compiled";
+    } catch (const InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("glslangValidator failed on the program assembled from"), std::string::npos) << message;
+        EXPECT_NE(message.find(prepared.sources.fragment.files.at(0).filename().string()), std::string::npos) << message;
+        EXPECT_NE(message.find("program.frag"), std::string::npos) << "the compiler's log names the stage\n" << message;
     }
 }

@@ -16,7 +16,8 @@ extern char** environ;
 
 namespace litbench {
 
-int run_program(const std::filesystem::path& program, const std::vector<std::string>& arguments, const std::filesystem::path& log) {
+int run_program(const std::filesystem::path& program, const std::vector<std::string>& arguments, const std::filesystem::path& log,
+                const std::filesystem::path& working_folder) {
     std::vector<std::string> words = {program.string()};
     words.insert(words.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
@@ -26,6 +27,8 @@ int run_program(const std::filesystem::path& program, const std::vector<std::str
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+    // After the log is open: a relative log path means this process's folder.
+    if (!working_folder.empty()) posix_spawn_file_actions_addchdir_np(&actions, working_folder.c_str());
     pid_t child = 0;
     const int error = posix_spawn(&child, words.front().c_str(), &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);

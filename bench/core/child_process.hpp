@@ -7,8 +7,11 @@
 
 namespace litbench {
 
-// The child's exit code; std::runtime_error when it cannot start or dies of a signal.
-int run_program(const std::filesystem::path& program, const std::vector<std::string>& arguments, const std::filesystem::path& log);
+// The child's exit code; std::runtime_error when it cannot start or dies of
+// a signal. It runs in `working_folder` when one is given (tools that name
+// their outputs themselves write there), else in this process's.
+int run_program(const std::filesystem::path& program, const std::vector<std::string>& arguments, const std::filesystem::path& log,
+                const std::filesystem::path& working_folder = {});
 
 // A fresh folder under the system's temporary one, removed with its contents on destruction.
 class TemporaryFolder {

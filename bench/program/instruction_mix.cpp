@@ -124,24 +124,34 @@ std::string read_file(const std::filesystem::path& file) {
     return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void run_tool(const std::filesystem::path& tool, const std::vector<std::string>& arguments, const std::filesystem::path& log,
-              const std::string& what) {
-    if (run_program(tool, arguments, log) != 0)
+void run_tool(const std::filesystem::path& tool, const std::vector<std::string>& arguments, const std::filesystem::path& folder,
+              const std::string& log_name, const std::string& what) {
+    const std::filesystem::path log = folder / log_name;
+    if (run_program(tool, arguments, log, folder) != 0)
         throw InputError(fmt::format("{} failed on {}:\n{}", tool.filename().string(), what, read_file(log)));
+}
+
+std::string first_file(const AssembledSource& source) { return source.files.empty() ? "?" : source.files[0].string(); }
+
+// Both stages in one glslangValidator: most of its 0.12 s a call is starting
+// up and building its built-in symbol tables, not compiling (half the static
+// mix's time in a run). Named by their extensions, it writes vert.spv and
+// frag.spv into the folder it runs in.
+void compile_offline(const OfflineTools& tools, const ProgramSources& sources, const std::filesystem::path& folder) {
+    std::ofstream(folder / "program.vert", std::ios::binary) << sources.vertex.text;
+    std::ofstream(folder / "program.frag", std::ios::binary) << sources.fragment.text;
+    const std::string what = fmt::format("the program assembled from {} and {}", first_file(sources.vertex), first_file(sources.fragment));
+    // OpenGL semantics (default-block uniforms allowed), locations and bindings filled in as a driver would.
+    run_tool(tools.glslang, {"-G", "--target-env", "opengl", "--auto-map-locations", "--auto-map-bindings", "program.vert", "program.frag"},
+             folder, "glslang.log", what);
 }
 
 InstructionMix stage_mix(const OfflineTools& tools, const AssembledSource& source, const std::string& stage,
                          const std::filesystem::path& folder) {
-    const auto path = [&](const char* extension) { return (folder / (stage + extension)).string(); };
-    std::ofstream(path(".glsl"), std::ios::binary) << source.text;
-    const std::string what = fmt::format("the {} stage assembled from {}", stage, source.files.empty() ? "?" : source.files[0].string());
-    // OpenGL semantics (default-block uniforms allowed), locations and bindings filled in as a driver would.
-    run_tool(tools.glslang, {"-G", "--target-env", "opengl", "-S", stage, "--auto-map-locations", "--auto-map-bindings", "-o",
-                             path(".spv"), path(".glsl")},
-             path(".log"), what);
-    run_tool(tools.spirv_opt, {"-O", path(".spv"), "-o", path(".opt.spv")}, path(".log"), what);
-    run_tool(tools.spirv_dis, {"--no-color", path(".opt.spv"), "-o", path(".dis")}, path(".log"), what);
-    return count_instruction_mix(read_file(path(".dis")));
+    const std::string what = fmt::format("the {} stage assembled from {}", stage, first_file(source));
+    run_tool(tools.spirv_opt, {"-O", stage + ".spv", "-o", stage + ".opt.spv"}, folder, stage + ".log", what);
+    run_tool(tools.spirv_dis, {"--no-color", stage + ".opt.spv", "-o", stage + ".dis"}, folder, stage + ".log", what);
+    return count_instruction_mix(read_file(folder / (stage + ".dis")));
 }
 
 }  // namespace
@@ -149,7 +159,8 @@ InstructionMix stage_mix(const OfflineTools& tools, const AssembledSource& sourc
 ProgramMix program_mix(const OfflineTools& tools, const ProgramSources& sources) {
     if (const auto why = tools.unavailable()) throw std::runtime_error(*why);
     const TemporaryFolder folder("litbench-spirv");
-    // The two stages' tools run side by side: most of their time is starting up.
+    compile_offline(tools, sources, folder.path());
+    // The two stages' optimiser and disassembler run side by side: most of their time is starting up.
     auto vertex = std::async(std::launch::async, [&] { return stage_mix(tools, sources.vertex, "vert", folder.path()); });
     const InstructionMix fragment = stage_mix(tools, sources.fragment, "frag", folder.path());
     return {vertex.get(), fragment};
