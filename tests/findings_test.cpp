@@ -2,7 +2,11 @@
 // fixed run (tests/data/findings-run, results.json and stress.json written by
 // hand with ratios chosen to exercise each rule) and the shipped catalogue's
 // relations.
+#include <fstream>
 #include <random>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
@@ -151,4 +155,32 @@ TEST(Findings, AxisValuesSortAsNumbers) {
     EXPECT_FALSE(axis_value_less("32", "8"));
     EXPECT_TRUE(axis_value_less("32x24", "128x96"));
     EXPECT_TRUE(axis_value_less("eye", "world")) << "text without numbers sorts as text";
+}
+
+// The same answer over two scenes and one axis is one short line of the
+// findings table, not a list of every group: it must fit the first screen.
+TEST(Findings, TheSameAnswerOverScenesWithTheSameAxisValuesIsOneShortPlace) {
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(findings_run / "results.json"));
+    nlohmann::json benchmarks = nlohmann::json::array();
+    for (const auto& b : j["benchmarks"]) {
+        benchmarks.push_back(b);
+        if (b["group"] != "interpolation@gouraud/tessellation=8") continue;
+        for (const auto& [scene, tessellation] : {std::pair{"gouraud", "16"}, {"perfragment", "8"}, {"perfragment", "16"}}) {
+            nlohmann::json copy = b;
+            const std::string place = fmt::format("@{}/tessellation={}", scene, tessellation);
+            for (const char* key : {"run_name", "name", "baseline", "group"}) {
+                std::string text = copy[key];
+                text.replace(text.find("@gouraud/tessellation=8"), std::string("@gouraud/tessellation=8").size(), place);
+                copy[key] = text;
+            }
+            copy["scene"] = scene, copy["axes"]["tessellation"] = tessellation;
+            benchmarks.push_back(copy);
+        }
+    }
+    j["benchmarks"] = benchmarks;
+    const auto rows = rows_of(recommend(from_json(j, "findings-run with four interpolation groups"), {.variants = &lt::catalogue().variants()}),
+                              "interpolation");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows.front().where, "gouraud and perfragment, tessellation=8, 16");
+    EXPECT_EQ(rows.front().groups.size(), 4u);
 }

@@ -730,9 +730,11 @@ figure.frame img { width: 192px; image-rendering: pixelated; border: 1px solid #
 .case p { font-size: 0.85em; margin: 0; font-weight: bold; }
 figcaption { font-size: 0.8em; max-width: 60em; }
 h1 { font-size: 1.3em; margin: 0 0 0.3em; }
-#findings { font-size: 0.8em; }
-#findings td, #findings th { padding: 0.15em 0.4em; }
-#findings td:nth-last-child(-n+2) { max-width: 22em; }
+h2 { margin: 0.6em 0 0.4em; }
+#findings { font-size: 0.8em; line-height: 1.2; }
+#findings td, #findings th { padding: 0.1em 0.4em; }
+#findings td.num { white-space: nowrap; }
+#findings td:nth-last-child(-n+2) { max-width: 24em; }
 p.legend, p.self-test { font-size: 0.85em; margin: 0.3em 0; }
 .grid { display: flex; flex-wrap: wrap; }
 """
@@ -846,7 +848,7 @@ def finding_cells(f):
     if not f["recommended"]:
         return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
     same = f["recommended"] == f["against"]
-    ratio = "1 (the baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
+    ratio = "1 (baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
     if not same and len(f["groups"]) > 1 and f["ratio_min"] != f["ratio_max"]:
         ratio += f"<br><small>{num(f['ratio_min'])} to {num(f['ratio_max'])} over {len(f['groups'])} groups</small>"
     verdict = "–" if same else f"<strong>{e(f['verdict'])}</strong> <small>(floor {num(100 * f['floor'])}%)</small>"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <set>
 
@@ -192,29 +193,43 @@ std::string group_place(const GroupAnswer& g) {
     return text;
 }
 
-// "lightfield, lights=8, 32, 64" when the groups differ in one axis, else each group's place.
-std::string place_of(const std::vector<const GroupAnswer*>& groups) {
+// The one axis whose value differs between the groups (scenes aside), when
+// they all have the same axes and only one differs; empty otherwise.
+std::string varying_axis(const std::vector<const GroupAnswer*>& groups) {
     const GroupAnswer& first = *groups.front();
     std::set<std::string> varying;
-    bool same_frame = true;
     for (const GroupAnswer* g : groups) {
-        same_frame &= g->scene == first.scene && g->axes.size() == first.axes.size();
+        if (g->axes.size() != first.axes.size()) return "";
         for (const auto& [axis, value] : g->axes)
-            if (!first.axes.contains(axis)) same_frame = false;
+            if (!first.axes.contains(axis)) return "";
             else if (first.axes.at(axis) != value) varying.insert(axis);
     }
-    if (groups.size() == 1 || !same_frame || varying.size() != 1) {
+    return varying.size() == 1 ? *varying.begin() : "";
+}
+
+// "lightfield, lights=8, 32, 64" when the groups differ in one axis, and
+// "gouraud and perfragment, tessellation=8, 16, 32" when each scene has the
+// same values of it; else each group's place. (One line of the findings
+// table, which must fit the report's first screen.)
+std::string place_of(const std::vector<const GroupAnswer*>& groups) {
+    const std::string axis = groups.size() > 1 ? varying_axis(groups) : "";
+    std::vector<std::string> scenes;
+    std::map<std::string, std::vector<std::string>> values;  // by scene
+    if (!axis.empty())
+        for (const GroupAnswer* g : groups) {
+            if (!values.contains(g->scene)) scenes.push_back(g->scene);
+            values[g->scene].push_back(g->axes.at(axis));
+        }
+    const bool same_values = !axis.empty() && std::ranges::all_of(values, [&](const auto& v) { return v.second == values.begin()->second; });
+    if (!same_values) {
         std::vector<std::string> places;
         for (const GroupAnswer* g : groups) places.push_back(group_place(*g));
         return fmt::format("{}", fmt::join(places, "; "));
     }
-    const std::string& axis = *varying.begin();
-    std::string text = first.scene;
-    for (const auto& [name, value] : first.axes)
+    std::string text = fmt::format("{}", fmt::join(scenes, " and "));
+    for (const auto& [name, value] : groups.front()->axes)
         if (name != axis) text += fmt::format(", {}={}", name, value);
-    std::vector<std::string> values;
-    for (const GroupAnswer* g : groups) values.push_back(g->axes.at(axis));
-    return text + fmt::format(", {}={}", axis, fmt::join(values, ", "));
+    return text + fmt::format(", {}={}", axis, fmt::join(values.begin()->second, ", "));
 }
 
 std::string recommended_of(const GroupAnswer& g) { return g.recommended ? g.recommended->c->variant : ""; }
