@@ -190,3 +190,42 @@ TEST(ClusteredMedian, AVisitWithManySamplesWeighsAsMuchAsAnyOther) {
     EXPECT_EQ(cluster_weighted_median(equal), median(pooled(equal))) << "equal clusters: the plain median";
     EXPECT_EQ(cluster_weighted_median({{1, 2, 3}}), 2.0);
 }
+
+// An interruption in one batch of a pair leaves the block's ratio alone.
+TEST(PairedRatio, AnInterruptedBatchDoesNotMoveItsBlock) {
+    EXPECT_DOUBLE_EQ(block_ratio(1.0, 1.6, 1.0, 1.0), 1.0);
+    EXPECT_DOUBLE_EQ(block_ratio(1.05, 1.05, 1.6, 1.0), 1.05);
+    EXPECT_DOUBLE_EQ(block_ratio(1.6, 1.6, 1.0, 1.0), 1.6) << "both batches interrupted: the block says so";
+}
+
+// A machine that interrupts a fifth of the batches, each by half again (what
+// the 2-core build machine does to 7-9 ms frames): identical code's block
+// ratios spread less than half as much as with the sum of each pair's
+// batches, and the paired interval still covers 1 at its nominal rate.
+TEST(PairedRatio, InterruptionsSpreadTheBlocksOfIdenticalCodeLessThanTheSumsDid) {
+    std::mt19937 random(3);
+    std::bernoulli_distribution interrupted(0.2);
+    std::lognormal_distribution<double> jitter(0.0, 0.01);
+    const auto batch = [&] { return 8e6 * jitter(random) * (interrupted(random) ? 1.5 : 1.0); };
+    const auto spread = [](std::vector<double> ratios) {
+        for (double& r : ratios) r = std::log(r);
+        const double m = median(ratios);
+        for (double& r : ratios) r = std::abs(r - m);
+        return median(ratios);
+    };
+    int different = 0;
+    std::vector<double> faster_spreads, sum_spreads;
+    for (int run = 0; run < 200; ++run) {
+        std::vector<double> faster, sums;
+        for (int block = 0; block < 20; ++block) {
+            const double a1 = batch(), b1 = batch(), b2 = batch(), a2 = batch();  // ABBA
+            faster.push_back(block_ratio(a1, a2, b1, b2));
+            sums.push_back((a1 + a2) / (b1 + b2));
+        }
+        faster_spreads.push_back(spread(faster));
+        sum_spreads.push_back(spread(sums));
+        different += !covers(clustered_median({faster}).ci, 1.0);
+    }
+    EXPECT_LT(median(faster_spreads), 0.5 * median(sum_spreads));
+    EXPECT_LE(different, 14) << "of 200 runs";
+}

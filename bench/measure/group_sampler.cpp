@@ -69,6 +69,10 @@ StoppingSettings visit_stopping(const SamplingSettings& settings) {
             .timeout_s = s.timeout_s / visits};
 }
 
+double block_ratio(double member_first, double member_second, double reference_first, double reference_second) {
+    return std::min(member_first, member_second) / std::min(reference_first, reference_second);
+}
+
 BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& reference) {
     assert(member.ns_per_frame.size() == reference.ns_per_frame.size());
     BlockRatios out;
@@ -79,7 +83,7 @@ BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& refer
             ++i;
             continue;
         }
-        out.ratios.push_back((a[i] + a[i + 1]) / (b[i] + b[i + 1]));
+        out.ratios.push_back(block_ratio(a[i], a[i + 1], b[i], b[i + 1]));
         out.visit_of.push_back(member.visit_of[i]);
         i += 2;
     }
@@ -188,7 +192,7 @@ std::vector<double> GroupSampler::steering_values(std::size_t i, std::size_t fir
     const auto& x = samples_.members[i].ns_per_frame;
     if (compared_ == 1 || i == baseline_ || i >= compared_) return {x[first], x[first + 1]};
     const auto& b = samples_.members[baseline_].ns_per_frame;
-    return {(x[first] + x[first + 1]) / (b[first] + b[first + 1])};
+    return {block_ratio(x[first], x[first + 1], b[first], b[first + 1])};
 }
 
 bool warmed_up(const std::vector<double>& frame_ns) {

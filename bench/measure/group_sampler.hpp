@@ -3,9 +3,9 @@
 // one batch of every member; two rounds make a block, the second in the
 // reverse order of the first (ABBA), each block's order shuffled, so no member
 // is always first or always after the same neighbour. A member's ratio to the
-// baseline is the median of its per-block ratios (sum of its two batches over
-// the baseline's two, milliseconds apart), so drift slower than a block
-// cancels. The group stops together: no member ever samples alone.
+// baseline is the median of its per-block ratios (the faster of its two
+// batches over the faster of the baseline's two, milliseconds apart: see
+// block_ratio), so drift slower than a block cancels. The group stops together: no member ever samples alone.
 //
 // A group is measured in one or more visits spread over the run; each visit
 // gets freshly allocated renderers (buffers, targets), warms them up, and
@@ -65,6 +65,18 @@ struct GroupSamples {
     std::vector<MemberSamples> members;
     std::vector<StopDecision> visit_decisions;
 };
+
+// One block's ratio of a member to a reference member, from each one's two
+// batches (rounds 2k and 2k+1, ABBA): the faster batch of one over the faster
+// of the other. Interruptions are what makes a batch slow on a shared
+// machine: on the 2-core build machine 15 to 25% of 7-9 ms frames took
+// 50 to 140% longer (a rasterizer thread preempted), and with the sum of the
+// two batches most blocks held one, so block ratios of identical code spread
+// by 7.3% (median over 60 A/A copies); with the faster batch of each, 3.8%,
+// and the worst copy's median went from 4.9% to 2.4% off. Drift between two
+// rounds milliseconds apart is negligible, so pairing still cancels the
+// machine's drift over a run.
+double block_ratio(double member_first, double member_second, double reference_first, double reference_second);
 
 // Per-block ratios of a member to a reference member, with the visit of each
 // block: rounds 2k and 2k+1 of a visit form block k; an odd last round is left out.
