@@ -5,7 +5,8 @@
 // is always first or always after the same neighbour. A member's ratio to the
 // baseline is the median of its per-block ratios (the faster of its two
 // batches over the faster of the baseline's two, milliseconds apart: see
-// block_ratio), so drift slower than a block cancels. The group stops together: no member ever samples alone.
+// block_ratio), so drift slower than a block cancels. The group stops
+// together: no member ever samples alone.
 //
 // A group is measured in one or more visits spread over the run; each visit
 // gets freshly allocated renderers (buffers, targets), warms them up, and

@@ -268,10 +268,14 @@ Interval percentile_interval(std::vector<double>& resampled, double confidence) 
 // mean by (K - 1) / K; with the few visits a run affords (3 in the main
 // job) that left A/A copies called different about twice as often as the
 // confidence allows. The interval is widened about the estimate to undo it.
-Interval widened_for_clusters(Interval ci, double estimate, std::size_t clusters) {
-    if (clusters < 2) return ci;
+double cluster_widening(std::size_t clusters) {
+    if (clusters < 2) return 1.0;
     const double k = static_cast<double>(clusters);
-    const double widen = std::sqrt(k / (k - 1.0));
+    return std::sqrt(k / (k - 1.0));
+}
+
+Interval widened_for_clusters(Interval ci, double estimate, std::size_t clusters) {
+    const double widen = cluster_widening(clusters);
     return {.low = estimate - (estimate - ci.low) * widen, .high = estimate + (ci.high - estimate) * widen};
 }
 
@@ -368,9 +372,7 @@ double clustered_ratio_p_value(const Clusters& a, const Clusters& b, int resampl
     const double estimate = checked_ratio(a, b);
     if (resamples < 1) throw InputError(fmt::format("median ratio: {} resamples", resamples));
     if (!has_ratio_interval(a, b, 0.95) || estimate == 1.0) return 1.0;
-    const std::size_t k = std::min(a.size(), b.size());
-    const double widen = k < 2 ? 1.0 : std::sqrt(static_cast<double>(k) / static_cast<double>(k - 1));
-    const double point = estimate - (estimate - 1.0) / widen;
+    const double point = estimate - (estimate - 1.0) / cluster_widening(std::min(a.size(), b.size()));
     const std::vector<double> ratios = ratio_replicates(a, b, resamples);
     const auto beyond = std::count_if(ratios.begin(), ratios.end(), [&](double r) { return estimate > 1 ? r <= point : r >= point; });
     return std::min(1.0, 2.0 * static_cast<double>(beyond + 1) / static_cast<double>(resamples + 1));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <utility>
 
 #include <fmt/core.h>
 
@@ -151,7 +152,7 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         }
         BenchmarkComparison cmp{.id = c.id, .before_ns = b->median_ns, .after_ns = c.median_ns};
         cmp.basis = basis_of(*b, c, earlier, later, out.anchors_match);
-        const Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
+        Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         CompareSettings on_basis = settings;
@@ -162,7 +163,7 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
             cmp.verdict = Verdict::unsure;
         }
         out.common.push_back(cmp);
-        calls.push_back({a_series, b_series});
+        calls.push_back({std::move(a_series), std::move(b_series)});
     }
     for (const auto& c : before.cases)
         if (!later.find(c.id)) out.only_before.push_back(c.id);
