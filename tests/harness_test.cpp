@@ -4,12 +4,16 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <map>
 #include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
 
+#include "compare/image_diff.hpp"
 #include "core/error.hpp"
+#include "core/file_stem.hpp"
+#include "image/image.hpp"
 #include "measure/timer_mode.hpp"
 #include "results/compare_runs.hpp"
 #include "results/result_cache.hpp"
@@ -201,6 +205,26 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     EXPECT_EQ(same.exit_code, 0) << same.output;
     EXPECT_NE(same.output.find("\"basis\": \"baseline\""), std::string::npos) << same.output;
     EXPECT_NE(same.output.find("\"basis\": \"anchor\""), std::string::npos) << same.output;
+}
+
+// The members of a group draw into one shared target, and each is scored on
+// its own frame: per-vertex Gouraud is far from the per-fragment reference,
+// per-fragment shading is not, and their images differ.
+TEST(Run, MembersSharingATargetAreEachScoredOnTheirOwnFrame) {
+    const auto out = lt::temporary_folder("run-shared-target");
+    const auto result = lt::run_litbench("run --filter '^interpolation/(gouraud|perfragment)@gouraud' --set tessellation=8 "
+                                         "--max-noise 0.05 --size 160x120 --timeout 0.3 --cpu-min-time 0.01 --no-chart "
+                                         "--images --cache '' --out " + out.string());
+    ASSERT_EQ(result.exit_code, 0) << result.output;
+    const RunResults r = read_results(out);
+    ASSERT_EQ(r.cases.size(), 2u);
+    std::map<std::string, const CaseResult*> by_variant;
+    for (const auto& c : r.cases) by_variant[c.variant] = &c;
+    ASSERT_TRUE(by_variant.contains("interpolation/gouraud") && by_variant.contains("interpolation/perfragment"));
+    EXPECT_LT(by_variant["interpolation/perfragment"]->ref_max_abs, 1e-3);
+    EXPECT_GT(by_variant["interpolation/gouraud"]->ref_max_abs, 0.05);
+    const auto image = [&](const CaseResult& c) { return read_image(out / "images" / (case_file_stem(c.id) + ".exr")); };
+    EXPECT_GT(diff_images(image(*by_variant["interpolation/gouraud"]), image(*by_variant["interpolation/perfragment"]), 0).max_abs, 0.05);
 }
 
 // Kill a run after its first group is written, then resume it.

@@ -53,21 +53,28 @@ PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, co
     return p;
 }
 
-CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs)
-    : context_(&context), prepared_(&prepared), target_(prepared.request.width, prepared.request.height) {
-    target_.bind();
+CaseBuffers allocate_buffers(const PreparedCase& prepared) {
+    return {.target = std::make_shared<const RenderTarget>(prepared.request.width, prepared.request.height),
+            .meshes = upload_meshes(prepared.scene)};
+}
+
+CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs, CaseBuffers buffers)
+    : context_(&context), prepared_(&prepared), buffers_(buffers.target ? std::move(buffers) : allocate_buffers(prepared)) {
+    buffers_.target->bind();
     auto program = programs ? programs->get(prepared.sources) : std::make_shared<const ShaderProgram>(prepared.sources);
-    renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits);
+    renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits,
+                                                buffers_.meshes);
 }
 
 void CaseRenderer::draw_batch(int frames) const {
-    target_.bind();
+    buffers_.target->bind();
     for (int i = 0; i < frames; ++i) renderer_->draw_frame();
 }
 
 void CaseRenderer::draw_first() const {
-    target_.bind();
-    glScissor(target_.width() / 2, target_.height() / 2, 1, 1);
+    const RenderTarget& target = *buffers_.target;
+    target.bind();
+    glScissor(target.width() / 2, target.height() / 2, 1, 1);
     glEnable(GL_SCISSOR_TEST);
     renderer_->draw_frame();
     glDisable(GL_SCISSOR_TEST);
@@ -75,7 +82,7 @@ void CaseRenderer::draw_first() const {
 }
 
 Image CaseRenderer::read() const {
-    Image image = target_.read();
+    Image image = buffers_.target->read();
     context_->throw_pending_errors(
         fmt::format("drawing scene '{}' with variant '{}'", prepared_->request.scene, prepared_->request.variant));
     return image;

@@ -45,10 +45,21 @@ PreparedCase prepare_case(const Catalogue& catalogue, const DataPaths& paths, co
 PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, const DataPaths& paths, const GlLimits& limits,
                           RenderCase request);
 
+// What a case draws into and from. The members of a group share one set per
+// visit, so that where the target and the meshes lie in memory is common to
+// every member and cancels in their ratios (docs/driver-behaviour.md).
+struct CaseBuffers {
+    std::shared_ptr<const RenderTarget> target;
+    std::shared_ptr<const SceneMeshes> meshes;
+};
+
+CaseBuffers allocate_buffers(const PreparedCase& prepared);
+
 class CaseRenderer {
 public:
     // With a cache, a program whose sources were compiled before is reused.
-    CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs = nullptr);
+    // Without `buffers`, the renderer allocates its own.
+    CaseRenderer(GlContext& context, const PreparedCase& prepared, ProgramCache* programs = nullptr, CaseBuffers buffers = {});
     void draw_frame() const { renderer_->draw_frame(); }
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;
@@ -60,12 +71,14 @@ public:
     int draws_per_frame() const { return renderer_->draws_per_frame(); }
     const PreparedCase& prepared() const { return *prepared_; }
     std::size_t dropped_lights() const { return renderer_->dropped_lights(); }
-    Image read() const;  // also turns pending GL errors into a DeviceError
+    // The target's colour: this renderer's last frame unless another one
+    // sharing the target drew since. Also turns pending GL errors into a DeviceError.
+    Image read() const;
 
 private:
     GlContext* context_;
     const PreparedCase* prepared_;
-    RenderTarget target_;
+    CaseBuffers buffers_;
     std::unique_ptr<SceneRenderer> renderer_;
 };
 

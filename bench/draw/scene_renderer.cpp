@@ -1,5 +1,7 @@
 #include "draw/scene_renderer.hpp"
 
+#include <cassert>
+
 #include <fmt/core.h>
 
 #include "core/error.hpp"
@@ -23,12 +25,21 @@ void require_matching_light_space(const ShaderProgram& program, const VariantSpe
 
 }  // namespace
 
+std::shared_ptr<const SceneMeshes> upload_meshes(const Scene& scene) {
+    auto meshes = std::make_shared<SceneMeshes>();
+    for (const PlacedMesh& m : scene.meshes) meshes->emplace_back(m.mesh);
+    return meshes;
+}
+
 SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
-                             const GlLimits& limits)
-    : scene_(&scene), program_(std::move(program)), lights_(*program_, variant, shader_lights(variant, scene), limits) {
+                             const GlLimits& limits, std::shared_ptr<const SceneMeshes> meshes)
+    : scene_(&scene),
+      program_(std::move(program)),
+      meshes_(meshes ? std::move(meshes) : upload_meshes(scene)),
+      lights_(*program_, variant, shader_lights(variant, scene), limits) {
     require_matching_light_space(*program_, variant);
+    assert(meshes_->size() == scene.meshes.size());
     for (const PlacedMesh& m : scene.meshes) {
-        meshes_.emplace_back(m.mesh);
         if (variant.cull_lights.empty()) continue;
         const CulledLights culled = cull_lights(scene.lights, m, variant.cull_lights == "range" ? CullRule::range : CullRule::budget);
         dropped_lights_ += culled.dropped;
@@ -62,10 +73,10 @@ void SceneRenderer::draw_frame() const {
     glUseProgram(program_->id());
     if (program_->constants_owner() != this) set_constants();
     lights_.bind();
-    for (std::size_t i = 0; i < meshes_.size(); ++i) {
+    for (std::size_t i = 0; i < meshes_->size(); ++i) {
         if (!mesh_lights_.empty()) mesh_lights_[i].bind();
         set_mesh_uniforms(*program_, scene_->meshes[i]);
-        meshes_[i].draw(draws_per_frame_);
+        (*meshes_)[i].draw(draws_per_frame_);
     }
 }
 

@@ -11,10 +11,16 @@
 
 namespace litbench {
 
+using SceneMeshes = std::vector<GpuMesh>;  // a scene's meshes, in its order
+
+std::shared_ptr<const SceneMeshes> upload_meshes(const Scene& scene);
+
 class SceneRenderer {
 public:
+    // `meshes`: the scene's, uploaded by upload_meshes (renderers of one scene
+    // may share them); null: its own.
     SceneRenderer(const Scene& scene, const VariantSpec& variant, std::shared_ptr<const ShaderProgram> program,
-                  const GlLimits& limits);
+                  const GlLimits& limits, std::shared_ptr<const SceneMeshes> meshes = nullptr);
 
     // Clears and draws every mesh; no synchronisation (the caller times it).
     void draw_frame() const;
@@ -31,7 +37,7 @@ private:
     void set_constants() const;  // lights, fog, projection: constant across frames
     const Scene* scene_;
     std::shared_ptr<const ShaderProgram> program_;
-    std::vector<GpuMesh> meshes_;
+    std::shared_ptr<const SceneMeshes> meshes_;
     LightUpload lights_;
     std::vector<LightUpload> mesh_lights_;  // per draw, when culling
     std::size_t dropped_lights_ = 0;

@@ -26,7 +26,8 @@ public:
     // on every core: their offline compiles were 5% of the main job's run
     // when each waited its turn inside the counting phase.
     void count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds);
-    // Fills `result`'s counts; its median_ns must be final (the derived costs divide it).
+    // Fills `result`'s counts; its median_ns must be final (the derived costs
+    // divide it). Draws one frame, left in the renderer's target.
     void count(CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result, CountingSeconds& seconds);
 
 private:

@@ -7,20 +7,24 @@
 namespace litbench {
 
 std::optional<PipelineCounts> count_pipeline(GlContext& context, CaseRenderer& renderer) {
-    if (!context.info().has_extension_arb_pipeline_statistics_query) return std::nullopt;
+    const bool countable = context.info().has_extension_arb_pipeline_statistics_query;
     // Different query targets may be active together: one frame fills all four.
     constexpr std::array<GLenum, 4> targets{GL_VERTEX_SHADER_INVOCATIONS_ARB, GL_FRAGMENT_SHADER_INVOCATIONS_ARB,
                                             GL_CLIPPING_INPUT_PRIMITIVES_ARB, GL_CLIPPING_OUTPUT_PRIMITIVES_ARB};
     std::array<GlQuery, 4> queries;
-    for (GlQuery& q : queries) q = generate<GlQuery>(glGenQueries);
+    if (countable)
+        for (GlQuery& q : queries) q = generate<GlQuery>(glGenQueries);
     // Each mesh once: the extra copies a CPU-bound group draws would count
     // only the fragments that pass GL_LEQUAL against the first copy's depth.
     const int draws = renderer.draws_per_frame();
     renderer.set_draws_per_frame(1);
-    for (std::size_t i = 0; i < targets.size(); ++i) glBeginQuery(targets[i], queries[i].id());
+    if (countable)
+        for (std::size_t i = 0; i < targets.size(); ++i) glBeginQuery(targets[i], queries[i].id());
     renderer.draw_batch(1);
-    for (const GLenum target : targets) glEndQuery(target);
+    if (countable)
+        for (const GLenum target : targets) glEndQuery(target);
     renderer.set_draws_per_frame(draws);
+    if (!countable) return std::nullopt;
     std::array<GLuint64, 4> values{};
     for (std::size_t i = 0; i < queries.size(); ++i) glGetQueryObjectui64v(queries[i].id(), GL_QUERY_RESULT, &values[i]);
     context.throw_pending_errors("counting pipeline statistics");

@@ -18,13 +18,15 @@ struct PipelineCounts {
     std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
 };
 
-// One frame of `renderer`, each mesh drawn once; nullopt where the context
-// has no pipeline statistics queries.
+// Draws one frame of `renderer`, each mesh once (also where the context has
+// no pipeline statistics queries: its image is the case's), and counts it;
+// nullopt where the context cannot count.
 std::optional<PipelineCounts> count_pipeline(GlContext& context, CaseRenderer& renderer);
 
-// The counting phase of a measured case: its counts, the G-buffer's coverage
-// and what they make of its measured time (median_ns, per scene draw). Leaves
-// `result` as it is where the driver cannot count.
+// The counting phase of a measured case, its frame left in the target: its
+// counts, the G-buffer's coverage and what they make of its measured time
+// (median_ns, per scene draw). Leaves `result` as it is where the driver
+// cannot count.
 void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result);
 // From the counts and median_ns: ns per fragment invocation, per fragment
 // and light, and overdraw; 0 for each whose divisor is 0.

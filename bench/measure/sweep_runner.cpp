@@ -131,6 +131,7 @@ struct SweepRunner::Group {
     std::size_t baseline = 0;
     TimerDecision clock;  // decided on its first visit
     int draws_per_frame = 1;
+    CaseBuffers buffers;                   // this visit's, shared by every member
     std::vector<std::string> padding;      // this visit's, between its allocations
     std::unique_ptr<GroupSampler> sampler;
 };
@@ -226,9 +227,10 @@ void SweepRunner::decide_group_clock(Group& group) const {
 // llvmpipe, the first full frame after draw_first is no slower than the
 // next, as after a full first frame: over 108 cases, first/second frame
 // median 0.98 against 1.01, 90th percentile 1.24 against 1.41.)
-double SweepRunner::allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs) {
+double SweepRunner::allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
+                             CaseBuffers buffers) {
     const auto start = steady::now();
-    renderer = std::make_unique<CaseRenderer>(*context_, prepared, programs);
+    renderer = std::make_unique<CaseRenderer>(*context_, prepared, programs, std::move(buffers));
     renderer->draw_first();
     glFinish();
     const double seconds = seconds_since(start);
@@ -242,17 +244,21 @@ void SweepRunner::visit(Group& group) {
     // there is a cache), so each visit runs newly JIT-compiled code: where a
     // driver puts a shader's machine code moves its speed by several per cent.
     const std::unique_ptr<ProgramCache> programs = program_cache(), copies = program_cache();
-    // Allocated in a shuffled order with random padding between, so that no
-    // member lands at the same place relative to the others in every visit
-    // (the same sequence of allocations would give the same layout each time).
+    // One render target and one set of meshes for the whole group, so that
+    // where they lie in memory is common to every member and cancels in the
+    // ratios. What is left to each member (program, lights) is allocated in a
+    // shuffled order with random padding between, so that no member lands at
+    // the same place relative to the others in every visit (the same sequence
+    // of allocations would give the same layout each time).
+    group.padding.assign(1, std::string(layout_random_() % max_padding_bytes, '\1'));
+    group.buffers = allocate_buffers(*group.members[group.baseline].prepared);
     std::vector<std::size_t> order(group.members.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), layout_random_);
-    group.padding.clear();
     for (const std::size_t i : order) {
         group.padding.emplace_back(layout_random_() % max_padding_bytes, '\1');
         GroupMember& m = group.members[i];
-        const double compile_s = allocate(m.renderer, *m.prepared, m.aa_copy ? copies.get() : programs.get());
+        const double compile_s = allocate(m.renderer, *m.prepared, m.aa_copy ? copies.get() : programs.get(), group.buffers);
         if (first) m.compile_s = compile_s;
     }
     wait_for_images();
@@ -273,16 +279,16 @@ void SweepRunner::visit(Group& group) {
     if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
 }
 
-// Each member's last frame (its target still holds it: no frame more is
-// drawn) scored against the float64 reference on every core, and kept when
-// its images are to be written. An A/A copy's images would be its
-// baseline's, byte for byte: it writes none.
-std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& group, std::vector<CaseResult>& out) {
+// Each member's frame scored against the float64 reference on every core,
+// and kept when its images are to be written. An A/A copy's images would be
+// its baseline's, byte for byte: it writes none.
+std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& group, std::vector<CaseResult>& out,
+                                                               std::vector<Image> frames) {
     const auto start = steady::now();
     std::vector<CaseImages> images;
     for (std::size_t i = 0; i < out.size(); ++i) {
         const GroupMember& m = group.members[i];
-        images.push_back({.id = out[i].id, .image = m.renderer->read()});
+        images.push_back({.id = out[i].id, .image = std::move(frames[i])});
         if (settings_.reference) images.back().reference = &references_->reference(*m.prepared);
     }
     run_in_parallel(images.size(), [&](std::size_t i) {
@@ -370,11 +376,20 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
 
         out.push_back(std::move(r));
     }
-    // Scored first: the counting frames would replace the last measured one in the targets.
+    // Each member's counting frame, outside the measured batches, is also the
+    // frame its image is read from: the members share one target.
+    const bool scored = settings_.reference || !settings_.images.empty();
+    std::vector<Image> frames;
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        CaseRenderer& renderer = *group.members[i].renderer;
+        counters_->count(renderer, references_->gbuffer(*group.members[i].prepared), out[i], accounting_.counting);
+        if (!scored) continue;
+        const auto read_start = steady::now();
+        frames.push_back(renderer.read());
+        accounting_.reference_s += seconds_since(read_start);
+    }
     std::vector<CaseImages> images;
-    if (settings_.reference || !settings_.images.empty()) images = score_images(group, out);
-    for (std::size_t i = 0; i < out.size(); ++i)
-        counters_->count(*group.members[i].renderer, references_->gbuffer(*group.members[i].prepared), out[i], accounting_.counting);
+    if (scored) images = score_images(group, out, std::move(frames));
     start_writing(std::move(images));
     mark_pareto_front(out);
     if (cache_)
@@ -452,6 +467,7 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             steps += g.members.size();
             if (v + 1 < visits) {
                 for (GroupMember& m : g.members) m.renderer.reset();  // the next visit allocates afresh
+                g.buffers = {};
                 g.padding.clear();
                 continue;
             }

@@ -88,7 +88,8 @@ private:
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
     void decide_group_clock(Group& group) const;
-    double allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs);
+    double allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
+                    CaseBuffers buffers = {});
     void visit(Group& group);
     std::vector<CaseResult> finish(Group& group);
     struct CaseImages {
@@ -97,7 +98,7 @@ private:
         const ReferenceImage* reference = nullptr;  // set when scored
         double max_abs = 0;                         // its error against the reference
     };
-    std::vector<CaseImages> score_images(const Group& group, std::vector<CaseResult>& out);
+    std::vector<CaseImages> score_images(const Group& group, std::vector<CaseResult>& out, std::vector<Image> frames);
     void start_writing(std::vector<CaseImages> cases);
     void wait_for_images();
 
