@@ -9,6 +9,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/heap.hpp"
 #include "core/nearest.hpp"
 
 namespace {
@@ -49,6 +50,7 @@ void print_typo_hints(CLI::App& app, const std::string& message, const std::vect
 
 int main(int argc, char** argv) {
     using namespace litbench;
+    keep_freed_memory_mapped();  // before any GL: every frame litbench times is drawn on a settled heap
     CLI::App app{"litbench: benchmark, compare and check OpenGL lighting-shader variants", "litbench"};
     app.require_subcommand(1);
     app.set_version_flag("--version", LITBENCH_VERSION);
