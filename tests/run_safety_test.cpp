@@ -81,6 +81,25 @@ TEST(RunSafety, ASecondRunIntoTheSameFolderExitsTwoAndLosesNothing) {
     EXPECT_EQ(lt::read_text(out / "results.json"), "{\"benchmarks\": []}\n") << "the first run's results are untouched";
 }
 
+// merge and stress --out take the same folder lock as run: the second writer
+// exits 2 naming the first, before it writes anything.
+TEST(RunSafety, MergeAndStressIntoAFolderInUseExitTwoAndLoseNothing) {
+    const fs::path out = lt::temporary_folder("writers-locked");
+    const std::string earlier = "{\"benchmarks\": []}\n";
+    std::ofstream(out / "results.json") << earlier;
+    std::ofstream(out / "stress.json") << earlier;
+    const FileLock held = lock_results_folder(out, false);
+    const fs::path small_run = fs::path(LITBENCH_TEST_DATA) / "small-run";
+    for (const std::string& command : {"merge " + small_run.string() + " -o " + out.string(),
+                                       "stress --filter '^spot/cos$' --cases '^spot-cutoff-0$' --out " + out.string()}) {
+        const auto result = lt::run_litbench(command);
+        EXPECT_EQ(result.exit_code, 2) << command << "\n" << result.output;
+        EXPECT_NE(result.output.find(fmt::format("another litbench run (pid {})", ::getpid())), std::string::npos) << result.output;
+    }
+    EXPECT_EQ(lt::read_text(out / "results.json"), earlier);
+    EXPECT_EQ(lt::read_text(out / "stress.json"), earlier);
+}
+
 namespace {
 
 // Runs `litbench run` in the background while this process holds `held`,

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "core/folder_lock.hpp"
 #include "results/merge_shards.hpp"
 
 namespace litbench::cli {
@@ -12,11 +13,13 @@ Command add_merge(CLI::App& app, const CommonOptions&) {
     struct Options {
         std::vector<std::string> inputs;
         std::string out;
+        bool wait = false;
         MergeRules rules;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("INPUTS", o->inputs, "results folders or results.json files, one per shard")->required()->expected(1, -1);
     sub->add_option("-o,--out", o->out, "merged results folder")->required();
+    sub->add_flag("--wait", o->wait, "wait for another litbench writing into --out, instead of exiting");
     sub->add_flag("--allow-mixed-devices", o->rules.allow_mixed_devices, "merge shards measured on different GL renderers or drivers");
     sub->add_flag("--allow-partial", o->rules.allow_partial,
                   "merge although shards are missing; the merged context.shards lists the missing ones");
@@ -24,6 +27,7 @@ Command add_merge(CLI::App& app, const CommonOptions&) {
                 std::vector<ShardRun> runs;
                 for (const auto& input : o->inputs) runs.push_back({input, read_results(input)});
                 const RunResults merged = merge_shard_runs(std::move(runs), o->rules);
+                const FileLock folder_lock = lock_results_folder(o->out, o->wait);
                 write_results(o->out, merged);
                 const auto& shards = merged.context["shards"];
                 fmt::print("merged {} benchmarks from {} of {} shards into {}\n", merged.cases.size(), o->inputs.size(),

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/table.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "results/stress_results.hpp"
 
 namespace litbench::cli {
@@ -45,6 +46,7 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
         "stress", "drive every variant through the stress cases (variants/stress/) and score each against the float64 reference");
     struct Options {
         std::string filter, family, cases, out = "results/stress";
+        bool wait = false;
         ImagesOption images;
     };
     auto o = std::make_shared<Options>();
@@ -52,6 +54,7 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--family", o->family, "only this family's variants (see `litbench list`)");
     sub->add_option("--cases", o->cases, "regex on stress case names");
     sub->add_option("--out", o->out, "folder for stress.json (rewritten after every case)")->capture_default_str();
+    sub->add_flag("--wait", o->wait, "wait for another litbench writing into --out, instead of exiting");
     add_images_option(sub, o->images, "the image and reference heatmap of every variant that is not robust", "OUT");
     return {sub, [&common, o] {
                 const DataPaths paths = data_paths(common.data_root);
@@ -63,6 +66,7 @@ Command add_stress(CLI::App& app, const CommonOptions& common) {
                 // Checked before anything runs: an empty run would replace an earlier stress.json.
                 if (stress_plan(catalogue, cases, options).empty())
                     throw InputError("no variant and stress case match --filter, --family and --cases");
+                const FileLock folder_lock = lock_results_folder(o->out, o->wait);
                 GlContext context(context_options(common));
                 const nlohmann::json run_context = stress_context(context.info(), options);
                 const StressReport report =
