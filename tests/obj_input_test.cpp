@@ -66,10 +66,22 @@ TEST(ObjInput, LinesAndWordsAreSplitAsTinyobjloaderSplitsThem) {
 }
 
 TEST(ObjInput, LoaderWarningsAreErrors) {
-    // tinyobjloader skips the material it cannot find and says so only in a warning.
-    EXPECT_NE(obj_error(triangle + "usemtl gold\nf 1 2 3\n").find("model.obj: OBJ file refused: material [ 'gold' ] not found"),
-              std::string::npos)
-        << obj_error(triangle + "usemtl gold\nf 1 2 3\n");
+    // tinyobjloader skips a nameless group and says so only in a warning.
+    EXPECT_NE(obj_error(triangle + "g \nf 1 2 3\n").find("model.obj: OBJ file refused: Empty group name"), std::string::npos)
+        << obj_error(triangle + "g \nf 1 2 3\n");
+}
+
+// Exporters write materials into every OBJ; litbench takes materials from the
+// scene, so their statements are ignored, and the mesh is the same without them.
+TEST(ObjInput, MaterialStatementsAreIgnored) {
+    const Mesh plain = parse_obj(triangle + "f 1 2 3\n", "model.obj");
+    const Mesh exported = parse_obj("mtllib model.mtl\r\n" + triangle + "usemtl gold\nf 1 2 3\n", "model.obj");
+    ASSERT_EQ(exported.vertices.size(), plain.vertices.size());
+    EXPECT_EQ(exported.indices, plain.indices);
+    for (std::size_t i = 0; i < plain.vertices.size(); ++i) EXPECT_EQ(exported.vertices[i].position, plain.vertices[i].position);
+    EXPECT_EQ(obj_error("mtllib model.mtl\n" + triangle + "usemtl gold\nf 1 2 4\n"),
+              "model.obj:6: face refers to vertex 4, but only 3 are defined above")
+        << "lines are still counted from the top";
 }
 
 TEST(ObjInput, RenderRefusesABrokenObjWithExitTwo) {

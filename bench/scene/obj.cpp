@@ -56,12 +56,11 @@ Mesh load_obj(const std::filesystem::path& file) {
 }
 
 Mesh parse_obj(const std::string& text, const std::string& name) {
-    check_obj_text(text, name);
+    const std::string geometry = check_obj_text(text, name);
     tinyobj::ObjReader reader;
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
-    // No material file is read: litbench takes materials from the scene.
-    if (!reader.ParseFromString(text, "", config))
+    if (!reader.ParseFromString(geometry, "", config))
         throw InputError(fmt::format("{}: cannot load OBJ: {}", name, reader.Error()));
     // Every warning means something was skipped or guessed.
     if (!reader.Warning().empty()) throw InputError(fmt::format("{}: OBJ file refused: {}", name, reader.Warning()));

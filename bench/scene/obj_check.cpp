@@ -27,16 +27,20 @@ class LineChecker {
 public:
     LineChecker(const std::string& name) : name_(name) {}
 
-    void check(std::string_view line) {
+    // Whether tinyobjloader should see the line: material statements it
+    // should not (litbench takes materials from the scene).
+    bool check(std::string_view line) {
         ++line_;
         if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
         // tinyobjloader's own separators: only space and tab (a form feed is part of a word).
         const auto words = split(line, " \t");
-        if (words.empty()) return;
+        if (words.empty()) return true;
+        if (words[0] == "mtllib" || words[0] == "usemtl") return false;
         if (words[0] == "v") vertices_ += coordinates(words, "vertex", 3, 7);
         else if (words[0] == "vn") normals_ += coordinates(words, "normal", 3, 3);
         else if (words[0] == "vt") texcoords_ += coordinates(words, "texture coordinate", 1, 3);
         else if (words[0] == "f") face(words);
+        return true;
     }
 
 private:
@@ -98,13 +102,17 @@ private:
 
 // Lines end where tinyobjloader's end: at \n, \r or \r\n, so that both count
 // the same vertices (a disagreement once let a relative index past the end).
-void check_obj_text(std::string_view text, const std::string& name) {
+std::string check_obj_text(std::string_view text, const std::string& name) {
     LineChecker checker(name);
+    std::string geometry;
     for (std::size_t at = 0; at < text.size();) {
         const std::size_t end = std::min(text.find_first_of("\r\n", at), text.size());
-        checker.check(text.substr(at, end - at));
-        at = end + (text.substr(end, 2) == "\r\n" ? 2 : 1);
+        const std::size_t next = std::min(end + (text.substr(end, 2) == "\r\n" ? 2 : 1), text.size());
+        if (checker.check(text.substr(at, end - at))) geometry += text.substr(at, end - at);
+        geometry += text.substr(end, next - end);  // the line's end stays, so tinyobjloader counts lines alike
+        at = next;
     }
+    return geometry;
 }
 
 }  // namespace litbench

@@ -8,6 +8,8 @@
 namespace litbench {
 
 // InputError "<name>:<line>: ..." for the first malformed v, vn or f line.
-void check_obj_text(std::string_view text, const std::string& name);
+// Returns the text for tinyobjloader: the same lines, with the material
+// statements (mtllib, usemtl) emptied, since litbench reads no material file.
+std::string check_obj_text(std::string_view text, const std::string& name);
 
 }  // namespace litbench
