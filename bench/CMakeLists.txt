@@ -59,4 +59,7 @@ target_link_libraries(litbench_lib PUBLIC
 file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
 add_executable(litbench ${LITBENCH_CLI_SOURCES})
 target_link_libraries(litbench PRIVATE litbench_lib CLI11::CLI11 glfw)
+if(LITBENCH_SANITIZE)
+  target_sources(litbench PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer/keep_libraries_loaded.cpp)
+endif()
 set_target_properties(litbench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
