@@ -128,6 +128,31 @@ TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     EXPECT_THROW(from_json(nlohmann::json::array(), "x"), InputError);
 }
 
+// results.json says its layout; a file from a newer litbench is refused by
+// name, and one from before the version existed still reads.
+TEST(Results, ANewerSchemaIsRefusedWithAMessage) {
+    RunResults r;
+    r.cases.push_back(CaseResult{});
+    r.cases[0].id = "a@s";
+    nlohmann::json j = to_json(r);
+    EXPECT_EQ(j.at("schema_version"), results_schema_version);
+    EXPECT_EQ(from_json(j, "r.json").cases.size(), 1u);
+    j["schema_version"] = results_schema_version + 1;
+    try {
+        from_json(j, "r.json");
+        FAIL() << "a newer schema was read";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(fmt::format("r.json: schema_version {} is newer than this litbench reads ({})",
+                                                         results_schema_version + 1, results_schema_version)),
+                  std::string::npos)
+            << e.what();
+    }
+    j.erase("schema_version");
+    EXPECT_EQ(from_json(j, "old.json").cases.size(), 1u);
+    j["schema_version"] = "one";
+    EXPECT_THROW(from_json(j, "r.json"), InputError);
+}
+
 // The acceptance run: files written, the tables printed (--verbose), Google Benchmark's compare.py loads it.
 TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto out = lt::temporary_folder("run-directional");
@@ -257,8 +282,8 @@ TEST(Run, KilledRunKeepsFinishedGroupsAndResumes) {
     EXPECT_EQ(reused, kept);
 }
 
-TEST(ResultCache, KeysChangeWithSourceDriverAndSettings) {
-    const CacheKeyInputs base{"vertex", "fragment", "scene", "a@s/lights=2", 800, 600, "llvmpipe|4.5 Mesa 22.3.6", "0.01|10|5"};
+TEST(ResultCache, KeysChangeWithSourceDriverSettingsAndLitbench) {
+    const CacheKeyInputs base{"vertex", "fragment", "scene", "a@s/lights=2", 800, 600, "llvmpipe|4.5 Mesa 22.3.6", "0.01|10|5", "0.1.0|abc123"};
     const std::string key = cache_key(base);
     EXPECT_EQ(key, cache_key(base));
     auto changed = base;
@@ -273,6 +298,9 @@ TEST(ResultCache, KeysChangeWithSourceDriverAndSettings) {
     changed = base;
     changed.scene_text = "scene ";
     EXPECT_NE(cache_key(changed), key) << "scene file";
+    changed = base;
+    changed.litbench = "0.1.0|def456";
+    EXPECT_NE(cache_key(changed), key) << "another build of the measuring code";
 }
 
 TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {

@@ -15,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "compare/heatmap.hpp"
+#include "core/build_info.hpp"
 #include "core/file_stem.hpp"
 #include "core/parallel.hpp"
 #include "draw/render_case.hpp"
@@ -171,7 +172,8 @@ std::string SweepRunner::cache_key_of(const PreparedCase& p, const std::string& 
                       .device = context_->info().renderer + "|" + context_->info().version,
                       .settings = fmt::format("{}|{}|{}|{}|{}|{}|{}|visits {}|{}|anchor {}", s.max_noise, s.min_samples, s.timeout_s,
                                               sampling.sample_target_s, sampling.seed, settings_.cpu_min_time_s,
-                                              settings_.reference, sampling.visits, to_string(timer_.mode), anchor_hash_)});
+                                              settings_.reference, sampling.visits, to_string(timer_.mode), anchor_hash_),
+                      .litbench = build_info().version + "|" + build_info().git_commit});
 }
 
 std::optional<std::vector<CaseResult>> SweepRunner::cached_group(const std::vector<std::string>& keys) const {

@@ -11,8 +11,8 @@ namespace litbench {
 
 std::string cache_key(const CacheKeyInputs& in) {
     // Fields joined with a separator no input contains, so no two input sets collide by concatenation.
-    const std::string all = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}x{}\x1f{}\x1f{}", in.vertex_source, in.fragment_source,
-                                        in.scene_text, in.axes, in.width, in.height, in.device, in.settings);
+    const std::string all = fmt::format("{}\x1f{}\x1f{}\x1f{}\x1f{}x{}\x1f{}\x1f{}\x1f{}", in.vertex_source, in.fragment_source,
+                                        in.scene_text, in.axes, in.width, in.height, in.device, in.settings, in.litbench);
     return fmt::format("{:016x}", fnv1a_64(all));
 }
 

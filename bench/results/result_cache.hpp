@@ -18,6 +18,7 @@ struct CacheKeyInputs {
     int width = 0, height = 0;
     std::string device;      // GL renderer and version
     std::string settings;    // harness settings that shape the numbers
+    std::string litbench;    // the measuring code: version and commit (build_info)
 };
 
 std::string cache_key(const CacheKeyInputs& inputs);

@@ -236,7 +236,10 @@ Finding finding_from(const json& e, const std::string& where) {
 }  // namespace
 
 json to_json(const RunResults& results) {
-    json j = {{"context", results.context}, {"benchmarks", json::array()}, {"findings", json::array()}};
+    json j = {{"schema_version", results_schema_version},
+              {"context", results.context},
+              {"benchmarks", json::array()},
+              {"findings", json::array()}};
     for (const Finding& f : results.findings) j["findings"].push_back(finding_json(f));
     const std::vector<CostFit> fits = fit_cost_models(results.cases);
     const ShaderClockCheck clock = validate_shader_clock(fits, results.cases);
@@ -261,6 +264,12 @@ json to_json(const RunResults& results) {
 RunResults from_json(const json& j, const std::string& source) {
     if (!j.is_object() || !j.contains("benchmarks") || !j["benchmarks"].is_array())
         throw InputError(fmt::format("{}: missing key 'benchmarks' (not a litbench results file: no benchmarks[] array)", source));
+    if (j.contains("schema_version")) {
+        const int version = field<int>(j, "schema_version", source);
+        if (version > results_schema_version)
+            throw InputError(fmt::format("{}: schema_version {} is newer than this litbench reads ({}): update litbench to read it",
+                                         source, version, results_schema_version));
+    }
     RunResults r;
     r.context = j.value("context", json::object());
     std::map<std::string, std::vector<double>> samples;

@@ -91,8 +91,13 @@ struct RunResults {
     std::vector<Finding> findings;  // recommend()'s answer; empty in files written before it
 };
 
+// The layout of results.json, written into every file as "schema_version".
+// Raised when a key changes meaning or goes; a file without it is version 1.
+inline constexpr int results_schema_version = 1;
+
 nlohmann::json to_json(const RunResults& results);
-// InputError naming the file and the entry for anything malformed.
+// InputError naming the file and the entry for anything malformed, and for
+// a file of a newer schema than this litbench reads.
 RunResults from_json(const nlohmann::json& j, const std::string& source);
 RunResults read_results(const std::filesystem::path& file_or_folder);
 
