@@ -8,6 +8,7 @@
 #include <set>
 #include <thread>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include "compare/image_diff.hpp"
