@@ -56,3 +56,13 @@ TEST(CatalogueErrors, UnknownKeyAndStorage) {
     expect_error(list_with("key", header + "colour = 1\n"), "key\\.toml:5: unknown key 'colour'");
     expect_error(list_with("storage", header + "[lights]\nstorage = \"texture\"\n"), "unknown light storage 'texture'");
 }
+
+// Every closed set of names is read through its table: the message lists the known ones.
+TEST(CatalogueErrors, UnknownNamesListTheKnownOnes) {
+    expect_error(list_with("cull", header + "[lights]\nstorage = \"ssbo\"\ncull = \"tiles\"\n"),
+                 "cull\\.toml:7: key 'lights\\.cull': unknown light culling 'tiles'; known: none, budget, range");
+    expect_error(list_with("space", header + "[lights]\nspace = \"clip\"\n"),
+                 "key 'lights\\.space': unknown light space 'clip'; known: eye, world");
+    expect_error(list_with("relation", header + "[[relation]]\nkind = \"same\"\nwith = [\"a/b\"]\n"),
+                 "unknown relation 'same'; known: identical, approximates, must_differ");
+}

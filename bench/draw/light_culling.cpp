@@ -56,7 +56,7 @@ bool out_of_range(const EyeLight& light, const Sphere& sphere) {
 
 }  // namespace
 
-CulledLights cull_lights(const std::vector<EyeLight>& lights, const PlacedMesh& mesh, CullRule rule) {
+CulledLights cull_lights(const std::vector<EyeLight>& lights, const PlacedMesh& mesh, LightCulling rule) {
     const Sphere sphere = eye_space_bounds(mesh);
     const float reflectance = brightest(mesh.material.kd) + brightest(mesh.material.ks);
     CulledLights out;
@@ -71,7 +71,7 @@ CulledLights cull_lights(const std::vector<EyeLight>& lights, const PlacedMesh& 
     std::vector<bool> dropped(lights.size(), false);
     float spent = 0;
     for (const auto& [contribution, i] : by_contribution) {
-        if (rule == CullRule::range) {
+        if (rule == LightCulling::range) {
             dropped[i] = out_of_range(lights[i], sphere);
             continue;
         }

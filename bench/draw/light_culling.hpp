@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "scene/scene.hpp"
+#include "spec/variant_spec.hpp"
 
 namespace litbench {
 
@@ -16,11 +17,7 @@ struct CulledLights {
     std::size_t dropped = 0;
 };
 
-enum class CullRule {
-    budget,  // the dropped lights' summed reach stays under 1/256 (any attenuation)
-    range,   // drop lights whose windowed attenuation (attenuation/windowed.glsl) is zero over the mesh
-};
-
-CulledLights cull_lights(const std::vector<EyeLight>& lights, const PlacedMesh& mesh, CullRule rule);
+// `rule`: budget or range (not none).
+CulledLights cull_lights(const std::vector<EyeLight>& lights, const PlacedMesh& mesh, LightCulling rule);
 
 }  // namespace litbench

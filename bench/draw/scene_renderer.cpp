@@ -40,8 +40,8 @@ SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std
     require_matching_light_space(*program_, variant);
     assert(meshes_->size() == scene.meshes.size());
     for (const PlacedMesh& m : scene.meshes) {
-        if (variant.cull_lights.empty()) continue;
-        const CulledLights culled = cull_lights(scene.lights, m, variant.cull_lights == "range" ? CullRule::range : CullRule::budget);
+        if (variant.cull_lights == LightCulling::none) continue;
+        const CulledLights culled = cull_lights(scene.lights, m, variant.cull_lights);
         dropped_lights_ += culled.dropped;
         mesh_lights_.emplace_back(*program_, variant, culled.lights, limits);
     }

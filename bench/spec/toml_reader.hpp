@@ -5,11 +5,14 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <glm/ext/vector_double3.hpp>
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
+
+#include "spec/name_table.hpp"
 
 namespace litbench {
 
@@ -28,6 +31,15 @@ public:
     std::string string(std::string_view key) const;
     std::string string(std::string_view key, std::string fallback) const;
     std::vector<std::string> strings(std::string_view key) const;  // absent: empty
+    // The value `key` names in `table` (`fallback` when absent; without one
+    // the key is required). An unknown name fails with the known ones.
+    template <class Value, std::size_t N>
+    Value named(std::string_view key, const NamedValue<Value> (&table)[N], std::string_view what,
+                std::type_identity_t<std::optional<Value>> fallback = std::nullopt) const {
+        const std::string name = fallback ? string(key, name_of(table, *fallback)) : string(key);
+        if (const auto value = value_named(table, name)) return *value;
+        fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + names_of(table));
+    }
     // A 3-array, or one number meaning all three components.
     glm::vec3 vec3(std::string_view key) const;
     glm::dvec3 dvec3(std::string_view key) const;

@@ -14,22 +14,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct StorageName {
-    LightStorage storage;
-    const char* name;
-};
-constexpr StorageName storage_names[] = {{LightStorage::uniform, "uniform"},
-                                         {LightStorage::uniform_array, "uniform_array"},
-                                         {LightStorage::ubo, "ubo"},
-                                         {LightStorage::ssbo, "ssbo"}};
-
-struct RelationName {
-    RelationKind kind;
-    const char* name;
-};
-constexpr RelationName relation_names[] = {{RelationKind::identical, "identical"},
-                                           {RelationKind::approximates, "approximates"},
-                                           {RelationKind::must_differ, "must_differ"}};
+constexpr NamedValue<LightStorage> storage_names[] = {{LightStorage::uniform, "uniform"},
+                                                      {LightStorage::uniform_array, "uniform_array"},
+                                                      {LightStorage::ubo, "ubo"},
+                                                      {LightStorage::ssbo, "ssbo"}};
+constexpr NamedValue<LightCulling> culling_names[] = {
+    {LightCulling::none, "none"}, {LightCulling::budget, "budget"}, {LightCulling::range, "range"}};
+constexpr NamedValue<bool> world_space_names[] = {{false, "eye"}, {true, "world"}};
+constexpr NamedValue<RelationKind> relation_names[] = {{RelationKind::identical, "identical"},
+                                                       {RelationKind::approximates, "approximates"},
+                                                       {RelationKind::must_differ, "must_differ"}};
 
 const std::vector<std::string> known_features = {"fog", "light_ring", "spot"};
 const std::vector<std::string> known_light_kinds = {"directional", "point", "spot"};
@@ -43,23 +37,15 @@ std::string shader_file(const TableReader& t, std::string_view key, const fs::pa
 }
 
 void read_lights(const TableReader& t, VariantSpec& v) {
-    const std::string storage = t.string("storage", "uniform");
-    const auto it = std::ranges::find_if(storage_names, [&](const StorageName& s) { return storage == s.name; });
-    if (it == std::end(storage_names))
-        t.fail("storage", fmt::format("unknown light storage '{}'; known: uniform, uniform_array, ubo, ssbo", storage));
-    v.storage = it->storage;
+    v.storage = t.named("storage", storage_names, "light storage", LightStorage::uniform);
     v.lights_name = t.string("name", v.lights_name);
     v.vec4s_per_light = t.integer("vec4s_per_light", v.vec4s_per_light);
     if (v.vec4s_per_light < 1) t.fail("vec4s_per_light", "must be at least 1");
-    v.cull_lights = t.string("cull", "");
-    if (!v.cull_lights.empty() && v.cull_lights != "budget" && v.cull_lights != "range")
-        t.fail("cull", "must be \"budget\" or \"range\"");
-    if (!v.cull_lights.empty() && v.storage != LightStorage::ssbo)
+    v.cull_lights = t.named("cull", culling_names, "light culling", LightCulling::none);
+    if (v.cull_lights != LightCulling::none && v.storage != LightStorage::ssbo)
         t.fail("cull", "per-draw light lists need storage = \"ssbo\"");
-    const std::string space = t.string("space", "eye");
-    if (space != "eye" && space != "world") t.fail("space", "must be \"eye\" or \"world\"");
-    v.world_space = space == "world";
-    if (v.world_space && !v.cull_lights.empty()) t.fail("space", "light culling works on eye-space lights only");
+    v.world_space = t.named("space", world_space_names, "light space", false);
+    if (v.world_space && v.cull_lights != LightCulling::none) t.fail("space", "light culling works on eye-space lights only");
     if (t.has("kinds")) v.light_kinds = t.strings("kinds");
     for (const auto& kind : v.light_kinds)
         if (std::ranges::find(known_light_kinds, kind) == known_light_kinds.end())
@@ -71,16 +57,13 @@ void read_lights(const TableReader& t, VariantSpec& v) {
 // [[relation]] kind = "identical", with = ["a/b"], plus optional tolerances.
 void read_relations(const TableReader& root, VariantSpec& v) {
     for (const TableReader& t : root.tables("relation")) {
-        const std::string kind = t.string("kind");
-        const auto it = std::ranges::find_if(relation_names, [&](const RelationName& r) { return kind == r.name; });
-        if (it == std::end(relation_names))
-            t.fail("kind", fmt::format("unknown relation '{}'; known: identical, approximates, must_differ", kind));
+        const RelationKind kind = t.named("kind", relation_names, "relation");
         const std::vector<std::string> others = t.strings("with");
         if (others.empty()) t.fail("with", "names no variant");
         Tolerance tolerance;
         if (const auto tol = t.table("tolerance")) tolerance = read_tolerance(*tol, tolerance);
         for (const auto& other : others)
-            v.relations.push_back({it->kind, other, tolerance, t.where("with")});
+            v.relations.push_back({kind, other, tolerance, t.where("with")});
         t.finish();
     }
 }
@@ -145,17 +128,9 @@ Tolerance read_tolerance(const TableReader& t, Tolerance tolerance) {
     return tolerance;
 }
 
-const char* to_string(LightStorage storage) {
-    for (const auto& s : storage_names)
-        if (s.storage == storage) return s.name;
-    return "?";
-}
+const char* to_string(LightStorage storage) { return name_of(storage_names, storage); }
 
-const char* to_string(RelationKind kind) {
-    for (const auto& r : relation_names)
-        if (r.kind == kind) return r.name;
-    return "?";
-}
+const char* to_string(RelationKind kind) { return name_of(relation_names, kind); }
 
 VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, const fs::path& shader_root) {
     const toml::table root = TableReader::parse_file(file);

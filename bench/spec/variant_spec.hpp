@@ -15,6 +15,11 @@ namespace litbench {
 // How light values reach the shader; each kind is a different upload path.
 enum class LightStorage { uniform, uniform_array, ubo, ssbo };
 
+// Per-draw light culling ([lights] cull): budget drops lights whose summed
+// reach stays under 1/256 (any attenuation); range drops lights whose
+// windowed attenuation (attenuation/windowed.glsl) is zero over the mesh.
+enum class LightCulling { none, budget, range };
+
 enum class RelationKind { identical, approximates, must_differ };
 
 struct Tolerance {
@@ -54,9 +59,7 @@ struct VariantSpec {
     LightStorage storage = LightStorage::uniform;
     std::string lights_name = "Light";  // GLSL struct instance or array name
     int vec4s_per_light = 4;            // default-block cost, for the light-count limit
-    // Per-draw light culling: "" none; "budget": drop lights whose summed reach
-    // stays under 1/256; "range": drop lights whose windowed attenuation ends before the mesh.
-    std::string cull_lights;
+    LightCulling cull_lights = LightCulling::none;
     // Lights reach the shader in float world coordinates rather than eye space
     // ([lights] space = "world"): the world-space formulation.
     bool world_space = false;
