@@ -36,7 +36,7 @@ Scene sphere_scene(int size) {
     SceneSpec spec;
     spec.name = "analytic-sphere";
     spec.camera = {.eye = {0, 0, 3}, .center = {0, 0, 0}, .up = {0, 1, 0}, .fovy_deg = 60, .near = 0.3f, .far = 100};
-    spec.meshes.push_back({.shape = {.kind = "sphere", .params = {{"radius", 1}, {"slices", 256}, {"stacks", 128}}},
+    spec.meshes.push_back({.shape = {.kind = ShapeKind::sphere, .params = {{"radius", 1}, {"slices", 256}, {"stacks", 128}}},
                            .material = {.ka = glm::vec3(0), .kd = glm::vec3(1), .ks = glm::vec3(0), .shininess = 1}});
     LightSpec light;
     light.kind = LightKind::directional;

@@ -43,7 +43,7 @@ std::string refusal(const SceneSpec& spec, const SceneOptions& options, const Gl
 TEST(CaseBudget, EstimateIsWhatTheGeneratorsBuild) {
     for (const SceneSpec& spec : lt::catalogue().scenes())
         for (const std::optional<int> tessellation : {std::optional<int>(), std::optional<int>(7)}) {
-            if (std::ranges::any_of(spec.meshes, [](const MeshSpec& m) { return m.shape.kind == "obj"; })) continue;
+            if (std::ranges::any_of(spec.meshes, [](const MeshSpec& m) { return m.shape.kind == ShapeKind::obj; })) continue;
             const SceneOptions options{.width = 32, .height = 24, .light_count = 5, .tessellation = tessellation};
             const Scene scene = build_scene(spec, options);
             const SceneCost cost = estimate_scene_cost(spec, options);

@@ -16,11 +16,17 @@ nlohmann::json params_json(const VariantSpec& v) {
     return j;
 }
 
+nlohmann::json light_kind_names_of(const VariantSpec& v) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const LightKind kind : v.light_kinds) j.push_back(to_string(kind));
+    return j;
+}
+
 nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue, const DataPaths& paths, InstructionMixes& mixes) {
     nlohmann::json j = {{"id", v.id},           {"family", v.family},          {"description", v.description},
                         {"file", v.file.string()}, {"scenes", v.scenes},          {"vertex", v.vertex},
                         {"fragment", v.fragment}, {"slots", v.slots},            {"storage", to_string(v.storage)},
-                        {"params", params_json(v)},    {"axes", v.axes},              {"light_kinds", v.light_kinds}};
+                        {"params", params_json(v)},    {"axes", v.axes},              {"light_kinds", light_kind_names_of(v)}};
     j["relations"] = nlohmann::json::array();
     for (const auto& r : v.relations)
         j["relations"].push_back({{"kind", to_string(r.kind)},

@@ -17,10 +17,13 @@ float fparam(const ShapeSpec& shape, const char* name) { return static_cast<floa
 Mesh generate(const ShapeSpec& shape, std::optional<int> tessellation) {
     if (tessellation && *tessellation < 1) throw InputError(fmt::format("tessellation must be at least 1, got {}", *tessellation));
     const MeshDivisions d = mesh_divisions(shape, tessellation);
-    if (shape.kind == "torus") return make_torus(fparam(shape, "outer_radius"), fparam(shape, "inner_radius"), d.a, d.b);
-    if (shape.kind == "sphere") return make_sphere(fparam(shape, "radius"), d.a, d.b);
-    if (shape.kind == "plane") return make_plane(fparam(shape, "xsize"), fparam(shape, "zsize"), d.a, d.b);
-    if (shape.kind == "teapot") return make_teapot(d.a);
+    switch (shape.kind) {
+    case ShapeKind::torus: return make_torus(fparam(shape, "outer_radius"), fparam(shape, "inner_radius"), d.a, d.b);
+    case ShapeKind::sphere: return make_sphere(fparam(shape, "radius"), d.a, d.b);
+    case ShapeKind::plane: return make_plane(fparam(shape, "xsize"), fparam(shape, "zsize"), d.a, d.b);
+    case ShapeKind::teapot: return make_teapot(d.a);
+    case ShapeKind::obj: break;
+    }
     return load_obj(shape.obj_file);
 }
 

@@ -17,9 +17,9 @@ struct MeshCount {
 // The generators' own counts (scene/geometry.cpp, scene/teapot.cpp).
 MeshCount generated_count(const ShapeSpec& shape, MeshDivisions d) {
     const double a = d.a, b = d.b;
-    if (shape.kind == "torus") return {(b + 1) * a, 6 * a * b};
-    if (shape.kind == "sphere") return {(a + 1) * (b + 1), 6 * a * (b - 1)};
-    if (shape.kind == "plane") return {(a + 1) * (b + 1), 6 * a * b};
+    if (shape.kind == ShapeKind::torus) return {(b + 1) * a, 6 * a * b};
+    if (shape.kind == ShapeKind::sphere) return {(a + 1) * (b + 1), 6 * a * (b - 1)};
+    if (shape.kind == ShapeKind::plane) return {(a + 1) * (b + 1), 6 * a * b};
     const double patches = static_cast<double>(teapot_data::total_patch_count());
     return {patches * (a + 1) * (a + 1), patches * 6 * a * a};
 }
@@ -37,10 +37,13 @@ MeshCount obj_bound(const std::filesystem::path& file) {
 
 MeshDivisions mesh_divisions(const ShapeSpec& shape, std::optional<int> tessellation) {
     const int t = tessellation.value_or(0);
-    if (shape.kind == "torus") return {t ? std::max(t, 3) : param(shape, "sides"), t ? std::max(t, 3) : param(shape, "rings")};
-    if (shape.kind == "sphere") return {t ? std::max(t, 3) : param(shape, "slices"), t ? std::max(t / 2, 2) : param(shape, "stacks")};
-    if (shape.kind == "plane") return {param(shape, "xdivs"), param(shape, "zdivs")};
-    if (shape.kind == "teapot") return {t ? t : param(shape, "grid"), 0};
+    switch (shape.kind) {
+    case ShapeKind::torus: return {t ? std::max(t, 3) : param(shape, "sides"), t ? std::max(t, 3) : param(shape, "rings")};
+    case ShapeKind::sphere: return {t ? std::max(t, 3) : param(shape, "slices"), t ? std::max(t / 2, 2) : param(shape, "stacks")};
+    case ShapeKind::plane: return {param(shape, "xdivs"), param(shape, "zdivs")};
+    case ShapeKind::teapot: return {t ? t : param(shape, "grid"), 0};
+    case ShapeKind::obj: break;
+    }
     return {};
 }
 
@@ -57,7 +60,7 @@ double SceneCost::image_bytes() const { return pixels * (16 + 4 + 16 + 32 + 32);
 SceneCost estimate_scene_cost(const SceneSpec& spec, const SceneOptions& options) {
     SceneCost cost;
     for (const MeshSpec& m : spec.meshes) {
-        const bool obj = m.shape.kind == "obj";
+        const bool obj = m.shape.kind == ShapeKind::obj;
         const MeshCount count = obj ? obj_bound(m.shape.obj_file) : generated_count(m.shape, mesh_divisions(m.shape, options.tessellation));
         cost.obj_bound = cost.obj_bound || obj;
         cost.vertices += count.vertices;

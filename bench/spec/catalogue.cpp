@@ -106,21 +106,30 @@ AnchorSpec load_anchor(const DataPaths& paths) {
     return {load_variant(paths.anchor() / "variant.toml", paths.variants(), paths.shaders()), load_scene(paths.anchor() / "scene.toml")};
 }
 
-std::optional<std::string> why_not_applicable(const VariantSpec& variant, const SceneSpec& scene) {
-    const char* kind_names[] = {"directional", "point", "spot"};
-    for (const LightSpec& light : scene_lights(scene, std::nullopt)) {
-        const std::string kind = kind_names[static_cast<int>(light.kind)];
-        if (std::ranges::find(variant.light_kinds, kind) == variant.light_kinds.end())
-            return fmt::format("scene '{}' has a {} light and variant '{}' shades only {}", scene.name, kind, variant.id,
-                               fmt::format("{}", fmt::join(variant.light_kinds, ", ")));
+namespace {
+
+bool has_feature(const SceneSpec& scene, SceneFeature feature) {
+    switch (feature) {
+    case SceneFeature::fog: return scene.fog.enabled;
+    case SceneFeature::light_ring: return scene.light_ring.has_value();
+    case SceneFeature::spot: return std::ranges::any_of(scene.lights, [](const LightSpec& l) { return l.kind == LightKind::spot; });
     }
-    for (const std::string& feature : variant.requires_features) {
-        const bool has = feature == "fog"          ? scene.fog.enabled
-                         : feature == "light_ring" ? scene.light_ring.has_value()
-                                                   : std::ranges::any_of(scene.lights, [](const LightSpec& l) {
-                                                         return l.kind == LightKind::spot;
-                                                     });
-        if (!has) return fmt::format("variant '{}' needs {} and scene '{}' has none", variant.id, feature, scene.name);
+    return false;
+}
+
+}  // namespace
+
+std::optional<std::string> why_not_applicable(const VariantSpec& variant, const SceneSpec& scene) {
+    for (const LightSpec& light : scene_lights(scene, std::nullopt)) {
+        if (std::ranges::find(variant.light_kinds, light.kind) != variant.light_kinds.end()) continue;
+        std::vector<std::string> shaded;
+        for (const LightKind kind : variant.light_kinds) shaded.emplace_back(to_string(kind));
+        return fmt::format("scene '{}' has a {} light and variant '{}' shades only {}", scene.name, to_string(light.kind), variant.id,
+                           fmt::join(shaded, ", "));
+    }
+    for (const SceneFeature feature : variant.requires_features) {
+        if (!has_feature(scene, feature))
+            return fmt::format("variant '{}' needs {} and scene '{}' has none", variant.id, to_string(feature), scene.name);
     }
     return std::nullopt;
 }

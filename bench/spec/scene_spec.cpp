@@ -19,37 +19,36 @@ struct ShapeParam {
     bool integral;
 };
 
-struct ShapeKind {
-    const char* kind;
-    std::vector<ShapeParam> params;
-};
+constexpr NamedValue<RingLayout> layout_names[] = {{RingLayout::ring, "ring"}, {RingLayout::fibonacci, "fibonacci"}};
+constexpr NamedValue<ShapeKind> shape_names[] = {{ShapeKind::torus, "torus"},
+                                                 {ShapeKind::sphere, "sphere"},
+                                                 {ShapeKind::plane, "plane"},
+                                                 {ShapeKind::teapot, "teapot"},
+                                                 {ShapeKind::obj, "obj"}};
 
-// Defaults are the cookbook's; minimums keep every generator well defined.
-const std::vector<ShapeKind>& shape_kinds() {
-    static const std::vector<ShapeKind> kinds = {
-        {"torus", {{"outer_radius", 0.7, 1e-6, false}, {"inner_radius", 0.3, 1e-6, false},
-                   {"sides", 50, 3, true}, {"rings", 50, 3, true}}},
-        {"sphere", {{"radius", 1, 1e-6, false}, {"slices", 40, 3, true}, {"stacks", 20, 2, true}}},
-        {"plane", {{"xsize", 10, 1e-6, false}, {"zsize", 10, 1e-6, false}, {"xdivs", 1, 1, true}, {"zdivs", 1, 1, true}}},
-        {"teapot", {{"grid", 14, 1, true}}},
-        {"obj", {}},
-    };
-    return kinds;
+// Each kind's parameters. Defaults are the cookbook's; minimums keep every
+// generator well defined.
+std::vector<ShapeParam> shape_params(ShapeKind kind) {
+    switch (kind) {
+    case ShapeKind::torus:
+        return {{"outer_radius", 0.7, 1e-6, false}, {"inner_radius", 0.3, 1e-6, false}, {"sides", 50, 3, true}, {"rings", 50, 3, true}};
+    case ShapeKind::sphere: return {{"radius", 1, 1e-6, false}, {"slices", 40, 3, true}, {"stacks", 20, 2, true}};
+    case ShapeKind::plane: return {{"xsize", 10, 1e-6, false}, {"zsize", 10, 1e-6, false}, {"xdivs", 1, 1, true}, {"zdivs", 1, 1, true}};
+    case ShapeKind::teapot: return {{"grid", 14, 1, true}};
+    case ShapeKind::obj: return {};
+    }
+    return {};
 }
 
 ShapeSpec read_shape(const TableReader& t) {
     ShapeSpec shape;
-    shape.kind = t.string("kind");
-    const ShapeKind* kind = nullptr;
-    for (const auto& k : shape_kinds())
-        if (shape.kind == k.kind) kind = &k;
-    if (kind == nullptr) t.fail("kind", fmt::format("unknown shape '{}'; known: torus, sphere, plane, teapot, obj", shape.kind));
-    for (const ShapeParam& p : kind->params) {
+    shape.kind = t.named("kind", shape_names, "shape");
+    for (const ShapeParam& p : shape_params(shape.kind)) {
         const double value = p.integral ? t.integer(p.name, static_cast<int>(p.fallback)) : t.number(p.name, p.fallback);
         if (value < p.minimum) t.fail(p.name, fmt::format("must be at least {}, got {}", p.minimum, value));
         shape.params[p.name] = value;
     }
-    if (shape.kind == "obj") {
+    if (shape.kind == ShapeKind::obj) {
         shape.obj_file = t.file().parent_path() / t.string("file");
         if (!std::filesystem::is_regular_file(shape.obj_file))
             t.fail("file", fmt::format("OBJ file '{}' does not exist", shape.obj_file.string()));
@@ -101,16 +100,12 @@ void read_intensities(const TableReader& t, LightSpec& light) {
 
 LightSpec read_light(const TableReader& t) {
     LightSpec light;
-    const std::string kind = t.string("kind");
-    if (kind == "directional") {
-        light.kind = LightKind::directional;
+    light.kind = t.named("kind", light_kind_names, "light kind");
+    if (light.kind == LightKind::directional) {
         light.position = t.vec3("direction");
         if (glm::length(light.position) == 0) t.fail("direction", "must not be zero");
-    } else if (kind == "point" || kind == "spot") {
-        light.kind = kind == "point" ? LightKind::point : LightKind::spot;
-        light.position = t.vec3("position");
     } else {
-        t.fail("kind", fmt::format("unknown light kind '{}'; known: directional, point, spot", kind));
+        light.position = t.vec3("position");
     }
     read_intensities(t, light);
     if (light.kind == LightKind::spot) {
@@ -129,8 +124,7 @@ LightSpec read_light(const TableReader& t) {
 
 LightRingSpec read_light_ring(const TableReader& t) {
     LightRingSpec ring;
-    ring.layout = t.string("layout", ring.layout);
-    if (ring.layout != "ring" && ring.layout != "fibonacci") t.fail("layout", "must be \"ring\" or \"fibonacci\"");
+    ring.layout = t.named("layout", layout_names, "light ring layout", ring.layout);
     ring.count = t.integer("count", ring.count);
     if (ring.count < 0) t.fail("count", "must not be negative");
     ring.center = t.vec3("center", ring.center);
@@ -196,7 +190,7 @@ SceneSpec load_scene(const toml::table& root, const std::filesystem::path& file)
 namespace {
 
 glm::vec3 ring_position(const LightRingSpec& ring, int i, int count) {
-    if (ring.layout == "ring") {
+    if (ring.layout == RingLayout::ring) {
         const float a = 2 * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(count);
         return ring.center + glm::vec3(ring.radius * std::cos(a), ring.height, ring.radius * std::sin(a));
     }

@@ -10,6 +10,8 @@
 #include <toml++/toml.h>
 #include <glm/ext/vector_double3.hpp>
 
+#include "spec/name_table.hpp"
+
 namespace litbench {
 
 struct CameraSpec {
@@ -35,8 +37,10 @@ struct Material {
     float shininess = 1;
 };
 
+enum class ShapeKind { torus, sphere, plane, teapot, obj };
+
 struct ShapeSpec {
-    std::string kind;                      // torus | sphere | plane | teapot | obj
+    ShapeKind kind = ShapeKind::sphere;
     std::map<std::string, double> params;  // the generator's parameters, validated per kind
     std::filesystem::path obj_file;        // kind == obj, resolved against the scene file
 };
@@ -51,6 +55,9 @@ struct MeshSpec {
 };
 
 enum class LightKind { directional, point, spot };
+inline constexpr NamedValue<LightKind> light_kind_names[] = {
+    {LightKind::directional, "directional"}, {LightKind::point, "point"}, {LightKind::spot, "spot"}};
+inline const char* to_string(LightKind kind) { return name_of(light_kind_names, kind); }
 
 struct LightSpec {
     LightKind kind = LightKind::point;
@@ -68,8 +75,11 @@ struct LightSpec {
 };
 
 // Lights generated for the light-count axis: placed deterministically.
+// How a light ring places its lights: on a circle, or over a sphere.
+enum class RingLayout { ring, fibonacci };
+
 struct LightRingSpec {
-    std::string layout = "ring";  // ring | fibonacci (sphere)
+    RingLayout layout = RingLayout::ring;
     int count = 1;                // default; the `lights` axis overrides it
     glm::vec3 center{0};
     float radius = 1;

@@ -40,6 +40,19 @@ public:
         if (const auto value = value_named(table, name)) return *value;
         fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + names_of(table));
     }
+    // An array of such names; absent: `fallback`.
+    template <class Value, std::size_t N>
+    std::vector<Value> nameds(std::string_view key, const NamedValue<Value> (&table)[N], std::string_view what,
+                              std::vector<Value> fallback = {}) const {
+        if (!has(key)) return fallback;
+        std::vector<Value> values;
+        for (const std::string& name : strings(key)) {
+            const auto value = value_named(table, name);
+            if (!value) fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + names_of(table));
+            values.push_back(*value);
+        }
+        return values;
+    }
     // A 3-array, or one number meaning all three components.
     glm::vec3 vec3(std::string_view key) const;
     glm::dvec3 dvec3(std::string_view key) const;

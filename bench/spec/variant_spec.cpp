@@ -25,8 +25,8 @@ constexpr NamedValue<RelationKind> relation_names[] = {{RelationKind::identical,
                                                        {RelationKind::approximates, "approximates"},
                                                        {RelationKind::must_differ, "must_differ"}};
 
-const std::vector<std::string> known_features = {"fog", "light_ring", "spot"};
-const std::vector<std::string> known_light_kinds = {"directional", "point", "spot"};
+constexpr NamedValue<SceneFeature> feature_names[] = {
+    {SceneFeature::fog, "fog"}, {SceneFeature::light_ring, "light_ring"}, {SceneFeature::spot, "spot"}};
 const std::vector<std::string> known_axes = {"lights", "size", "tessellation"};
 
 std::string shader_file(const TableReader& t, std::string_view key, const fs::path& shader_root) {
@@ -46,10 +46,7 @@ void read_lights(const TableReader& t, VariantSpec& v) {
         t.fail("cull", "per-draw light lists need storage = \"ssbo\"");
     v.world_space = t.named("space", world_space_names, "light space", false);
     if (v.world_space && v.cull_lights != LightCulling::none) t.fail("space", "light culling works on eye-space lights only");
-    if (t.has("kinds")) v.light_kinds = t.strings("kinds");
-    for (const auto& kind : v.light_kinds)
-        if (std::ranges::find(known_light_kinds, kind) == known_light_kinds.end())
-            t.fail("kinds", fmt::format("unknown light kind '{}'; known: directional, point, spot", kind));
+    v.light_kinds = t.nameds("kinds", light_kind_names, "light kind", v.light_kinds);
     t.finish();
 }
 
@@ -132,6 +129,8 @@ const char* to_string(LightStorage storage) { return name_of(storage_names, stor
 
 const char* to_string(RelationKind kind) { return name_of(relation_names, kind); }
 
+const char* to_string(SceneFeature feature) { return name_of(feature_names, feature); }
+
 VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, const fs::path& shader_root) {
     const toml::table root = TableReader::parse_file(file);
     const TableReader t(root, file);
@@ -158,10 +157,7 @@ VariantSpec load_variant(const fs::path& file, const fs::path& variants_root, co
             v.defines.emplace_back(name, text);
         }
     if (const auto lights = t.table("lights")) read_lights(*lights, v);
-    v.requires_features = t.strings("requires");
-    for (const auto& f : v.requires_features)
-        if (std::ranges::find(known_features, f) == known_features.end())
-            t.fail("requires", fmt::format("unknown feature '{}'; known: fog, light_ring, spot", f));
+    v.requires_features = t.nameds("requires", feature_names, "feature");
     if (const auto params = t.table("params"))
         for (const std::string& name : params->keys()) v.params[name] = read_param(*params, name);
     if (const auto axes = t.table("axes")) read_axes(*axes, v);

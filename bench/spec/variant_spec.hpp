@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "program/source.hpp"
+#include "spec/scene_spec.hpp"
 
 namespace litbench {
 
@@ -18,6 +19,10 @@ enum class LightStorage { uniform, uniform_array, ubo, ssbo };
 // Per-draw light culling ([lights] cull): budget drops lights whose summed
 // reach stays under 1/256 (any attenuation); range drops lights whose
 // windowed attenuation (attenuation/windowed.glsl) is zero over the mesh.
+// What a variant can need of a scene ([requires]).
+enum class SceneFeature { fog, light_ring, spot };
+const char* to_string(SceneFeature feature);
+
 enum class LightCulling { none, budget, range };
 
 enum class RelationKind { identical, approximates, must_differ };
@@ -63,8 +68,8 @@ struct VariantSpec {
     // Lights reach the shader in float world coordinates rather than eye space
     // ([lights] space = "world"): the world-space formulation.
     bool world_space = false;
-    std::vector<std::string> light_kinds{"directional", "point"};  // what it can shade
-    std::vector<std::string> requires_features;                    // fog, light_ring, spot
+    std::vector<LightKind> light_kinds{LightKind::directional, LightKind::point};  // what it can shade
+    std::vector<SceneFeature> requires_features;
     std::map<std::string, VariantParam> params;                     // injected as UPPERCASE defines
     std::map<std::string, std::vector<std::string>> axes;          // sweep axes and their values
     std::vector<Relation> relations;

@@ -46,7 +46,7 @@ GlLimits fuzz_limits() {
 void build_within_budget(const SceneSpec& spec) {
     // OBJ shapes name files; reading whatever a fuzzed path points at is no test of the reader.
     for (const MeshSpec& m : spec.meshes)
-        if (m.shape.kind == "obj") return;
+        if (m.shape.kind == ShapeKind::obj) return;
     const SceneOptions options{.width = 16, .height = 16};
     require_within_budget(spec, options, fuzz_limits());
     (void)build_scene(spec, options);
