@@ -56,13 +56,21 @@ TEST(AxisArgument, PowersOfTwoAndLists) {
 
 TEST(AxisArgument, MalformedFormsNameTheArgument) {
     for (const std::string bad : {"lights", "lights=", "=4", "lights=[1:8:0]", "lights=[8:1]", "lights=[1:2:3:4]", "lights=[a:8]",
-                                  "lights[pow3]=[0:2]", "lights[pow2]=[0.5]", "lights[pow2]=[0:40]", "lights=[]", "lights=[0:1e9]"}) {
+                                  "lights[pow3]=[0:2]", "lights[pow2]=[0.5]", "lights[pow2]=[0:40]", "lights=[]", "lights=[0:1e9]",
+                                  // found by fuzzing: integers past long long, cast undefined
+                                  "lights=[7:0866666646666666666666:08666666766666669]"}) {
         try {
             parse_axis_argument(bad);
             ADD_FAILURE() << "accepted " << bad;
         } catch (const InputError& e) {
             EXPECT_NE(std::string(e.what()).find("--axis '" + bad + "'"), std::string::npos) << e.what();
         }
+    }
+    try {
+        parse_axis_argument("lights=[1:100000000000000000000:1000000000000000000]");
+        ADD_FAILURE() << "an integer range past 2^53 was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("an integer range must stay within +-9007199254740992"), std::string::npos) << e.what();
     }
 }
 

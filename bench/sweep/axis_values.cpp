@@ -13,6 +13,8 @@ namespace {
 
 // A range bigger than this is a typo, not a sweep.
 constexpr std::size_t max_range_values = 10000;
+// Integers a double holds exactly: an integer range's values are counted in doubles.
+constexpr double max_exact_integer = 9007199254740992.0;  // 2^53
 
 std::vector<std::string> split(const std::string& text, char by) {
     std::vector<std::string> parts;
@@ -39,6 +41,8 @@ std::vector<std::string> range_values(const std::string& where, const std::strin
     const double step = parts.size() == 3 ? parse_number(where, parts[2]) : 1;
     if (step <= 0) throw InputError(fmt::format("{}: the step must be positive", where));
     if (stop < start) throw InputError(fmt::format("{}: the stop {} is below the start {}", where, parts[1], parts[0]));
+    if (integers && std::max(std::abs(start), std::abs(stop)) > max_exact_integer)
+        throw InputError(fmt::format("{}: an integer range must stay within +-{:.0f}", where, max_exact_integer));
     const double count = std::floor((stop - start) / step + 1e-9) + 1;
     if (count > max_range_values) throw InputError(fmt::format("{}: {:.0f} values; at most {}", where, count, max_range_values));
     std::vector<std::string> values;
