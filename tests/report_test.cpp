@@ -11,6 +11,7 @@
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
 
@@ -196,4 +197,24 @@ TEST(Report, CompareChartDrawsTheRatiosNextToAfter) {
     EXPECT_GT(fs::file_size(fs::path(stem).replace_extension(".png")), 1000u) << r.output;
     EXPECT_GT(fs::file_size(fs::path(stem).replace_extension(".svg")), 1000u) << r.output;
     EXPECT_NE(r.output.find(stem.string() + ".png"), std::string::npos) << "prints the chart's path\n" << r.output;
+}
+
+// The chart draws the verdicts compare computed, read from the file beside
+// it: every ratio and interval there is the one compare reports.
+TEST(Report, CompareChartDrawsExactlyTheIntervalsComparePrints) {
+    const fs::path before = copy_of_small_run("compare-exact-before");
+    const fs::path after = copy_of_small_run("compare-exact-after");
+    const fs::path reported = after / "reported.json";
+    const lt::CommandResult r = lt::run_litbench("compare " + before.string() + " " + after.string() + " --chart --json " + reported.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto benchmarks = [](const fs::path& file) {
+        const nlohmann::json verdicts = nlohmann::json::parse(lt::read_text(file));
+        nlohmann::json rows = nlohmann::json::array();
+        for (const auto& b : verdicts.at("benchmarks"))
+            rows.push_back({b.at("id"), b.at("ratio"), b.at("ci_low"), b.at("ci_high"), b.at("basis")});
+        return rows;
+    };
+    const nlohmann::json drawn = benchmarks(after / "compare-vs-small-run.json"), printed = benchmarks(reported);
+    ASSERT_FALSE(printed.empty());
+    EXPECT_EQ(drawn, printed);
 }
