@@ -74,6 +74,16 @@ TEST(AxisArgument, MalformedFormsNameTheArgument) {
     }
 }
 
+// The one size parser, tested as Google Benchmark tests its flag parsers:
+// every way a size can be malformed, one by one.
+TEST(SizeParser, TwoPositiveWholeIntegersAroundOneX) {
+    EXPECT_EQ(parse_size("800x600"), (std::pair{800, 600}));
+    EXPECT_EQ(parse_size("1x1"), (std::pair{1, 1}));
+    for (const char* bad : {"800x600abc", "800", "x600", "800x", "0x600", "800x0", "-1x5", "800X600", " 800x600", "800x600 ",
+                            "800x600x3", "8e2x600", "800.0x600", "99999999999x1", "+800x600", ""})
+        EXPECT_FALSE(parse_size(bad)) << "accepted '" << bad << "'";
+}
+
 TEST(MaxNoise, PercentOrFraction) {
     EXPECT_DOUBLE_EQ(parse_fraction("--max-noise", "2%"), 0.02);
     EXPECT_DOUBLE_EQ(parse_fraction("--max-noise", "0.02"), 0.02);

@@ -147,7 +147,7 @@ TEST(RunSafety, OptionsAreCheckedBeforeAnyWork) {
              {"--timeout nan", "--timeout must be a positive number, got nan"},
              {"--max-noise -0.1", "--max-noise must be a positive number"},
              {"--cpu-min-time inf", "--cpu-min-time must be a positive number, got inf"},
-             {"--size 0x5", "--size '0x5': width and height must be positive"},
+             {"--size 0x5", "--size '0x5': expected WIDTHxHEIGHT with positive sides"},
              {"--shard 3/2", "shard '3/2'"}}) {
         const auto result = lt::run_litbench("run --filter '^spot/cos@' --no-chart --cache '' --out " + (out / "r").string() + " " + option);
         EXPECT_EQ(result.exit_code, 2) << option << "\n" << result.output;

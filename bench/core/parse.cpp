@@ -62,6 +62,7 @@ std::optional<std::pair<int, int>> parse_size(std::string_view text) {
     const auto x = text.find('x');
     int w = 0, h = 0;
     if (x == std::string_view::npos || !whole(text.substr(0, x), w) || !whole(text.substr(x + 1), h)) return std::nullopt;
+    if (w <= 0 || h <= 0) return std::nullopt;
     return std::pair{w, h};
 }
 

@@ -16,8 +16,9 @@ double parse_fraction(const std::string& what, const std::string& text);
 // "4G", "512m", "1.5G", "64K" (binary multiples) or a plain number of bytes; at least 1.
 std::uint64_t parse_bytes(const std::string& what, const std::string& text);
 
-// "800x600" -> {800, 600}; nothing unless two whole integers stand either side
-// of one 'x'. The sides may be zero or negative: each caller words that error.
+// "800x600" -> {800, 600}; nothing unless two whole positive integers stand
+// either side of one 'x'. The one size parser: --size, --set size=, size axes
+// and stress cases all read through it.
 std::optional<std::pair<int, int>> parse_size(std::string_view text);
 
 }  // namespace litbench

@@ -81,7 +81,7 @@ std::map<std::string, double> read_params(const TableReader& t, const Catalogue&
 void read_size(const TableReader& t, StressCase& c) {
     if (!t.has("size")) return;
     const auto size = parse_size(t.string("size"));
-    if (!size || size->first <= 0 || size->second <= 0) t.fail("size", "expected \"WIDTHxHEIGHT\" with positive sides");
+    if (!size) t.fail("size", "expected \"WIDTHxHEIGHT\" with positive sides");
     std::tie(c.width, c.height) = *size;
 }
 

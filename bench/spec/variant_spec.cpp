@@ -71,7 +71,7 @@ std::string axis_value(const TableReader& t, const std::map<std::string, Variant
     if (axis == "size") {
         const auto text = value.value<std::string>();
         const auto size = value.is_string() ? parse_size(*text) : std::nullopt;
-        if (!size || size->first <= 0 || size->second <= 0)
+        if (!size)
             t.fail_at(value, axis, "size values are strings like \"800x600\" with positive sides");
         return *text;
     }

@@ -84,10 +84,9 @@ void apply_axis_value(RenderCase& c, const std::string& name, const std::string&
     if (name == "lights") c.light_count = parse_integer(what, value);
     else if (name == "tessellation") c.tessellation = parse_integer(what, value);
     else if (name == "size") {
-        const auto x = value.find('x');
-        if (x == std::string::npos) throw InputError(fmt::format("{}: '{}' is not WIDTHxHEIGHT", what, value));
-        c.width = parse_integer(what, value.substr(0, x));
-        c.height = parse_integer(what, value.substr(x + 1));
+        const auto size = parse_size(value);
+        if (!size) throw InputError(fmt::format("{}: '{}' is not WIDTHxHEIGHT with positive sides", what, value));
+        std::tie(c.width, c.height) = *size;
     } else c.params[name] = parse_number(what, value);
 }
 

@@ -10,8 +10,7 @@ namespace litbench {
 
 std::pair<int, int> size_argument(const std::string& text) {
     const auto size = parse_size(text);
-    if (!size) throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT, e.g. 800x600", text));
-    if (size->first <= 0 || size->second <= 0) throw InputError(fmt::format("--size '{}': width and height must be positive", text));
+    if (!size) throw InputError(fmt::format("--size '{}': expected WIDTHxHEIGHT with positive sides, e.g. 800x600", text));
     return *size;
 }
 
