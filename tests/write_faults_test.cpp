@@ -7,6 +7,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/folder_lock.hpp"
 #include "image/image.hpp"
 #include "test_support.hpp"
 
@@ -16,10 +17,13 @@ using namespace litbench;
 
 namespace {
 
+// Hidden files an atomic write would leave behind; the folder's lock is none.
 std::vector<fs::path> hidden_files(const fs::path& folder) {
     std::vector<fs::path> out;
-    for (const auto& entry : fs::directory_iterator(folder))
-        if (entry.path().filename().string().starts_with(".")) out.push_back(entry.path());
+    for (const auto& entry : fs::directory_iterator(folder)) {
+        const std::string name = entry.path().filename().string();
+        if (name.starts_with(".") && name != results_lock_file) out.push_back(entry.path());
+    }
     return out;
 }
 

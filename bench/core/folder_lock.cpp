@@ -90,7 +90,7 @@ FileLock lock_results_folder(const std::filesystem::path& folder, bool wait) {
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
     if (ec) throw InputError(fmt::format("{}: cannot create folder: {}", folder.string(), ec.message()));
-    return lock_or_explain(folder / ".litbench.lock", wait, fmt::format("writing results into {}", folder.string()));
+    return lock_or_explain(folder / results_lock_file, wait, fmt::format("writing results into {}", folder.string()));
 }
 
 FileLock lock_device(const std::string& device) {

@@ -28,6 +28,10 @@ private:
     int fd_ = -1;
 };
 
+// The lock file in a results folder. It stays after the run (the lock is the
+// kernel's, on the open file), and it is no temporary.
+inline constexpr const char* results_lock_file = ".litbench.lock";
+
 // OUT/.litbench.lock. Held by another run: InputError naming its pid, or with
 // `wait` a line on stderr and a wait for it.
 FileLock lock_results_folder(const std::filesystem::path& folder, bool wait);
