@@ -38,7 +38,7 @@ public:
                 std::type_identity_t<std::optional<Value>> fallback = std::nullopt) const {
         const std::string name = fallback ? string(key, name_of(table, *fallback)) : string(key);
         if (const auto value = value_named(table, name)) return *value;
-        fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + names_of(table));
+        fail_unknown(key, what, name, names_of(table));
     }
     // An array of such names; absent: `fallback`.
     template <class Value, std::size_t N>
@@ -48,7 +48,7 @@ public:
         std::vector<Value> values;
         for (const std::string& name : strings(key)) {
             const auto value = value_named(table, name);
-            if (!value) fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + names_of(table));
+            if (!value) fail_unknown(key, what, name, names_of(table));
             values.push_back(*value);
         }
         return values;
@@ -72,6 +72,10 @@ public:
     void finish() const;
 
     [[noreturn]] void fail(std::string_view key, const std::string& message) const;
+    // "unknown <what> '<name>'; known: <known>"
+    [[noreturn]] void fail_unknown(std::string_view key, std::string_view what, const std::string& name, const std::string& known) const {
+        fail(key, "unknown " + std::string(what) + " '" + name + "'; known: " + known);
+    }
     [[noreturn]] void fail_at(const toml::node& node, std::string_view key, const std::string& message) const;
     std::string where(std::string_view key) const;  // "file:line: key 'a.b'"
 
