@@ -1,23 +1,41 @@
-# Everything but cli/ is one library the tests link directly.
-file(GLOB_RECURSE LITBENCH_LIB_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/spec/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/gl/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/program/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/scene/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/draw/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/target/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/image/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/measure/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/reference/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/stress/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/results/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+# One library per folder, each linking only the layers it uses, in the
+# pipeline's order (docs/ARCHITECTURE.md). A layer's include path holds links
+# to its own folder and to those of the layers it links, nothing else, so an
+# #include of a folder above it (or of one it does not declare) does not
+# compile: the build keeps the layering.
+function(litbench_headers target scope layer)
+  set(headers ${CMAKE_CURRENT_BINARY_DIR}/layers/${layer})
+  file(MAKE_DIRECTORY ${headers})
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${layer} ${headers}/${layer} SYMBOLIC)
+  target_include_directories(${target} ${scope} ${headers})
+endfunction()
 
-add_library(litbench_lib STATIC ${LITBENCH_LIB_SOURCES})
-target_include_directories(litbench_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+function(litbench_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LAYERS;PACKAGES")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/*.cpp)
+  add_library(litbench_${layer} STATIC ${sources})
+  litbench_headers(litbench_${layer} PUBLIC ${layer})
+  list(TRANSFORM arg_LAYERS PREPEND litbench_)
+  target_link_libraries(litbench_${layer} PUBLIC ${arg_LAYERS} ${arg_PACKAGES})
+endfunction()
+
+litbench_layer(core PACKAGES fmt::fmt nlohmann_json::nlohmann_json)
+litbench_layer(gl LAYERS core PACKAGES PkgConfig::EGL PkgConfig::EPOXY)
+litbench_layer(image LAYERS core PACKAGES OpenImageIO::OpenImageIO)
+litbench_layer(spec LAYERS core PACKAGES glm::glm tomlplusplus::tomlplusplus)
+litbench_layer(program LAYERS spec gl)
+litbench_layer(scene LAYERS spec PACKAGES tinyobjloader::tinyobjloader)
+litbench_layer(target LAYERS gl image)
+litbench_layer(draw LAYERS program scene target)
+litbench_layer(reference LAYERS draw)
+litbench_layer(compare LAYERS reference)
+litbench_layer(stress LAYERS compare)
+litbench_layer(sweep LAYERS draw)
+litbench_layer(measure LAYERS draw PACKAGES benchmark::benchmark)
+litbench_layer(results LAYERS measure stress sweep)
+litbench_layer(run LAYERS results)
+litbench_layer(report LAYERS spec)
+litbench_layer(view LAYERS measure reference PACKAGES glfw)
 
 # The commit litbench was built from goes into every results context
 # (core/build_info.cpp); regenerated at every build, rewritten only on change.
@@ -27,12 +45,11 @@ add_custom_target(litbench_git_describe
           -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
   BYPRODUCTS ${LITBENCH_GIT_HEADER}
   COMMENT "git describe")
-add_dependencies(litbench_lib litbench_git_describe)
-target_include_directories(litbench_lib PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(litbench_lib PUBLIC
-  LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}"
-  LITBENCH_VERSION="${PROJECT_VERSION}"
-  GLM_FORCE_CXX17)
+add_dependencies(litbench_core litbench_git_describe)
+target_include_directories(litbench_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(litbench_core PUBLIC LITBENCH_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(litbench_spec PUBLIC LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}")
+target_compile_definitions(litbench_spec PUBLIC GLM_FORCE_CXX17)
 # The offline compilers of the static instruction mix (program/instruction_mix.hpp):
 # optional, litbench says which is missing when one is.
 find_program(LITBENCH_GLSLANG_VALIDATOR glslangValidator)
@@ -46,19 +63,19 @@ foreach(tool LITBENCH_GLSLANG_VALIDATOR LITBENCH_SPIRV_OPT LITBENCH_SPIRV_DIS)
     message(STATUS "${tool} not found: no static instruction mix (glslang-tools, spirv-tools)")
   endif()
 endforeach()
-target_compile_definitions(litbench_lib PRIVATE
+target_compile_definitions(litbench_program PRIVATE
   LITBENCH_GLSLANG_VALIDATOR="${LITBENCH_GLSLANG_VALIDATOR_PATH}"
   LITBENCH_SPIRV_OPT="${LITBENCH_SPIRV_OPT_PATH}"
   LITBENCH_SPIRV_DIS="${LITBENCH_SPIRV_DIS_PATH}")
-target_link_libraries(litbench_lib PUBLIC
-  PkgConfig::EGL PkgConfig::EPOXY glm::glm OpenImageIO::OpenImageIO
-  tomlplusplus::tomlplusplus fmt::fmt nlohmann_json::nlohmann_json
-  tinyobjloader::tinyobjloader benchmark::benchmark)
 
-# view/ needs a display and GLFW, so it lives in the executable, not the library the tests link.
-file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/view/*.cpp)
+# Every layer but the CLI, for the tests and the fuzz targets.
+add_library(litbench_lib INTERFACE)
+target_link_libraries(litbench_lib INTERFACE litbench_run litbench_report litbench_view)
+
+file(GLOB LITBENCH_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(litbench ${LITBENCH_CLI_SOURCES})
-target_link_libraries(litbench PRIVATE litbench_lib CLI11::CLI11 glfw)
+litbench_headers(litbench PRIVATE cli)
+target_link_libraries(litbench PRIVATE litbench_run litbench_report litbench_view CLI11::CLI11)
 if(LITBENCH_SANITIZE)
   target_sources(litbench PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizer/keep_libraries_loaded.cpp)
 endif()

@@ -5,6 +5,7 @@
 #include "measure/pipeline_statistics.hpp"
 #include "program/program.hpp"
 #include "reference/gbuffer.hpp"
+#include "run/cost_counters.hpp"
 #include "target/render_target.hpp"
 #include "test_support.hpp"
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 #include "sweep/shard.hpp"
 
 using namespace litbench;

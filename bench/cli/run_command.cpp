@@ -17,10 +17,11 @@
 #include "core/error.hpp"
 #include "core/filter_pattern.hpp"
 #include "core/folder_lock.hpp"
+#include "core/hash.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
-#include "measure/sweep_runner.hpp"
 #include "report/python_script.hpp"
+#include "run/sweep_runner.hpp"
 #include "sweep/shard.hpp"
 
 namespace litbench::cli {

@@ -38,7 +38,7 @@ struct SamplingSettings {
     // frame (64 lights on llvmpipe) three warm-up frames cost as much as the
     // main job's whole visit, and warm-up was 5% of its run. (On llvmpipe
     // the first full frame after the renderer's first one is no slower than
-    // the next: sweep_runner.cpp.)
+    // the next: run/sweep_runner.cpp.)
     double warmup_max_s = 0.5;
     int warmup_max_batches = 10;
     std::uint32_t seed = 1;  // the shuffle: reproducible orders

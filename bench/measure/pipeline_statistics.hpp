@@ -8,8 +8,6 @@
 #include <optional>
 
 #include "draw/render_case.hpp"
-#include "reference/gbuffer.hpp"
-#include "results/run_results.hpp"
 
 namespace litbench {
 
@@ -22,14 +20,5 @@ struct PipelineCounts {
 // no pipeline statistics queries: its image is the case's), and counts it;
 // nullopt where the context cannot count.
 std::optional<PipelineCounts> count_pipeline(GlContext& context, CaseRenderer& renderer);
-
-// The counting phase of a measured case, its frame left in the target: its
-// counts, the G-buffer's coverage and what they make of its measured time
-// (median_ns, per scene draw). Leaves `result` as it is where the driver
-// cannot count.
-void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result);
-// From the counts and median_ns: ns per fragment invocation, per fragment
-// and light, and overdraw; 0 for each whose divisor is 0.
-void derive_invocation_costs(CaseResult& result);
 
 }  // namespace litbench

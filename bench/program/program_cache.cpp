@@ -6,7 +6,7 @@
 #include <fmt/core.h>
 
 #include "core/atomic_file.hpp"
-#include "sweep/shard.hpp"
+#include "core/hash.hpp"
 
 namespace litbench {
 

@@ -8,10 +8,9 @@
 #include <string>
 #include <vector>
 
-namespace litbench {
+#include "spec/shader_inputs.hpp"
 
-using Defines = std::vector<std::pair<std::string, std::string>>;  // name, value; order kept
-using SlotFiles = std::map<std::string, std::string>;             // slot name -> path under shaders/
+namespace litbench {
 
 struct AssembledSource {
     std::string text;

@@ -6,7 +6,7 @@
 // (an uber-shader branches on it, uniformly across the draw).
 #include <vector>
 
-#include "program/source.hpp"
+#include "spec/shader_inputs.hpp"
 #include "spec/scene_spec.hpp"
 
 namespace litbench {

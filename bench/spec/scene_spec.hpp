@@ -10,7 +10,7 @@
 #include <toml++/toml.h>
 #include <glm/ext/vector_double3.hpp>
 
-#include "spec/name_table.hpp"
+#include "core/name_table.hpp"
 
 namespace litbench {
 

@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 #include <toml++/toml.h>
 
-#include "spec/name_table.hpp"
+#include "core/name_table.hpp"
 
 namespace litbench {
 

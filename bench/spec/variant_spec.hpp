@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "program/source.hpp"
+#include "spec/shader_inputs.hpp"
 #include "spec/scene_spec.hpp"
 
 namespace litbench {

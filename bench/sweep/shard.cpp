@@ -8,6 +8,7 @@
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "core/hash.hpp"
 
 namespace litbench {
 namespace {
@@ -118,15 +119,6 @@ Shard parse_shard(const std::string& text) {
                          " (shards count from 1)");
     }
     return Shard{.index = *index - 1, .count = *count};
-}
-
-std::uint64_t fnv1a_64(std::string_view bytes) {
-    std::uint64_t hash = 0xcbf29ce484222325ULL;
-    for (const char c : bytes) {
-        hash ^= static_cast<unsigned char>(c);
-        hash *= 0x100000001b3ULL;
-    }
-    return hash;
 }
 
 bool in_shard(const Shard& shard, const std::string& case_id) {

@@ -3,11 +3,9 @@
 // to a shard by a hash of its id, not by its position in the sweep, so adding
 // or removing a case never moves the others: results of unchanged cases stay
 // comparable shard by shard.
-#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
-#include <string_view>
 
 namespace litbench {
 
@@ -42,10 +40,6 @@ struct ScheduledShard {
 // given, must match the scheduler's count. InputError naming the variables
 // when none or several schedulers' are set, or their values do not fit.
 ScheduledShard resolve_shard(const std::string& text, const Environment& environment);
-
-// FNV-1a, 64-bit: fixed by its definition, so an id's shard is the same on
-// every build, platform and standard library (std::hash is not).
-std::uint64_t fnv1a_64(std::string_view bytes);
 
 // fnv1a_64(case_id) % count == index.
 bool in_shard(const Shard& shard, const std::string& case_id);

@@ -1,6 +1,6 @@
 #pragma once
 // The counting phase after a case's measured batches, never inside them:
-// what explains its time. Pipeline statistics (pipeline_statistics.hpp), the
+// what explains its time. Pipeline statistics (measure/pipeline_statistics.hpp), the
 // static instruction mix of its variant (draw/variant_mix.hpp: the same as
 // `list --json` shows, once per variant, since each offline compile costs a
 // few tenths of a second) and, when asked, the shader clock of an
@@ -10,8 +10,19 @@
 
 #include "measure/pipeline_statistics.hpp"
 #include "program/instruction_mix.hpp"
+#include "reference/gbuffer.hpp"
+#include "results/run_results.hpp"
 
 namespace litbench {
+
+// The counting phase of a measured case, its frame left in the target: its
+// counts, the G-buffer's coverage and what they make of its measured time
+// (median_ns, per scene draw). Leaves `result` as it is where the driver
+// cannot count.
+void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result);
+// From the counts and median_ns: ns per fragment invocation, per fragment
+// and light, and overdraw; 0 for each whose divisor is 0.
+void derive_invocation_costs(CaseResult& result);
 
 // Where the counting phase's wall time went.
 struct CountingSeconds {

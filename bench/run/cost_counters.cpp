@@ -1,4 +1,4 @@
-#include "measure/cost_counters.hpp"
+#include "run/cost_counters.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +19,24 @@ void timed(double& seconds, Work work) {
 }
 
 }  // namespace
+
+void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& r) {
+    const std::optional<PipelineCounts> counts = count_pipeline(context, renderer);
+    if (!counts || counts->fragment_invocations == 0) return;
+    r.vertex_invocations = counts->vertex_invocations, r.fragment_invocations = counts->fragment_invocations;
+    r.clipping_input_primitives = counts->clipping_input_primitives;
+    r.clipping_output_primitives = counts->clipping_output_primitives;
+    r.covered_pixels = coverage.covered_pixels();
+    r.lights = renderer.prepared().scene.lights.size();
+    derive_invocation_costs(r);
+}
+
+void derive_invocation_costs(CaseResult& r) {
+    const auto fragments = static_cast<double>(r.fragment_invocations);
+    r.ns_per_fragment = fragments > 0 ? r.median_ns / fragments : 0;
+    r.ns_per_fragment_light = r.lights > 0 ? r.ns_per_fragment / static_cast<double>(r.lights) : 0;
+    r.overdraw = r.covered_pixels > 0 ? fragments / static_cast<double>(r.covered_pixels) : 0;
+}
 
 CostCounters::CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock)
     : context_(&context), catalogue_(&catalogue), paths_(&paths), shader_clock_(shader_clock) {}

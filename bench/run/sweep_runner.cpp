@@ -1,4 +1,4 @@
-#include "measure/sweep_runner.hpp"
+#include "run/sweep_runner.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +17,7 @@
 #include "compare/heatmap.hpp"
 #include "core/build_info.hpp"
 #include "core/file_stem.hpp"
+#include "core/hash.hpp"
 #include "core/parallel.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"

@@ -17,13 +17,13 @@
 #include <string>
 
 #include "image/image.hpp"
-#include "measure/cost_counters.hpp"
 #include "measure/group_sampler.hpp"
 #include "measure/statistics.hpp"
 #include "measure/timer_mode.hpp"
 #include "reference/reference_shading.hpp"
 #include "results/result_cache.hpp"
 #include "results/run_results.hpp"
+#include "run/cost_counters.hpp"
 #include "spec/catalogue.hpp"
 #include "draw/render_case.hpp"
 #include "sweep/sweep.hpp"
