@@ -173,7 +173,7 @@ constexpr const char* findings_legend =
 void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer) {
     std::size_t measured = 0, timed_out = 0;
     for (const CaseResult& c : results.cases)
-        if (!c.reused) ++measured, timed_out += c.stop_reason == "timed out";
+        if (!c.reused) ++measured, timed_out += c.stop_reason == StopReason::timed_out;
     if (timed_out > 0)
         fmt::print("warning: {} of {} measured cases timed out (--timeout {} s) before reaching --max-noise {}: their intervals are wider\n",
                    timed_out == measured ? "all" : std::to_string(timed_out), measured, o.timeout_s, o.max_noise_text);

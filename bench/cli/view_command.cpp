@@ -14,10 +14,10 @@ struct ViewCommandOptions {
     std::string difference = "off";
 };
 
-view::Difference difference_named(const std::string& name) {
-    if (name == "compared") return view::Difference::against_compared;
-    if (name == "reference") return view::Difference::against_reference;
-    return view::Difference::off;
+std::vector<std::string> difference_view_names() {
+    std::vector<std::string> names;
+    for (const auto& e : view::difference_names) names.emplace_back(e.name);
+    return names;
 }
 
 }  // namespace
@@ -31,7 +31,7 @@ Command add_view(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--size", o->size, "WIDTHxHEIGHT of the render target and the window")->capture_default_str();
     sub->add_flag("--split", o->split, "start in the split view: the variant left, --compare right");
     sub->add_option("--difference", o->difference, "start in a difference view: |V - W| (compared) or |V - float64 reference|")
-        ->check(CLI::IsMember({"off", "compared", "reference"}))
+        ->check(CLI::IsMember(difference_view_names()))
         ->capture_default_str();
     auto* frames = sub->add_option("--frames", o->frames, "draw this many frames, then exit")->check(CLI::PositiveNumber);
     sub->add_option("--screenshot", o->screenshot, "with --frames: save the window's last frame (8-bit sRGB .png)")
@@ -56,7 +56,7 @@ Command add_view(CLI::App& app, const CommonOptions& common) {
                 options.frames = o->frames;
                 options.screenshot = o->screenshot;
                 options.split = o->split;
-                options.difference = difference_named(o->difference);
+                options.difference = value_named(view::difference_names, o->difference).value_or(view::Difference::off);
                 return view::run_viewer(catalogue, paths, options);
             }};
 }

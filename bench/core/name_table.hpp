@@ -30,9 +30,9 @@ const char* name_of(const NamedValue<Value> (&table)[N], Value value) {
 
 // "a, b, c": what an error message offers.
 template <class Value, std::size_t N>
-std::string names_of(const NamedValue<Value> (&table)[N]) {
+std::string names_of(const NamedValue<Value> (&table)[N], std::string_view separator = ", ") {
     std::string out;
-    for (const auto& e : table) out += (out.empty() ? "" : ", ") + std::string(e.name);
+    for (const auto& e : table) out += (out.empty() ? "" : std::string(separator)) + e.name;
     return out;
 }
 

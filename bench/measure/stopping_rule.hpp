@@ -30,6 +30,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "measure/statistics.hpp"
 
 namespace litbench {
@@ -41,6 +42,15 @@ struct StoppingSettings {
 };
 
 enum class StopReason { none, converged, timed_out, settled };
+
+// Their names in results.json ("stop_reason"), summaries and messages.
+inline constexpr NamedValue<StopReason> stop_reason_names[] = {
+    {StopReason::converged, "converged"},
+    {StopReason::timed_out, "timed out"},
+    {StopReason::settled, "settled"},
+    {StopReason::none, "running"},
+};
+inline const char* to_string(StopReason reason) { return name_of(stop_reason_names, reason); }
 
 struct StopDecision {
     StopReason reason = StopReason::none;

@@ -25,16 +25,6 @@ double agreement(const std::vector<TimerTrial>& trials, TimerMode mode) {
 
 bool agrees(double gpu_over_wall) { return gpu_over_wall >= agree_low && gpu_over_wall <= agree_high; }
 
-const char* to_string(TimerMode mode) {
-    switch (mode) {
-        case TimerMode::plain: return "gl-timer";
-        case TimerMode::flush: return "gl-timer+flush";
-        case TimerMode::flush_each_frame: return "gl-timer+flush-per-frame";
-        case TimerMode::wall: return "wall-clock";
-    }
-    return "?";
-}
-
 TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
     TimerDecision d;
     d.trials = trials;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
+
 namespace litbench {
 
 // Draws `frames` frames back to back into the bound target (no synchronisation).
@@ -19,7 +21,14 @@ enum class TimerMode {
     wall,   // no usable timer: glFinish per batch, steady_clock
 };
 
-const char* to_string(TimerMode mode);
+// Their names in results.json ("clock") and in messages.
+inline constexpr NamedValue<TimerMode> timer_mode_names[] = {
+    {TimerMode::plain, "gl-timer"},
+    {TimerMode::flush, "gl-timer+flush"},
+    {TimerMode::flush_each_frame, "gl-timer+flush-per-frame"},
+    {TimerMode::wall, "wall-clock"},
+};
+inline const char* to_string(TimerMode mode) { return name_of(timer_mode_names, mode); }
 
 struct TimerTrial {
     TimerMode mode;

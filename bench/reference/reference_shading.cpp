@@ -15,20 +15,31 @@ namespace {
 
 using glm::dvec3;
 
+// One term of a piece's `litbench-reference` line: sets its field, or
+// answers false for a formula the reference does not implement.
 struct Term {
     const char* key;
-    std::string ReferenceModel::*field;
-    std::vector<std::string> values;
+    bool (*set)(ReferenceModel& model, std::string_view formula);
 };
 
+template <auto Field, auto& Names>
+bool set_term(ReferenceModel& model, std::string_view formula) {
+    const auto value = value_named(Names, formula);
+    if (value) model.*Field = *value;
+    return value.has_value();
+}
+
 const Term terms[] = {
-    {"model", &ReferenceModel::model, {"phong_sum", "spot", "toon", "scene"}},
-    {"spot", &ReferenceModel::spot, {"hard", "soft"}},
-    {"specular", &ReferenceModel::specular, {"blinn", "phong", "blinn4"}},
-    {"attenuation", &ReferenceModel::attenuation, {"none", "quadratic", "windowed"}},
-    {"fog", &ReferenceModel::fog, {"none", "linear_z", "linear_radial", "exp", "exp2", "scene"}},
-    {"sides", &ReferenceModel::sides, {"one", "two"}},
+    {"model", set_term<&ReferenceModel::model, shading_model_names>},
+    {"spot", set_term<&ReferenceModel::spot, spot_edge_names>},
+    {"specular", set_term<&ReferenceModel::specular, specular_model_names>},
+    {"attenuation", set_term<&ReferenceModel::attenuation, attenuation_names>},
+    {"fog", set_term<&ReferenceModel::fog, fog_model_names>},
+    {"sides", set_term<&ReferenceModel::sides, shaded_sides_names>},
 };
+
+// The define that sets model=toon's band count.
+constexpr std::string_view toon_levels_define = "TOON_LEVELS";
 
 void apply_terms(const AssembledSource& source, ReferenceModel& model) {
     for (const auto& [key, value] : source.reference_terms) {
@@ -36,9 +47,8 @@ void apply_terms(const AssembledSource& source, ReferenceModel& model) {
         const auto term = std::ranges::find_if(terms, [&, wanted = key](const Term& t) { return wanted == t.key; });
         if (term == std::end(terms))
             throw InputError(fmt::format("{}: unknown litbench-reference term '{}'", source.files.front().string(), key));
-        if (std::ranges::find(term->values, value) == term->values.end())
+        if (!term->set(model, value))
             throw InputError(fmt::format("{}: the reference has no {} formula '{}'", source.files.front().string(), key, value));
-        model.*(term->field) = value;
     }
 }
 
@@ -49,21 +59,21 @@ dvec3 d3(const glm::vec3& v) { return dvec3(v); }
 dvec3 unit_or_zero(const dvec3& v) { return glm::dot(v, v) > 0 ? glm::normalize(v) : dvec3(0); }
 
 double specular_term(const ReferenceModel& m, const dvec3& s, const dvec3& n, const dvec3& v, double shininess) {
-    if (m.specular == "phong") {
+    if (m.specular == SpecularModel::phong) {
         const dvec3 r = -s + 2.0 * glm::dot(s, n) * n;
         return std::pow(std::max(glm::dot(r, v), 0.0), shininess);
     }
     const dvec3 h = unit_or_zero(v + s);
-    return std::pow(std::max(glm::dot(h, n), 0.0), m.specular == "blinn4" ? 4.0 * shininess : shininess);
+    return std::pow(std::max(glm::dot(h, n), 0.0), m.specular == SpecularModel::blinn4 ? 4.0 * shininess : shininess);
 }
 
 double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& p) {
     // model=scene attenuates whatever the scene's lights say, (1, 0, 0) being exactly 1.
-    if ((m.attenuation == "none" && m.model != "scene") || light.position.w == 0) return 1;
+    if ((m.attenuation == Attenuation::none && m.model != ShadingModel::scene) || light.position.w == 0) return 1;
     const double d = glm::length(dvec3(light.position) - p);
     const dvec3 k = d3(light.attenuation);
     const double falloff = 1.0 / (k.x + k.y * d + k.z * d * d);
-    if (m.attenuation != "windowed") return falloff;
+    if (m.attenuation != Attenuation::windowed) return falloff;
     const double x = d / light.range;
     const double window = std::clamp(1 - x * x * x * x, 0.0, 1.0);
     return falloff * window * window;
@@ -72,7 +82,7 @@ double attenuation(const ReferenceModel& m, const EyeLight& light, const dvec3& 
 // Angular scale of a spot, and whether the fragment is inside the hard cone.
 double spot_scale(const ReferenceModel& m, const EyeLight& light, const dvec3& s, bool& lit) {
     const double cos_angle = glm::dot(-s, glm::normalize(d3(light.spot_direction)));
-    if (m.spot == "hard") {
+    if (m.spot == SpotEdge::hard) {
         lit = std::acos(std::clamp(cos_angle, -1.0, 1.0)) < static_cast<double>(light.spot_cutoff_rad);
         return lit ? std::pow(std::max(cos_angle, 0.0), static_cast<double>(light.spot_exponent)) : 0.0;
     }
@@ -91,14 +101,14 @@ dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, co
         const double s_dot_n = std::max(glm::dot(s, n), 0.0);
         const dvec3 ambient = d3(light.la) * d3(mat.ka);
         const double falloff = attenuation(m, light, p);
-        if (m.model == "toon") {
+        if (m.model == ShadingModel::toon) {
             // `levels` bands: sDotN = 1 exactly belongs to the top band, not to a (levels+1)-th.
             const double bands = std::min(std::floor(s_dot_n * m.toon_levels), m.toon_levels - 1.0) / m.toon_levels;
             color += ambient + falloff * d3(light.ld) * (d3(mat.kd) * bands);
             continue;
         }
         bool lit = true;
-        const bool coned = m.model == "spot" || (m.model == "scene" && light.kind == LightKind::spot);
+        const bool coned = m.model == ShadingModel::spot || (m.model == ShadingModel::scene && light.kind == LightKind::spot);
         const double scale = coned ? spot_scale(m, light, s, lit) : 1.0;
         const dvec3 diffuse = lit ? d3(mat.kd) * s_dot_n : dvec3(0);
         const dvec3 spec = lit && s_dot_n > 0 ? d3(mat.ks) * specular_term(m, s, n, v, mat.shininess) : dvec3(0);
@@ -108,17 +118,17 @@ dvec3 shade(const ReferenceModel& m, const Scene& scene, const Material& mat, co
 }
 
 dvec3 apply_fog(const ReferenceModel& m, const FogSpec& fog, const dvec3& color, const dvec3& p) {
-    if (m.fog == "none" || (m.fog == "scene" && !fog.enabled)) return color;
+    if (m.fog == FogModel::none || (m.fog == FogModel::scene && !fog.enabled)) return color;
     double f = 0;
-    if (m.fog == "linear_z" || m.fog == "linear_radial" || m.fog == "scene") {
-        const double dist = m.fog == "linear_radial" ? glm::length(p) : std::abs(p.z);
+    if (m.fog == FogModel::linear_z || m.fog == FogModel::linear_radial || m.fog == FogModel::scene) {
+        const double dist = m.fog == FogModel::linear_radial ? glm::length(p) : std::abs(p.z);
         const double max = fog.max_dist, span = max - double(fog.min_dist);
         // MinDist >= MaxDist leaves no ramp: a hard step after MaxDist (a
         // fragment at MinDist stays clear, as it does whenever MinDist < MaxDist).
         f = span > 0 ? std::clamp((max - dist) / span, 0.0, 1.0) : dist <= max ? 1.0 : 0.0;
     } else {
         const double dd = double(fog.density) * glm::length(p);
-        f = m.fog == "exp" ? std::exp(-dd) : std::exp(-dd * dd);
+        f = m.fog == FogModel::exp ? std::exp(-dd) : std::exp(-dd * dd);
     }
     return d3(fog.color) * (1 - f) + color * f;
 }
@@ -129,7 +139,9 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
 }  // namespace
 
 std::string ReferenceModel::key() const {
-    return fmt::format("{}/{}/{}/{}/{}/{}/{}", model, spot, specular, attenuation, fog, sides, toon_levels);
+    return fmt::format("{}/{}/{}/{}/{}/{}/{}", name_of(shading_model_names, model), name_of(spot_edge_names, spot),
+                       name_of(specular_model_names, specular), name_of(attenuation_names, attenuation),
+                       name_of(fog_model_names, fog), name_of(shaded_sides_names, sides), toon_levels);
 }
 
 ReferenceModel reference_model(const ProgramSources& sources, const Defines& defines) {
@@ -137,7 +149,7 @@ ReferenceModel reference_model(const ProgramSources& sources, const Defines& def
     apply_terms(sources.vertex, model);
     apply_terms(sources.fragment, model);
     for (const auto& [name, value] : defines)
-        if (name == "TOON_LEVELS") model.toon_levels = std::stoi(value);
+        if (name == toon_levels_define) model.toon_levels = std::stoi(value);
     return model;
 }
 
@@ -161,7 +173,7 @@ void shade_pixels(const GBuffer& g, const Scene& scene, const ReferenceModel& mo
             const dvec3 p(g.position[i * 4], g.position[i * 4 + 1], g.position[i * 4 + 2]);
             // A zero normal (a degenerate mesh) has no direction: only ambient light reaches it.
             const dvec3 raw(g.normal[i * 4], g.normal[i * 4 + 1], g.normal[i * 4 + 2]);
-            const bool flip = model.sides == "two" && g.normal[i * 4 + 3] < 0;
+            const bool flip = model.sides == ShadedSides::two && g.normal[i * 4 + 3] < 0;
             const dvec3 n = (flip ? -1.0 : 1.0) * unit_or_zero(raw);
             const auto& mesh = scene.meshes[static_cast<std::size_t>(g.position[i * 4 + 3])];
             c = apply_fog(model, scene.spec.fog, shade(model, scene, mesh.material, p, n), p);

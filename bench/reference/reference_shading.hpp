@@ -8,19 +8,46 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "image/image.hpp"
 #include "program/program.hpp"
 #include "reference/gbuffer.hpp"
 
 namespace litbench {
 
+// The formulas a program's pieces declare (`// litbench-reference: key=value`):
+// each key is one of these enums, read through its name table.
+enum class ShadingModel {
+    phong_sum,  // ambient, diffuse and specular summed over the lights
+    spot,       // phong_sum inside each light's cone
+    toon,       // banded diffuse, no specular
+    scene,      // spot cones and attenuation where the scene's lights have them
+};
+enum class SpotEdge { hard, soft };  // of model=spot's cone
+enum class SpecularModel { blinn, phong, blinn4 };
+enum class Attenuation { none, quadratic, windowed };
+enum class FogModel { none, linear_z, linear_radial, exp, exp2, scene };  // scene: linear_z if the scene has fog
+enum class ShadedSides { one, two };  // two: back faces shaded with the normal flipped
+
+inline constexpr NamedValue<ShadingModel> shading_model_names[] = {
+    {ShadingModel::phong_sum, "phong_sum"}, {ShadingModel::spot, "spot"}, {ShadingModel::toon, "toon"}, {ShadingModel::scene, "scene"}};
+inline constexpr NamedValue<SpotEdge> spot_edge_names[] = {{SpotEdge::hard, "hard"}, {SpotEdge::soft, "soft"}};
+inline constexpr NamedValue<SpecularModel> specular_model_names[] = {
+    {SpecularModel::blinn, "blinn"}, {SpecularModel::phong, "phong"}, {SpecularModel::blinn4, "blinn4"}};
+inline constexpr NamedValue<Attenuation> attenuation_names[] = {
+    {Attenuation::none, "none"}, {Attenuation::quadratic, "quadratic"}, {Attenuation::windowed, "windowed"}};
+inline constexpr NamedValue<FogModel> fog_model_names[] = {
+    {FogModel::none, "none"}, {FogModel::linear_z, "linear_z"}, {FogModel::linear_radial, "linear_radial"},
+    {FogModel::exp, "exp"},   {FogModel::exp2, "exp2"},         {FogModel::scene, "scene"}};
+inline constexpr NamedValue<ShadedSides> shaded_sides_names[] = {{ShadedSides::one, "one"}, {ShadedSides::two, "two"}};
+
 struct ReferenceModel {
-    std::string model = "phong_sum";  // phong_sum | spot | toon | scene (spot cones and attenuation where the scene's lights have them)
-    std::string spot = "hard";        // hard | soft (the cone of model=spot)
-    std::string specular = "blinn";   // blinn | phong | blinn4
-    std::string attenuation = "none";  // none | quadratic | windowed
-    std::string fog = "none";          // none | linear_z | linear_radial | exp | exp2 | scene (linear_z if the scene has fog)
-    std::string sides = "one";         // one | two (back faces shaded with the normal flipped)
+    ShadingModel model = ShadingModel::phong_sum;
+    SpotEdge spot = SpotEdge::hard;
+    SpecularModel specular = SpecularModel::blinn;
+    Attenuation attenuation = Attenuation::none;
+    FogModel fog = FogModel::none;
+    ShadedSides sides = ShadedSides::one;
     int toon_levels = 4;
 
     std::string key() const;  // identifies the formulas, for caching reference images

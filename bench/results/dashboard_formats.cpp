@@ -29,9 +29,8 @@ json bencher(const RunResults& results) {
 }  // namespace
 
 DashboardFormat parse_dashboard_format(const std::string& name) {
-    if (name == "gbench-aggregates") return DashboardFormat::gbench_aggregates;
-    if (name == "bencher") return DashboardFormat::bencher;
-    throw InputError(fmt::format("--format '{}': expected gbench-aggregates or bencher", name));
+    if (const auto format = value_named(dashboard_format_names, name)) return *format;
+    throw InputError(fmt::format("--format '{}': expected {}", name, names_of(dashboard_format_names, " or ")));
 }
 
 json dashboard_json(const RunResults& results, DashboardFormat format) {

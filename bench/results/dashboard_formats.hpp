@@ -13,11 +13,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/name_table.hpp"
 #include "results/run_results.hpp"
 
 namespace litbench {
 
 enum class DashboardFormat { gbench_aggregates, bencher };
+inline constexpr NamedValue<DashboardFormat> dashboard_format_names[] = {
+    {DashboardFormat::gbench_aggregates, "gbench-aggregates"}, {DashboardFormat::bencher, "bencher"}};
 
 // InputError listing the formats for any other name.
 DashboardFormat parse_dashboard_format(const std::string& name);

@@ -91,7 +91,7 @@ std::string stress_refusal(const std::vector<StressScore>* scores, const std::st
 struct Member {
     const CaseResult* c;
     Ratio ratio;
-    std::string verdict;
+    std::optional<Verdict> verdict;  // none for the member compared against
     std::string refusal;
 };
 
@@ -111,7 +111,7 @@ const CaseResult* member_named(const std::vector<const CaseResult*>& group, cons
 std::string passed_over_line(const std::vector<Member>& members, const Member* chosen) {
     std::vector<const Member*> faster;
     for (const Member& m : members)
-        if (!m.refusal.empty() && m.verdict == "FASTER" && (!chosen || m.ratio.value < chosen->ratio.value)) faster.push_back(&m);
+        if (!m.refusal.empty() && m.verdict == Verdict::faster && (!chosen || m.ratio.value < chosen->ratio.value)) faster.push_back(&m);
     if (faster.empty()) return "";
     const Member* best = *std::ranges::min_element(faster, {}, [](const Member* m) { return m->ratio.value; });
     std::string line = fmt::format("{} ({:.3g}x) not recommended: {}", best->c->variant, best->ratio.value, best->refusal);
@@ -133,7 +133,7 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     std::vector<Member> members;
     for (const CaseResult* c : group) {
         Member m{.c = c, .ratio = c == against ? Ratio{1, {1, 1}} : member_ratio(*c, *against)};
-        m.verdict = c == against ? "-" : to_string(judge(m.ratio, in.settings));
+        if (c != against) m.verdict = judge(m.ratio, in.settings);
         m.refusal = accuracy_refusal(edges, *c, *against);
         if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against->variant);
         members.push_back(m);
@@ -142,7 +142,7 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     for (const Member& m : members)
         if (m.refusal.empty()) {
             allowed.push_back(&m);
-            if (m.verdict == "FASTER") faster.push_back(&m);
+            if (m.verdict == Verdict::faster) faster.push_back(&m);
         }
     const auto by_ratio = [](const Member* m) { return m->ratio.value; };
     const Member* against_member = nullptr;
@@ -247,7 +247,7 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
     if (!shown->recommended) return f;
     const Member& m = *shown->recommended;
     f.ratio = m.ratio.value, f.ratio_low = m.ratio.ci.low, f.ratio_high = m.ratio.ci.high;
-    f.verdict = m.verdict;
+    f.verdict = m.verdict ? to_string(*m.verdict) : "-";
     f.ratio_min = f.ratio_max = f.ratio;
     f.scored = scored(*m.c);
     for (const GroupAnswer* g : run) {

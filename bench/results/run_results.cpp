@@ -26,8 +26,8 @@ struct Field {
 
 const Field<std::string> string_fields[] = {
     {"variant", &CaseResult::variant},   {"family", &CaseResult::family},       {"scene", &CaseResult::scene},
-    {"group", &CaseResult::group},       {"baseline", &CaseResult::baseline},   {"clock", &CaseResult::clock},
-    {"stop_reason", &CaseResult::stop_reason}, {"measured_at", &CaseResult::measured_at},
+    {"group", &CaseResult::group},       {"baseline", &CaseResult::baseline},
+    {"measured_at", &CaseResult::measured_at},
 };
 const Field<double> number_fields[] = {
     {"mean", &CaseResult::mean_ns},          {"min", &CaseResult::min_ns},
@@ -98,13 +98,15 @@ json aggregate_entry(const CaseResult& c) {
     json e = {{"name", c.id + "_median"}, {"run_name", c.id},     {"run_type", "aggregate"}, {"aggregate_name", "median"},
               {"repetitions", c.samples_ns.size()}, {"threads", 1}, {"iterations", c.frames_per_sample},
               {"real_time", c.median_ns}, {"cpu_time", c.cpu_time_ns}, {"time_unit", "ns"}};
-    e["gpu_time"] = c.clock == "wall-clock" ? json(nullptr) : json(c.median_ns);
+    e["gpu_time"] = c.clock == TimerMode::wall ? json(nullptr) : json(c.median_ns);
     e["samples"] = c.samples_ns.size();
     e["outliers"] = c.outliers;
     e["cpu_iterations"] = c.cpu_iterations;
     e["axes"] = c.axes;
     e["noise_history"] = c.noise_history;
     for (const auto& f : string_fields) e[f.key] = c.*f.member;
+    e["clock"] = to_string(c.clock);
+    e["stop_reason"] = to_string(c.stop_reason);
     for (const auto& f : number_fields) e[f.key] = finite_or_null(c.*f.member);
     for (const auto& f : int_fields) e[f.key] = c.*f.member;
     for (const auto& f : bool_fields) e[f.key] = c.*f.member;
@@ -172,6 +174,14 @@ std::vector<std::pair<double, double>> noise_history(const json& e, const std::s
     return out;
 }
 
+// A closed set's name, read through its table.
+template <class Value, std::size_t N>
+Value named_field(const NamedValue<Value> (&table)[N], const json& e, const char* key, const std::string& where) {
+    const std::string name = field<std::string>(e, key, where);
+    if (const std::optional<Value> value = value_named(table, name)) return *value;
+    throw InputError(fmt::format("{}: key '{}' is '{}', expected one of: {}", where, key, name, names_of(table)));
+}
+
 double number_or_inf(const json& e, const char* key, const std::string& where) {
     if (e.contains(key) && e.at(key).is_null()) return INFINITY;
     return field<double>(e, key, where);
@@ -196,6 +206,8 @@ CaseResult case_from(const json& e, const std::string& where) {
     c.axes = field<std::map<std::string, std::string>>(e, "axes", where);
     c.noise_history = noise_history(e, where);
     for (const auto& f : string_fields) c.*f.member = field<std::string>(e, f.key, where);
+    c.clock = named_field(timer_mode_names, e, "clock", where);
+    c.stop_reason = named_field(stop_reason_names, e, "stop_reason", where);
     for (const auto& f : number_fields) c.*f.member = number_or_inf(e, f.key, where);
     for (const auto& f : int_fields) c.*f.member = field<int>(e, f.key, where);
     for (const auto& f : bool_fields) c.*f.member = field<bool>(e, f.key, where);
@@ -378,7 +390,7 @@ std::string group_tables_markdown(const RunResults& results) {
         const std::string anchor = c.anchor_ratio > 0 ? fmt::format("{:.3f}", c.anchor_ratio) : "-";
         md += fmt::format("| {}{} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
                           c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low,
-                          c.ratio_high, anchor, c.samples_ns.size(), c.visits, c.stop_reason, c.reused ? " (reused)" : "",
+                          c.ratio_high, anchor, c.samples_ns.size(), c.visits, to_string(c.stop_reason), c.reused ? " (reused)" : "",
                           scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
                           c.pareto ? "*" : "", counts_cells(c));
     }

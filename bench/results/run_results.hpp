@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "measure/stopping_rule.hpp"
+#include "measure/timer_mode.hpp"
 #include "program/instruction_mix.hpp"
 #include "results/findings.hpp"
 
@@ -23,12 +25,12 @@ struct CaseResult {
     int width = 0, height = 0;
 
     // The primary clock and its precision.
-    std::string clock;       // gl-timer, gl-timer+flush or wall-clock
+    TimerMode clock = TimerMode::wall;
     std::vector<double> samples_ns;  // per frame, in sampling order
     std::vector<std::pair<double, double>> noise_history;  // (measuring s, noise)
     double median_ns = 0, mean_ns = 0, min_ns = 0, ci_low_ns = 0, ci_high_ns = 0;
     double noise = 0;  // relative half-width of the median's 95% CI
-    std::string stop_reason;
+    StopReason stop_reason = StopReason::none;
     bool noisy = false;
     std::size_t outliers = 0;
     double drift = 0;

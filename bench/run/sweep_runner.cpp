@@ -34,16 +34,6 @@ double seconds_since(steady::time_point start) { return std::chrono::duration<do
 
 constexpr std::uint32_t max_padding_bytes = 1 << 20;
 
-const char* to_string(StopReason reason) {
-    switch (reason) {
-        case StopReason::converged: return "converged";
-        case StopReason::timed_out: return "timed out";
-        case StopReason::settled: return "settled";
-        case StopReason::none: break;
-    }
-    return "running";
-}
-
 // Converged only when every visit converged; otherwise why the first that did not stopped.
 StopReason combined(const std::vector<StopDecision>& visits) {
     for (const StopDecision& d : visits)
@@ -355,14 +345,14 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.axes = m.sweep_case.axes;
         r.width = m.prepared->request.width;
         r.height = m.prepared->request.height;
-        r.clock = to_string(group.clock.mode);
+        r.clock = group.clock.mode;
         r.draws_per_frame = group.draws_per_frame;
         r.compile_s = m.compile_s;
         r.measured_at = now_iso8601();
         r.visits = group.sampler->visits_done();
         r.source_hash = source_hash(m.prepared->sources);
         r.aa_copy = m.aa_copy;
-        r.stop_reason = to_string(stop);
+        r.stop_reason = stop;
         const MemberSamples member = per_scene_draw(samples.members[i], group.draws_per_frame);
         fill_statistics(r, member);
         const bool is_baseline = i == group.baseline;

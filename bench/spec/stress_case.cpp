@@ -85,9 +85,13 @@ void read_size(const TableReader& t, StressCase& c) {
     std::tie(c.width, c.height) = *size;
 }
 
+// light_count's one value so far: each variant at its own light capacity.
+enum class LightCountRule { at_capacity };
+constexpr NamedValue<LightCountRule> light_count_names[] = {{LightCountRule::at_capacity, "max"}};
+
 void read_light_count(const TableReader& t, StressCase& c) {
     if (!t.has("light_count")) return;
-    if (t.string("light_count") != "max") t.fail("light_count", "the only value is \"max\" (each variant at its capacity)");
+    t.named("light_count", light_count_names, "light count");
     c.max_light_count = t.integer("max_light_count");
     if (*c.max_light_count < 1) t.fail("max_light_count", "must be at least 1");
     if (!c.scene.light_ring) t.fail("light_count", "needs a scene with a [light_ring]");

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/parse.hpp"
+#include "spec/axis.hpp"
 #include "spec/toml_reader.hpp"
 
 namespace litbench {
@@ -27,7 +28,6 @@ constexpr NamedValue<RelationKind> relation_names[] = {{RelationKind::identical,
 
 constexpr NamedValue<SceneFeature> feature_names[] = {
     {SceneFeature::fog, "fog"}, {SceneFeature::light_ring, "light_ring"}, {SceneFeature::spot, "spot"}};
-const std::vector<std::string> known_axes = {"lights", "size", "tessellation"};
 
 std::string shader_file(const TableReader& t, std::string_view key, const fs::path& shader_root) {
     const std::string file = t.string(key);
@@ -68,7 +68,8 @@ void read_relations(const TableReader& root, VariantSpec& v) {
 // Axis values are kept as text (they become --set values); each axis checks its range here.
 std::string axis_value(const TableReader& t, const std::map<std::string, VariantParam>& params, const std::string& axis,
                        const toml::node& value) {
-    if (axis == "size") {
+    const std::optional<BuiltinAxis> builtin = builtin_axis(axis);
+    if (builtin == BuiltinAxis::size) {
         const auto text = value.value<std::string>();
         const auto size = value.is_string() ? parse_size(*text) : std::nullopt;
         if (!size)
@@ -77,9 +78,11 @@ std::string axis_value(const TableReader& t, const std::map<std::string, Variant
     }
     if (!(value.is_integer() || value.is_floating_point())) t.fail_at(value, axis, "axis values must be numbers");
     const double number = t.number_at(value, axis);
-    const bool integral = axis == "lights" || axis == "tessellation";
-    if (integral && (!value.is_integer() || number < (axis == "lights" ? 0 : 1)))
-        t.fail_at(value, axis, fmt::format("{} values must be integers of at least {}", axis, axis == "lights" ? 0 : 1));
+    if (builtin) {  // lights or tessellation
+        const int least = builtin == BuiltinAxis::lights ? 0 : 1;
+        if (!value.is_integer() || number < least)
+            t.fail_at(value, axis, fmt::format("{} values must be integers of at least {}", axis, least));
+    }
     if (const auto param = params.find(axis); param != params.end() && param->second.outside(number))
         t.fail_at(value, axis, fmt::format("{} must be within [{}, {}], got {}", axis, param->second.min, param->second.max, number));
     return value.is_integer() ? std::to_string(*value.value<std::int64_t>()) : fmt::format("{}", number);
@@ -104,8 +107,8 @@ VariantParam read_param(const TableReader& t, const std::string& name) {
 void read_axes(const TableReader& t, VariantSpec& v) {
     for (const std::string& name : t.keys()) {
         const bool is_param = v.params.contains(name);
-        if (!is_param && std::ranges::find(known_axes, name) == known_axes.end())
-            t.fail(name, fmt::format("unknown axis '{}'; known: lights, size, tessellation, or a key of [params]", name));
+        if (!is_param && !builtin_axis(name))
+            t.fail(name, fmt::format("unknown axis '{}'; known: {}, or a key of [params]", name, names_of(builtin_axis_names)));
         const toml::array* values = t.node(name).as_array();
         if (values == nullptr || values->empty()) t.fail(name, "expected a non-empty array of values");
         auto& out = v.axes[name];

@@ -9,6 +9,7 @@
 #include "core/filter_pattern.hpp"
 #include "core/parse.hpp"
 #include "draw/light_upload.hpp"
+#include "spec/axis.hpp"
 
 namespace litbench {
 namespace {
@@ -16,8 +17,8 @@ namespace {
 using AxisValues = std::map<std::string, std::vector<std::string>>;
 
 bool axis_applies(const std::string& axis, const VariantSpec& v, const SceneSpec& scene) {
-    if (axis == "lights") return scene.light_ring.has_value();
-    if (axis == "size" || axis == "tessellation") return true;
+    if (const std::optional<BuiltinAxis> builtin = builtin_axis(axis))
+        return builtin != BuiltinAxis::lights || scene.light_ring.has_value();
     return v.params.contains(axis);
 }
 
@@ -69,25 +70,36 @@ RenderCase request_for(const VariantSpec& v, const std::string& scene, const std
 
 void check_known_axes(const Catalogue& catalogue, const SweepOptions& o) {
     const auto known = [&](const std::string& name) {
-        if (name == "lights" || name == "size" || name == "tessellation") return true;
+        if (builtin_axis(name)) return true;
         return std::ranges::any_of(catalogue.variants(), [&](const VariantSpec& v) { return v.params.contains(name); });
     };
+    const auto unknown = [](const char* option, const std::string& name) {
+        return InputError(fmt::format("{} {}: unknown axis; known: {}, or a variant parameter", option, name, names_of(builtin_axis_names)));
+    };
     for (const auto& [name, values] : o.axes)
-        if (!known(name)) throw InputError(fmt::format("--axis {}: unknown axis; known: lights, size, tessellation, or a variant parameter", name));
+        if (!known(name)) throw unknown("--axis", name);
     for (const auto& [name, value] : o.sets)
-        if (!known(name)) throw InputError(fmt::format("--set {}: unknown axis; known: lights, size, tessellation, or a variant parameter", name));
+        if (!known(name)) throw unknown("--set", name);
 }
 
 }  // namespace
 
 void apply_axis_value(RenderCase& c, const std::string& name, const std::string& value, const std::string& what) {
-    if (name == "lights") c.light_count = parse_integer(what, value);
-    else if (name == "tessellation") c.tessellation = parse_integer(what, value);
-    else if (name == "size") {
-        const auto size = parse_size(value);
-        if (!size) throw InputError(fmt::format("{}: '{}' is not WIDTHxHEIGHT with positive sides", what, value));
-        std::tie(c.width, c.height) = *size;
-    } else c.params[name] = parse_number(what, value);
+    const std::optional<BuiltinAxis> builtin = builtin_axis(name);
+    if (!builtin) {
+        c.params[name] = parse_number(what, value);
+        return;
+    }
+    switch (*builtin) {
+        case BuiltinAxis::lights: c.light_count = parse_integer(what, value); return;
+        case BuiltinAxis::tessellation: c.tessellation = parse_integer(what, value); return;
+        case BuiltinAxis::size: {
+            const auto size = parse_size(value);
+            if (!size) throw InputError(fmt::format("{}: '{}' is not WIDTHxHEIGHT with positive sides", what, value));
+            std::tie(c.width, c.height) = *size;
+            return;
+        }
+    }
 }
 
 Sweep expand_sweep(const Catalogue& catalogue, const GlLimits& limits, const SweepOptions& o) {

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "draw/render_case.hpp"
 
 namespace litbench::view {
@@ -16,6 +17,8 @@ enum class Difference {
     against_compared,   // |V - W|
     against_reference,  // |V - float64 reference|
 };
+inline constexpr NamedValue<Difference> difference_names[] = {
+    {Difference::off, "off"}, {Difference::against_compared, "compared"}, {Difference::against_reference, "reference"}};
 
 struct ViewState {
     std::vector<std::string> scenes;  // cycled by the scene keys
