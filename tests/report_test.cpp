@@ -75,7 +75,7 @@ TEST(Report, ChartsOfEveryKindAsPngAndSvgAndTheReportShowsThem) {
     }
     EXPECT_GE(charts, 6);
     EXPECT_NE(report.find("images/spot_cos%40spot.png"), std::string::npos) << "the image grid shows the run's images";
-    EXPECT_NE(report.find("images/spot_cos%40spot.heat-"), std::string::npos) << "and their heatmaps";
+    EXPECT_NE(report.find("images/spot_cos%40spot--vs--reference.heat-"), std::string::npos) << "and their heatmaps";
     EXPECT_NE(report.find("llvmpipe"), std::string::npos) << "the device is named";
 }
 

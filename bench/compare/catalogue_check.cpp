@@ -7,22 +7,13 @@
 
 #include <fmt/core.h>
 
-#include "compare/heatmap.hpp"
+#include "compare/evidence.hpp"
 #include "core/file_stem.hpp"
 #include "core/filter_pattern.hpp"
 #include "draw/render_case.hpp"
 #include "reference/reference_cache.hpp"
 
 namespace litbench {
-namespace {
-
-
-void write_images(const std::filesystem::path& dir, const std::string& stem, const Image& image) {
-    write_image(dir / (stem + ".png"), image);
-    write_image(dir / (stem + ".exr"), image);
-}
-
-}  // namespace
 
 bool CheckReport::pass() const {
     for (const auto& v : variants)
@@ -55,7 +46,7 @@ CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, cons
             renderer.draw_frame();
             Image image = renderer.read();
             VariantCheck check{v.id, scene, gate_image(image, v.may_be_blank), reference_error(image, references.reference(prepared))};
-            if (options.images_dir) write_images(*options.images_dir, case_file_stem(v.id + "@" + scene), image);
+            if (options.images_dir) write_case_images(*options.images_dir, case_file_stem(v.id + "@" + scene), image);
             if (progress) progress(fmt::format("rendered {} on {}", v.id, scene));
             report.variants.push_back(std::move(check));
             images.emplace(std::pair{v.id, scene}, std::move(image));
@@ -70,13 +61,9 @@ CheckReport check_catalogue(GlContext& context, const Catalogue& catalogue, cons
                 PairCheck pair{v.id, r.other, scene, r.kind, {}};
                 pair.verdict = r.kind == RelationKind::must_differ ? check_must_differ(a->second, b->second)
                                                                    : check_identical(a->second, b->second, r.tolerance);
-                if (options.images_dir) {
-                    // The scale (the difference drawn brightest) is in the name: heatmaps are only comparable with it.
-                    const double max = pair.verdict.diff.max_abs;
-                    const double scale = std::isfinite(max) ? std::max(max, 1e-7) : 1.0;
-                    const std::string name = fmt::format("{}--vs--{}.heat-{:.1e}.png", case_file_stem(v.id + "@" + scene), case_file_stem(r.other + "@" + scene), scale);
-                    write_heatmap(*options.images_dir / name, a->second, b->second, scale);
-                }
+                if (options.images_dir)
+                    write_difference_heatmap(*options.images_dir, case_file_stem(v.id + "@" + scene),
+                                             case_file_stem(r.other + "@" + scene), a->second, b->second);
                 report.pairs.push_back(std::move(pair));
             }
     return report;

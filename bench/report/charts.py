@@ -938,8 +938,12 @@ def chart_sections(folder, charts, sections):
     return "".join(parts)
 
 
+# compare/evidence.hpp names a heatmap <stem>--vs--<other>.heat-<scale>.png.
+REFERENCE_HEATMAP = "--vs--reference.heat-"
+
+
 def heat_scale(heatmap, stem):
-    return heatmap.name[len(stem) + len(".heat-"):-len(".png")]
+    return heatmap.name[len(stem) + len(REFERENCE_HEATMAP):-len(".png")]
 
 
 def case_images(folder, case):
@@ -947,7 +951,7 @@ def case_images(folder, case):
     stem = file_stem(case.id)
     images = folder / "images"
     frame = images / f"{stem}.png"
-    heatmaps = sorted(Path(p) for p in glob.glob(str(images / f"{glob.escape(stem)}.heat-*.png")))
+    heatmaps = sorted(Path(p) for p in glob.glob(str(images / f"{glob.escape(stem)}{REFERENCE_HEATMAP}*.png")))
     figures = []
     if frame.is_file():
         figures.append(f'<figure class="frame"><img src="{href(folder, frame)}" alt="{e(case.id)}"><figcaption>image</figcaption></figure>')

@@ -14,7 +14,7 @@
 #include <fmt/chrono.h>
 #include <fmt/core.h>
 
-#include "compare/heatmap.hpp"
+#include "compare/evidence.hpp"
 #include "core/build_info.hpp"
 #include "core/file_stem.hpp"
 #include "core/hash.hpp"
@@ -96,14 +96,6 @@ void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* bas
     const Estimate e = clustered(r.ratio_blocks, r.block_visits);
     r.ratio = e.value, r.ratio_low = e.ci.low, r.ratio_high = e.ci.high;
     r.ratio_noise = relative_half_width(e.ci, e.value);
-}
-
-// The reference is double; the heatmap compares in float, which is far finer
-// than the 8-bit colour map can show.
-void write_reference_heatmap(const std::filesystem::path& folder, const std::string& id, const Image& image,
-                             const ReferenceImage& reference, double max_abs) {
-    const double scale = std::isfinite(max_abs) && max_abs > 0 ? max_abs : 1.0;
-    write_heatmap(folder / fmt::format("{}.heat-{:.1e}.png", case_file_stem(id), scale), image, to_image(reference), scale);
 }
 
 }  // namespace
@@ -288,7 +280,6 @@ std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& grou
         if (!images[i].reference) return;
         const ReferenceError e = reference_error(images[i].image, *images[i].reference);
         CaseResult& r = out[i];
-        images[i].max_abs = e.max_abs;
         r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
     });
     accounting_.reference_s += seconds_since(start);
@@ -306,12 +297,13 @@ void SweepRunner::start_writing(std::vector<CaseImages> cases) {
     wait_for_images();
     if (cases.empty()) return;
     images_in_flight_ = std::async(std::launch::async, [folder = settings_.images, cases = std::move(cases)] {
-        run_in_parallel(cases.size() * 3, [&](std::size_t i) {
-            const CaseImages& c = cases[i / 3];
+        // The reference is double; the heatmap compares in float, which is
+        // far finer than the 8-bit colour map can show.
+        run_in_parallel(cases.size() * 2, [&](std::size_t i) {
+            const CaseImages& c = cases[i / 2];
             const std::string stem = case_file_stem(c.id);
-            if (i % 3 == 0) write_image(folder / (stem + ".png"), c.image);
-            if (i % 3 == 1) write_image(folder / (stem + ".exr"), c.image);
-            if (i % 3 == 2 && c.reference) write_reference_heatmap(folder, c.id, c.image, *c.reference, c.max_abs);
+            if (i % 2 == 0) write_case_images(folder, stem, c.image);
+            if (i % 2 == 1 && c.reference) write_difference_heatmap(folder, stem, "reference", c.image, to_image(*c.reference));
         });
     });
 }

@@ -96,7 +96,6 @@ private:
         std::string id;
         Image image;
         const ReferenceImage* reference = nullptr;  // set when scored
-        double max_abs = 0;                         // its error against the reference
     };
     std::vector<CaseImages> score_images(const Group& group, std::vector<CaseResult>& out, std::vector<Image> frames);
     void start_writing(std::vector<CaseImages> cases);

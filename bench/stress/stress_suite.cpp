@@ -7,7 +7,7 @@
 
 #include <fmt/core.h>
 
-#include "compare/heatmap.hpp"
+#include "compare/evidence.hpp"
 #include "compare/image_diff.hpp"
 #include "core/file_stem.hpp"
 #include "core/filter_pattern.hpp"
@@ -55,13 +55,9 @@ Image draw(GlContext& context, const PreparedCase& prepared, ProgramCache& progr
 
 void write_evidence(const std::filesystem::path& dir, const StressScore& s, const Image& image, const ReferenceImage& reference) {
     const std::string stem = case_file_stem(s.variant + "@" + s.stress_case);
-    write_image(dir / (stem + ".png"), image);
-    write_image(dir / (stem + ".exr"), image);
+    write_case_images(dir, stem, image);
     // Heatmaps show absolute differences; the score's error is relative above 1.
-    const Image reference_image = to_image(reference);
-    const double max_abs = diff_images(image, reference_image, 0).max_abs;
-    const double scale = std::isfinite(max_abs) ? std::max(max_abs, 1e-7) : 1.0;
-    write_heatmap(dir / fmt::format("{}--vs--reference.heat-{:.1e}.png", stem, scale), image, reference_image, scale);
+    write_difference_heatmap(dir, stem, "reference", image, to_image(reference));
 }
 
 class CaseRun {
