@@ -382,60 +382,53 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
     return out;
 }
 
-void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& events) {
-    const auto start = steady::now();
-    std::set<std::string> done;
-    for (const auto& c : results.cases) done.insert(c.id);
-    std::map<std::string, std::vector<const SweepCase*>> by_group;
-    for (const SweepCase& c : sweep.cases)
-        if (!done.contains(c.id)) by_group[c.group].push_back(&c);
-    if (by_group.empty()) return;
-    if (!timer_decided_) decide_timer(sweep.cases.front().request.width, sweep.cases.front().request.height);
-
-    std::vector<Group> groups;
-    std::size_t finished = done.size(), total = done.size();
-    for (const auto& [group_id, cases] : by_group) {
-        Group g{.id = group_id};
-        const std::string baseline = baseline_of(cases);
-        for (const SweepCase* c : cases) {
-            auto prepared = std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request));
-            const std::string key = cache_key_of(*prepared, c->id);
-            if (c->id == baseline) g.baseline = g.members.size();
-            g.members.push_back({*c, std::move(prepared), nullptr, key});
-        }
-        if (settings_.aa_groups && std::regex_search(baseline, *settings_.aa_groups)) {
-            SweepCase copy = g.members[g.baseline].sweep_case;
-            copy.id = copy_id(copy.id);
-            auto prepared = std::make_unique<PreparedCase>(*g.members[g.baseline].prepared);
-            const std::string key = cache_key_of(*prepared, copy.id);
-            g.members.push_back({std::move(copy), std::move(prepared), nullptr, key, 0, true});
-        }
-        std::vector<std::string> keys;
-        for (const GroupMember& m : g.members) keys.push_back(m.key);
-        // A group is reused whole or measured whole: its ratios come from one paired sampling.
-        if (auto cached = cached_group(keys)) {
-            for (CaseResult& r : *cached) r.reused = true;
-            results.cases.insert(results.cases.end(), cached->begin(), cached->end());
-            finished += cached->size(), total += cached->size();
-            if (events.group_finished) events.group_finished(results);
-            continue;
-        }
-        total += g.members.size();
-        SamplingSettings sampling = settings_.sampling;
-        sampling.seed ^= static_cast<std::uint32_t>(fnv1a_64(group_id));  // each group its own orders
-        g.sampler = std::make_unique<GroupSampler>(g.members.size() + 1, g.members.size(), g.baseline, sampling);
-        groups.push_back(std::move(g));
+// Phase 1: a group's members prepared (GLSL assembled, scene built), keyed
+// for the cache, with the A/A copy where asked.
+SweepRunner::Group SweepRunner::prepare_group(const std::string& group_id, const std::vector<const SweepCase*>& cases) const {
+    Group g{.id = group_id};
+    const std::string baseline = baseline_of(cases);
+    for (const SweepCase* c : cases) {
+        auto prepared = std::make_unique<PreparedCase>(prepare_case(*catalogue_, *paths_, context_->info().limits, c->request));
+        const std::string key = cache_key_of(*prepared, c->id);
+        if (c->id == baseline) g.baseline = g.members.size();
+        g.members.push_back({*c, std::move(prepared), nullptr, key});
     }
+    if (settings_.aa_groups && std::regex_search(baseline, *settings_.aa_groups)) {
+        SweepCase copy = g.members[g.baseline].sweep_case;
+        copy.id = copy_id(copy.id);
+        auto prepared = std::make_unique<PreparedCase>(*g.members[g.baseline].prepared);
+        const std::string key = cache_key_of(*prepared, copy.id);
+        g.members.push_back({std::move(copy), std::move(prepared), nullptr, key, 0, true});
+    }
+    return g;
+}
 
+// Phase 2: a group is reused whole or measured whole, since its ratios come
+// from one paired sampling. True when it was reused.
+bool SweepRunner::reuse_cached(const Group& group, RunResults& results) const {
+    std::vector<std::string> keys;
+    for (const GroupMember& m : group.members) keys.push_back(m.key);
+    std::optional<std::vector<CaseResult>> cached = cached_group(keys);
+    if (!cached) return false;
+    for (CaseResult& r : *cached) r.reused = true;
+    results.cases.insert(results.cases.end(), cached->begin(), cached->end());
+    return true;
+}
+
+// Phase 3: the static instruction mixes of every variant to be measured,
+// before anything is timed.
+void SweepRunner::count_static_mixes(const std::vector<Group>& groups) {
     std::vector<const VariantSpec*> variants;
     for (const Group& g : groups)
         for (const GroupMember& m : g.members) variants.push_back(m.prepared->variant);
     counters_->count_mixes(variants, accounting_.counting);
+}
 
-    // Progress counts member visits: every visit of every member is one step.
+// Phase 4: every group visited once per pass, the passes in fresh shuffles;
+// after a group's last visit it is finished and handed to the caller.
+void SweepRunner::measure_in_passes(std::vector<Group>& groups, RunResults& results, const RunEvents& events, Progress progress,
+                                    steady::time_point start) {
     const auto visits = static_cast<std::size_t>(std::max(1, settings_.sampling.visits));
-    std::size_t steps = finished * visits;
-    const std::size_t total_steps = total * visits;
     std::mt19937 shuffle(settings_.sampling.seed);
     std::vector<std::size_t> order(groups.size());
     std::iota(order.begin(), order.end(), 0);
@@ -447,9 +440,10 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         if (!groups.empty()) allocate(pass_anchor_, *anchor_, program_cache().get());
         for (const std::size_t gi : order) {
             Group& g = groups[gi];
-            if (events.progress) events.progress(steps, total_steps, visits > 1 ? fmt::format("{} (visit {}/{})", g.id, v + 1, visits) : g.id);
+            if (events.progress)
+                events.progress(progress.steps, progress.total_steps, visits > 1 ? fmt::format("{} (visit {}/{})", g.id, v + 1, visits) : g.id);
             visit(g);
-            steps += g.members.size();
+            progress.steps += g.members.size();
             if (v + 1 < visits) {
                 for (GroupMember& m : g.members) m.renderer.reset();  // the next visit allocates afresh
                 g.buffers = {};
@@ -458,16 +452,46 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
             }
             std::vector<CaseResult> measured = finish(g);
             results.cases.insert(results.cases.end(), measured.begin(), measured.end());
-            finished += measured.size();
             g = Group{};  // its GL objects and prepared data are no longer needed
             accounting_.total_s = seconds_since(start);
             if (events.group_finished) events.group_finished(results);
         }
     }
     pass_anchor_.reset();
+    if (events.progress) events.progress(progress.total_steps, progress.total_steps, "");
+}
+
+void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& events) {
+    const auto start = steady::now();
+    std::set<std::string> done;
+    for (const auto& c : results.cases) done.insert(c.id);
+    std::map<std::string, std::vector<const SweepCase*>> by_group;
+    for (const SweepCase& c : sweep.cases)
+        if (!done.contains(c.id)) by_group[c.group].push_back(&c);
+    if (by_group.empty()) return;
+    if (!timer_decided_) decide_timer(sweep.cases.front().request.width, sweep.cases.front().request.height);
+
+    std::vector<Group> groups;
+    std::size_t reused = done.size(), total = done.size();
+    for (const auto& [group_id, cases] : by_group) {
+        Group g = prepare_group(group_id, cases);
+        total += g.members.size();
+        if (reuse_cached(g, results)) {
+            reused += g.members.size();
+            if (events.group_finished) events.group_finished(results);
+            continue;
+        }
+        SamplingSettings sampling = settings_.sampling;
+        sampling.seed ^= static_cast<std::uint32_t>(fnv1a_64(group_id));  // each group its own orders
+        g.sampler = std::make_unique<GroupSampler>(g.members.size() + 1, g.members.size(), g.baseline, sampling);
+        groups.push_back(std::move(g));
+    }
+    count_static_mixes(groups);
+    // Progress counts member visits: every visit of every member is one step.
+    const auto visits = static_cast<std::size_t>(std::max(1, settings_.sampling.visits));
+    measure_in_passes(groups, results, events, {.steps = reused * visits, .total_steps = total * visits}, start);
     wait_for_images();
     accounting_.total_s = seconds_since(start);
-    if (events.progress) events.progress(total_steps, total_steps, "");
 }
 
 AnchorSummary SweepRunner::anchor() const {

@@ -7,6 +7,7 @@
 // visit: Google Benchmark times each member again, one frame is scored
 // against the float64 reference, and the group goes to the caller (who
 // writes it out at once, so an interrupted run keeps it).
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <future>
@@ -16,6 +17,7 @@
 #include <set>
 #include <string>
 
+#include "draw/render_case.hpp"
 #include "image/image.hpp"
 #include "measure/group_sampler.hpp"
 #include "measure/statistics.hpp"
@@ -25,7 +27,6 @@
 #include "results/run_results.hpp"
 #include "run/cost_counters.hpp"
 #include "spec/catalogue.hpp"
-#include "draw/render_case.hpp"
 #include "sweep/sweep.hpp"
 
 namespace litbench {
@@ -84,6 +85,14 @@ public:
 
 private:
     struct Group;
+    struct Progress {
+        std::size_t steps = 0, total_steps = 0;  // member visits
+    };
+    Group prepare_group(const std::string& group_id, const std::vector<const SweepCase*>& cases) const;
+    bool reuse_cached(const Group& group, RunResults& results) const;
+    void count_static_mixes(const std::vector<Group>& groups);
+    void measure_in_passes(std::vector<Group>& groups, RunResults& results, const RunEvents& events, Progress progress,
+                           std::chrono::steady_clock::time_point start);
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
