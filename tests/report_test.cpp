@@ -188,6 +188,23 @@ TEST(Report, MalformedResultsExitTwoNamingTheFileAndTheKey) {
     }
 }
 
+// The charts read results through results_reader.py, which knows the schema
+// it was written for; litbench refuses a newer file before the charts run,
+// so the script is run here directly, as a user may.
+TEST(Report, TheChartsRefuseANewerSchemaAndLeaveNoBytecodeInTheSourceTree) {
+    const fs::path folder = copy_of_small_run("newer-schema");
+    std::string text = read_text(folder / "results.json");
+    ASSERT_EQ(text.find("schema_version"), std::string::npos) << "written before versions: it reads as version 1";
+    text.replace(text.find('{'), 1, "{\"schema_version\": 2, ");
+    std::ofstream(folder / "results.json") << text;
+    const fs::path report = fs::path(LITBENCH_DATA_DIR) / "bench" / "report";
+    const lt::CommandResult r = lt::run_shell((report / "charts.py").string() + " " + folder.string());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("schema_version 2 is newer than these charts read (1)"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(folder / "report.html"));
+    EXPECT_FALSE(fs::exists(report / "__pycache__")) << "the chart modules write no bytecode beside themselves";
+}
+
 TEST(Report, CompareChartDrawsTheRatiosNextToAfter) {
     const fs::path before = copy_of_small_run("compare-before");
     const fs::path after = copy_of_small_run("compare-after");

@@ -33,7 +33,9 @@ int exit_code_of(pid_t child, const std::string& script) {
 int run_python_script(const std::filesystem::path& script, const std::vector<std::string>& arguments) {
     if (!std::filesystem::is_regular_file(script))
         throw InputError(fmt::format("{}: chart script not found (is --data the litbench source tree?)", script.string()));
-    std::vector<std::string> words = {python_interpreter, script.string()};
+    // -B: the chart modules are imported from the source tree, which is the
+    // user's clone (or read-only): no __pycache__ is written into it.
+    std::vector<std::string> words = {python_interpreter, "-B", script.string()};
     words.insert(words.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (std::string& w : words) argv.push_back(w.data());

@@ -1,0 +1,319 @@
+"""report.html: the findings first, then the groups, the charts, the images and the context."""
+
+import glob
+import html
+import math
+from pathlib import Path
+from urllib.parse import quote
+
+from drawing import file_stem, groups_in_order, ms, natural_key, sizes_text
+
+
+DETAIL_SECTIONS = [  # report section -> heading; also the order of the charts
+    ("groups", "Time per variant, per group"),
+    ("lights", "Light-count sweeps"),
+    ("resolution", "Resolution sweeps"),
+    ("tessellation", "Tessellation sweeps"),
+    ("error", "Run time against error"),
+]
+
+
+APPENDIX_SECTIONS = [("precision", "Precision against measuring time")]
+
+
+STYLE = """
+body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1400px; }
+table { border-collapse: collapse; font-size: 0.85em; margin-bottom: 1em; }
+th, td { border: 1px solid #ccc; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }
+td.num { text-align: right; font-variant-numeric: tabular-nums; }
+tr.noisy td { background: #fff3e0; }
+figure { display: inline-block; margin: 0.5em; vertical-align: top; }
+figure.chart { width: 640px; max-width: 100%; }
+figure.chart img { width: 100%; border: 1px solid #eee; }
+figure.frame { margin: 0.2em; }
+figure.frame img { width: 192px; image-rendering: pixelated; border: 1px solid #ddd; }
+.case { margin: 0 1.5em 1em 0; }
+.case p { font-size: 0.85em; margin: 0; font-weight: bold; }
+figcaption { font-size: 0.8em; max-width: 60em; }
+h1 { font-size: 1.3em; margin: 0 0 0.3em; }
+h2 { margin: 0.6em 0 0.4em; }
+#findings { font-size: 0.8em; line-height: 1.2; }
+#findings td, #findings th { padding: 0.1em 0.4em; }
+#findings td.num { white-space: nowrap; }
+#findings td:nth-last-child(-n+2) { max-width: 24em; }
+p.legend, p.self-test { font-size: 0.85em; margin: 0.3em 0; }
+.grid { display: flex; flex-wrap: wrap; }
+"""
+
+
+# The one script: it lets a headless browser (tests/report_test.cpp) say whether every
+# image really loaded and where the findings table sits. The report reads the same without it.
+IMAGE_CHECK = """
+window.addEventListener("load", function () {
+  var findings = document.getElementById("findings");
+  if (findings) {
+    var box = findings.getBoundingClientRect();
+    document.getElementById("layout-check").textContent = "findings table from " + Math.round(box.top + window.scrollY) +
+      " to " + Math.round(box.bottom + window.scrollY) + " px of a " + window.innerWidth + "x" + window.innerHeight +
+      " window; " + findings.querySelectorAll("th.family").length + " families";
+  }
+  var images = Array.prototype.slice.call(document.images);
+  var broken = images.filter(function (i) { return !(i.complete && i.naturalWidth > 0); });
+  var loaded = images.length - broken.length;
+  document.body.dataset.imagesLoaded = loaded + "/" + images.length;
+  document.getElementById("image-check").textContent = broken.length === 0
+    ? "all " + loaded + " images loaded"
+    : loaded + " of " + images.length + " images loaded; broken: " +
+      broken.map(function (i) { return i.getAttribute("src"); }).join(", ");
+});
+"""
+
+
+def e(value):
+    return html.escape(str(value))
+
+
+def href(folder, path):
+    return quote(Path(path).relative_to(folder).as_posix())
+
+
+# What a reader checks first leads; any other key the run wrote follows, so new ones show up unasked.
+CONTEXT_FIRST = ("gl_renderer", "gl_version", "egl_device", "size", "date", "timer", "settings", "accounting")
+
+
+def device_and_settings(context):
+    ordered = {k: context[k] for k in CONTEXT_FIRST if k in context}
+    ordered.update({k: v for k, v in context.items() if k not in ordered})
+    return context_table(ordered)
+
+
+def context_table(value):
+    """Nested objects as nested tables, lists one item a line, numbers formatted, nothing printed as None."""
+    if isinstance(value, dict):
+        rows = "".join(f"<tr><th>{e(k)}</th><td>{context_table(v)}</td></tr>" for k, v in value.items())
+        return f"<table>{rows}</table>" if rows else "none"
+    if value and isinstance(value, list) and all(isinstance(v, dict) for v in value):
+        return records_table(value)
+    if value and isinstance(value, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in value):
+        return ", ".join(num(v) for v in value)
+    if isinstance(value, list):
+        return "<br>".join(context_table(v) for v in sorted(value, key=lambda v: natural_key(str(v)))) if value else "none"
+    if value is None:
+        return "–"
+    if isinstance(value, bool):
+        return "yes" if value else "no"
+    if isinstance(value, (int, float)):
+        return num(value)
+    return e(value)
+
+
+def records_table(records):
+    """A list of objects (merged_from, skipped) as one table, a row each."""
+    keys = list(dict.fromkeys(k for r in records for k in r))
+    head = "".join(f"<th>{e(k)}</th>" for k in keys)
+    rows = "".join("<tr>" + "".join(f"<td>{context_table(r.get(k, ''))}</td>" for k in keys) + "</tr>" for r in records)
+    return f"<table><tr>{head}</tr>{rows}</table>"
+
+
+def num(value):
+    """Every number the report prints: three significant figures, powers of ten outside [0.001, 10^6), ∞ for infinity."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, type(None))):
+        return e(value)
+    if value is None or math.isinf(value):
+        return "∞"  # litbench writes infinity as null
+    if isinstance(value, int) or value == 0:
+        return str(value)
+    if math.isnan(value):
+        return "–"
+    if not 1e-3 <= abs(value) < 1e6:
+        mantissa, exponent = f"{value:.2e}".split("e")
+        return f"{mantissa}×10<sup>{int(exponent)}</sup>"
+    digits = max(0, 2 - math.floor(math.log10(abs(value))))
+    return f"{float(f'{value:.3g}'):.{digits}f}"
+
+
+def interval(value, low, high):
+    return f"{num(value)} [{num(low)}, {num(high)}]"
+
+
+def percent(c):
+    return 100 * (c.ci_high_ns - c.ci_low_ns) / 2 / c.median_ns if c.median_ns else math.nan
+
+
+FINDINGS_HEAD = ["family", "where", "recommended", "ratio [95% CI]", "vs", "verdict", "ref p99", "ref max", "stress",
+                 "why", "not recommended"]
+
+
+def finding_cells(f):
+    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order (the names `litbench run` prints)."""
+    if not f["recommended"]:
+        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
+    same = f["recommended"] == f["against"]
+    ratio = "1 (baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
+    if not same and len(f["groups"]) > 1 and f["ratio_min"] != f["ratio_max"]:
+        ratio += f"<br><small>{num(f['ratio_min'])} to {num(f['ratio_max'])} over {len(f['groups'])} groups</small>"
+    verdict = "–" if same else f"<strong>{e(f['verdict'])}</strong> <small>(floor {num(100 * f['floor'])}%)</small>"
+    stress = e(f["stress"] or "not run") + (f" <small>({e(f['stress_case'])})</small>" if f["stress_case"] else "")
+    error = (lambda v: num(v)) if f["scored"] else (lambda v: "not scored")
+    return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
+            (verdict, False), (error(f["ref_p99_abs"]), True), (error(f["ref_max_abs"]), True), (stress, False),
+            (e(f["why"]), False), (e(f["passed_over"]) or "–", False)]
+
+
+def findings_table(run):
+    if not run.findings:
+        return ("<p>No findings in this results file (written before litbench computed them): "
+                "<code>litbench chart DIR</code> computes them.</p>")
+    rows = []
+    by_family = {}
+    for f in run.findings:
+        by_family.setdefault(f["family"], []).append(f)
+    for family, findings in by_family.items():
+        # One row per family: a family whose answer changes along an axis spans several lines of that row.
+        span = f' rowspan="{len(findings)}"' if len(findings) > 1 else ""
+        for i, f in enumerate(findings):
+            cells = "".join(f'<td class="num">{t}</td>' if n else f"<td>{t}</td>" for t, n in finding_cells(f))
+            head = f'<th class="family"{span}>{e(family)}</th>' if i == 0 else ""
+            rows.append(f"<tr>{head}{cells}</tr>")
+    head = "".join(f"<th>{e(h)}</th>" for h in FINDINGS_HEAD)
+    return (f'<table id="findings"><thead><tr>{head}</tr></thead><tbody>{"".join(rows)}</tbody></table>'
+            f"<p class=\"legend\"><small>{FINDINGS_LEGEND}</small></p>")
+
+
+FINDINGS_LEGEND = ("Recommended: the fastest member whose image the family's declared relations allow and that no stress case "
+                   "found worse than the baseline. ratio: its time over the one in “vs”, the median of paired blocks with its "
+                   "95% CI. FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: under the floor, the CI "
+                   "within twice it; UNSURE: neither. ref p99 and ref max: its error against the float64 reference. stress: "
+                   "its worst verdict in <code>litbench stress</code>.")
+
+
+GROUP_HEAD = ["variant", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front",
+              "why"]
+
+
+def group_row(c):
+    """One case as (html, is_number) cells, in GROUP_HEAD's order."""
+    baseline = " <small>(baseline)</small>" if c.is_baseline else ""
+    return [(e(c.variant) + baseline, False), (num(ms(c.median_ns)), True), (num(percent(c)), True),
+            (interval(c.ratio, c.ratio_low, c.ratio_high), True), (num(c.anchor_ratio) if c.anchor_ratio else "–", True),
+            (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (num(c.ref_p99_abs), True),
+            (num(c.ref_max_abs), True), ("★" if c.pareto else "", False), (f"<small>{e(c.why)}</small>", False)]
+
+
+def group_tables(run):
+    """Per group, its members fastest first."""
+    head = "".join(f"<th>{e(h)}</th>" for h in GROUP_HEAD)
+    parts = []
+    for group, cases in groups_in_order(run).items():
+        rows = []
+        for c in sorted(cases, key=lambda c: c.ratio):
+            cells = "".join(f'<td class="num">{text}</td>' if number else f"<td>{text}</td>" for text, number in group_row(c))
+            # A CI wider than the run asked for: the row says so before its numbers are trusted.
+            rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
+        parts.append(f"<h3>{e(group)}</h3><table><tr>{head}</tr>{''.join(rows)}</table>")
+    return ("".join(parts) + "<p><small>Sorted by ratio to the group's baseline. Shaded: noisier than the run's precision "
+            "target (noisy). ★: on its group's Pareto front (no member both faster and more accurate). why: against the "
+            "baseline, the fragment shader invocations counted and the fragment stage's static instruction mix (optimised "
+            "SPIR-V).</small></p>")
+
+
+def chart_figure(folder, c):
+    svg = href(folder, c.png.with_suffix(".svg"))
+    return (f'<figure class="chart"><a href="{svg}"><img src="{href(folder, c.png)}" alt="{e(c.caption)}"></a>'
+            f'<figcaption>{e(c.caption)} (<a href="{svg}">SVG</a>)</figcaption></figure>')
+
+
+def chart_sections(folder, charts, sections):
+    parts = []
+    for kind, heading in sections:
+        figures = [chart_figure(folder, c) for c in charts if c.kind == kind]
+        if figures:
+            parts.append(f"<h2>{e(heading)}</h2>" + "".join(figures))
+    return "".join(parts)
+
+
+# compare/evidence.hpp names a heatmap <stem>--vs--<other>.heat-<scale>.png.
+REFERENCE_HEATMAP = "--vs--reference.heat-"
+
+
+def heat_scale(heatmap, stem):
+    return heatmap.name[len(stem) + len(REFERENCE_HEATMAP):-len(".png")]
+
+
+def case_images(folder, case):
+    """The case's frame beside its heatmaps against the reference (litbench run --images), or "" if none was written."""
+    stem = file_stem(case.id)
+    images = folder / "images"
+    frame = images / f"{stem}.png"
+    heatmaps = sorted(Path(p) for p in glob.glob(str(images / f"{glob.escape(stem)}{REFERENCE_HEATMAP}*.png")))
+    figures = []
+    if frame.is_file():
+        figures.append(f'<figure class="frame"><img src="{href(folder, frame)}" alt="{e(case.id)}"><figcaption>image</figcaption></figure>')
+    for h in heatmaps:
+        figures.append(f'<figure class="frame"><img src="{href(folder, h)}" alt="{e(case.id)} heatmap">'
+                       f"<figcaption>|image − reference|, full scale {num(float(heat_scale(h, stem)))}</figcaption></figure>")
+    if not figures:
+        return ""
+    return f'<div class="case"><div>{"".join(figures)}</div><p>{e(case.id)}</p></div>'
+
+
+def image_sections(folder, run):
+    parts = []
+    for family in sorted({c.family for c in run.cases}):
+        blocks = "".join(case_images(folder, c) for c in run.cases if c.family == family)
+        if blocks:
+            parts.append(f'<h3>{e(family)}</h3><div class="grid">{blocks}</div>')
+    if not parts:
+        return "<p>No images: run with <code>--images</code> to see each variant next to its heatmap.</p>"
+    return "".join(parts)
+
+
+def stress_section(folder, stress, charts):
+    if stress is None:
+        return ""
+    scores = stress.scores
+    summary = records_table([{k: v.get(k, "") for k in ("variant", "worst", "worst_case", "robust", "fragile", "broken", "skipped")}
+                             for v in stress.variants])
+    keys = ("case", "variant", "verdict", "nan", "inf", "max_error", "p99_error", "jitter_changed_pixels", "jitter_off_edge_pixels", "reason")
+    failing = [{k: s.get(k, "") for k in keys} for s in scores if s.get("verdict") not in ("robust", "skipped")]
+    figures = "".join(chart_figure(folder, c) for c in charts if c.kind == "stress")
+    return (f"<h2>Numerical stress</h2><p>{len(stress.cases)} stress cases, {len(scores)} variant × case scores "
+            f"(<code>litbench stress</code>).</p>{figures}<p>Per variant, its worst verdict and the case that gave it:</p>{summary}"
+            f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")
+
+
+def self_test_paragraph(context):
+    """The run's own honesty, measured: byte-identical copies it called different (run --aa)."""
+    t = context.get("self_test")
+    if not isinstance(t, dict) or not t.get("pairs"):
+        return ("<p class=\"self-test\">No A/A self-test in this run (<code>run --aa</code> measures byte-identical copies "
+                "of baselines): its false-positive rate on this machine is unknown.</p>")
+    return (f'<p class="self-test"><strong>Measured on this machine: {t["called_different"]} of {t["pairs"]} identical pairs '
+            f'called different</strong> (95% CI of the ratio excludes 1; worst |ratio − 1| {100 * t["worst"]:.1f}%). '
+            "At 95% confidence about 1 in 20 would be by chance.</p>")
+
+
+def report_html(folder, run, charts, stress):
+    title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>{e(title)}</title>
+<style>{STYLE}</style><script>{IMAGE_CHECK}</script></head>
+<body>
+<h1>{e(title)}</h1>
+<h2>Findings</h2>
+{findings_table(run)}
+{self_test_paragraph(run.context)}
+<h2>Per group, fastest first</h2>
+{group_tables(run)}
+{chart_sections(folder, charts, DETAIL_SECTIONS)}
+{stress_section(folder, stress, charts)}
+<h2>Images and heatmaps against the float64 reference</h2>
+{image_sections(folder, run)}
+<h2>Appendix</h2>
+{chart_sections(folder, charts, APPENDIX_SECTIONS)}
+<h2>Device and settings</h2>
+{device_and_settings(run.context)}
+<p id="image-check">image check not run (it needs JavaScript; the report does not)</p>
+<p id="layout-check"></p>
+</body></html>
+"""

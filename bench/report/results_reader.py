@@ -1,0 +1,227 @@
+"""Reading what litbench wrote: results.json and stress.json, checked key by key.
+
+The one place the charts learn the results schema (bench/results/run_results.hpp
+writes it): every chart reads through it, and a file of a newer schema_version
+is refused.
+"""
+
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+
+# results_schema_version in bench/results/run_results.hpp; a file without one is version 1.
+SCHEMA_VERSION = 1
+
+
+class ResultsError(Exception):
+    """Malformed or unreadable input: one message naming the file and the key."""
+
+
+@dataclass
+class Case:
+    id: str
+    variant: str
+    family: str
+    scene: str
+    group: str
+    baseline: str
+    axes: dict
+    width: int
+    height: int
+    median_ns: float
+    ci_low_ns: float
+    ci_high_ns: float
+    noise: float
+    noisy: bool
+    stop_reason: str
+    sample_count: int
+    noise_history: list
+    ratio: float
+    ratio_low: float
+    ratio_high: float
+    ref_max_abs: float
+    ref_p99_abs: float
+    pareto: bool
+    samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
+    anchor_ratio: float = 0.0  # time relative to the anchor workload (0: results older than the anchor)
+    visits: int = 1
+    why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
+
+    @property
+    def is_baseline(self):
+        return self.id == self.baseline
+
+    @property
+    def axes_text(self):
+        return ", ".join(f"{k}={v}" for k, v in sorted(self.axes.items())) or "-"
+
+
+@dataclass
+class Run:
+    source: Path
+    context: dict
+    cases: list
+    findings: list = field(default_factory=list)  # litbench's recommendation per family (empty in older results)
+
+    @property
+    def device(self):
+        return self.context["gl_renderer"]
+
+    @property
+    def driver(self):
+        return self.context["gl_version"]
+
+    @property
+    def settings(self):
+        settings = self.context.get("settings")
+        return settings if isinstance(settings, dict) else {}
+
+
+# key -> (Case attribute, kind). Kinds say what JSON may hold: "number" also
+# takes null, which litbench writes for infinity (a perfect PSNR, say).
+CASE_KEYS = {
+    "run_name": ("id", "string"),
+    "variant": ("variant", "string"),
+    "family": ("family", "string"),
+    "scene": ("scene", "string"),
+    "group": ("group", "string"),
+    "baseline": ("baseline", "string"),
+    "axes": ("axes", "object"),
+    "width": ("width", "integer"),
+    "height": ("height", "integer"),
+    "real_time": ("median_ns", "number"),
+    "ci_low": ("ci_low_ns", "number"),
+    "ci_high": ("ci_high_ns", "number"),
+    "noise": ("noise", "number"),
+    "noisy": ("noisy", "boolean"),
+    "stop_reason": ("stop_reason", "string"),
+    "samples": ("sample_count", "integer"),
+    "noise_history": ("noise_history", "array"),
+    "ratio": ("ratio", "number"),
+    "ratio_low": ("ratio_low", "number"),
+    "ratio_high": ("ratio_high", "number"),
+    "ref_max_abs": ("ref_max_abs", "number"),
+    "ref_p99_abs": ("ref_p99_abs", "number"),
+    "pareto": ("pareto", "boolean"),
+}
+
+
+# Written since litbench measured in visits with an anchor; older results lack them.
+PAIRED_KEYS = {"anchor_ratio": ("anchor_ratio", "number"), "visits": ("visits", "integer")}
+
+
+CONTEXT_KEYS = ("gl_renderer", "gl_version", "size")  # every chart title needs them
+
+
+# What results.json's "findings" rows hold (recommend() in bench/results writes them).
+FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "against": "string", "recommended": "string",
+                "why": "string", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "ratio_min": "number",
+                "ratio_max": "number", "verdict": "string", "floor": "number", "scored": "boolean", "ref_p99_abs": "number",
+                "ref_max_abs": "number", "stress": "string", "stress_case": "string", "passed_over": "string"}
+
+
+def is_kind(value, kind):
+    # bool is an int in Python, so it is ruled out of the numeric kinds explicitly.
+    if kind == "number":
+        return value is None or (isinstance(value, (int, float)) and not isinstance(value, bool))
+    if kind == "integer":
+        return isinstance(value, int) and not isinstance(value, bool)
+    return isinstance(value, {"string": str, "object": dict, "array": list, "boolean": bool}[kind])
+
+
+def required(entry, key, kind, where):
+    if key not in entry:
+        raise ResultsError(f"{where}: missing key '{key}'")
+    value = entry[key]
+    if not is_kind(value, kind):
+        raise ResultsError(f"{where}: key '{key}' should be a {kind}, not {json.dumps(value)[:40]}")
+    return math.inf if value is None else value
+
+
+def results_file(path):
+    """A results folder or its results.json, as `litbench compare` takes them."""
+    path = Path(path)
+    return path / "results.json" if path.is_dir() else path
+
+
+def read_json(file):
+    try:
+        with open(file, encoding="utf-8") as f:
+            return json.load(f)
+    except OSError as e:
+        raise ResultsError(f"{file}: cannot read results ({e.strerror})") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise ResultsError(f"{file}: not JSON ({e})") from None
+
+
+def case_from(entry, where):
+    values = {attr: required(entry, key, kind, where) for key, (attr, kind) in CASE_KEYS.items()}
+    # litbench writes infinity as null: an interval too few samples could give, or a perfect PSNR.
+    values.update({attr: math.inf for key, (attr, kind) in CASE_KEYS.items() if kind == "number" and values[attr] is None})
+    if "visits" in entry:
+        values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
+    if "why" in entry:
+        values["why"] = required(entry, "why", "string", where)
+    for name, value in values["axes"].items():
+        if not isinstance(value, str):
+            raise ResultsError(f"{where}: key 'axes.{name}' should be a string")
+    for i, point in enumerate(values["noise_history"]):
+        if not (isinstance(point, list) and len(point) == 2 and all(is_kind(v, "number") for v in point)):
+            raise ResultsError(f"{where}: key 'noise_history[{i}]' should be [measuring_s, noise]")
+    return Case(**values)
+
+
+def read_run(path):
+    file = results_file(path)
+    data = read_json(file)
+    version = data.get("schema_version", 1) if isinstance(data, dict) else 1
+    if not is_kind(version, "integer") or version > SCHEMA_VERSION:
+        raise ResultsError(f"{file}: schema_version {json.dumps(version)} is newer than these charts read ({SCHEMA_VERSION}): "
+                           "update litbench to read it")
+    if not isinstance(data, dict) or not isinstance(data.get("benchmarks"), list):
+        raise ResultsError(f"{file}: missing key 'benchmarks' (not a litbench results file: no benchmarks[] array)")
+    cases, samples = [], {}
+    for i, entry in enumerate(data["benchmarks"]):
+        where = f"{file}: benchmarks[{i}]"
+        if not isinstance(entry, dict):
+            raise ResultsError(f"{where}: should be an object")
+        run_type = required(entry, "run_type", "string", where)
+        if run_type == "iteration":
+            name = required(entry, "run_name", "string", where)
+            samples.setdefault(name, []).append(required(entry, "real_time", "number", where))
+        elif run_type == "aggregate" and entry.get("aggregate_name") == "median":
+            cases.append(case_from(entry, where))
+    if not cases:
+        raise ResultsError(f"{file}: benchmarks[] holds no median aggregate (key 'aggregate_name' = \"median\")")
+    # The context after the cases: a broken case entry is the likelier and more telling fault.
+    context = required(data, "context", "object", str(file))
+    for key in CONTEXT_KEYS:
+        required(context, key, "string", f"{file}: context")
+    for c in cases:
+        c.samples_ns = samples.get(c.id, [])
+    findings = data.get("findings", [])
+    if not isinstance(findings, list):
+        raise ResultsError(f"{file}: key 'findings' should be an array")
+    findings = [{key: required(f if isinstance(f, dict) else {}, key, kind, f"{file}: findings[{i}]") for key, kind in FINDING_KEYS.items()}
+                for i, f in enumerate(findings)]
+    return Run(file, context, cases, findings)
+
+
+@dataclass
+class StressRun:
+    cases: list
+    scores: list
+    variants: list
+
+
+def read_stress(folder):
+    """`litbench stress` results kept beside the run (the main job writes both), or None."""
+    file = folder / "stress.json"
+    if not file.is_file():
+        return None
+    stress = read_json(file)
+    where = str(file)
+    return StressRun(required(stress, "cases", "array", where), required(stress, "scores", "array", where),
+                     required(stress, "variants", "array", where))
