@@ -64,6 +64,7 @@ class Run:
     context: dict
     cases: list
     findings: list = field(default_factory=list)  # litbench's recommendation per family (empty in older results)
+    light_sweeps: list = field(default_factory=list)  # the cost model's line per variant on each light-count series
 
     @property
     def device(self):
@@ -120,6 +121,13 @@ FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "again
                 "why": "string", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "ratio_min": "number",
                 "ratio_max": "number", "verdict": "string", "floor": "number", "scored": "boolean", "ref_p99_abs": "number",
                 "ref_max_abs": "number", "stress": "string", "stress_case": "string", "passed_over": "string"}
+
+# What "light_sweeps" rows hold (results/light_sweeps.hpp writes them).
+LIGHT_SWEEP_KEYS = {"family": "string", "scene": "string", "axes": "object", "fewest_lights": "number",
+                    "most_lights": "number", "lines": "array", "crossovers": "array"}
+SWEEP_LINE_KEYS = {"variant": "string", "fixed_ns": "number", "per_light_ns": "number", "per_light_low": "number",
+                   "per_light_high": "number"}
+SWEEP_CROSSOVER_KEYS = {"a": "string", "b": "string", "lights": "number", "time_ns": "number"}
 
 
 def is_kind(value, kind):
@@ -201,12 +209,25 @@ def read_run(path):
         required(context, key, "string", f"{file}: context")
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
-    findings = data.get("findings", [])
-    if not isinstance(findings, list):
-        raise ResultsError(f"{file}: key 'findings' should be an array")
-    findings = [{key: required(f if isinstance(f, dict) else {}, key, kind, f"{file}: findings[{i}]") for key, kind in FINDING_KEYS.items()}
-                for i, f in enumerate(findings)]
-    return Run(file, context, cases, findings)
+    findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
+    return Run(file, context, cases, findings, light_sweeps_of(data, file))
+
+
+def checked_rows(rows, keys, where):
+    if not isinstance(rows, list):
+        raise ResultsError(f"{where}: should be an array")
+    return [{key: required(r if isinstance(r, dict) else {}, key, kind, f"{where}[{i}]") for key, kind in keys.items()}
+            for i, r in enumerate(rows)]
+
+
+def light_sweeps_of(data, file):
+    """results.json's "light_sweeps" (absent in results older than it: no model lines)."""
+    sweeps = checked_rows(data.get("light_sweeps", []), LIGHT_SWEEP_KEYS, f"{file}: light_sweeps")
+    for i, sweep in enumerate(sweeps):
+        where = f"{file}: light_sweeps[{i}]"
+        sweep["lines"] = checked_rows(sweep["lines"], SWEEP_LINE_KEYS, f"{where}.lines")
+        sweep["crossovers"] = checked_rows(sweep["crossovers"], SWEEP_CROSSOVER_KEYS, f"{where}.crossovers")
+    return sweeps
 
 
 @dataclass

@@ -13,7 +13,7 @@ class Sweep:
     x_label: str
     x_of: object  # Case -> number on the x axis
     tick_of: object  # Case -> its label on the x axis
-    fit_unit: str = ""  # when set: fit time = a + b*x and report b per this unit
+    model_lines: bool = False  # draw the cost model's line per variant (results' light_sweeps)
 
 
 def axis_number(case, axis):
@@ -24,7 +24,7 @@ def axis_number(case, axis):
 
 
 SWEEPS = [
-    Sweep("lights", "lights", "lights", lambda c: axis_number(c, "lights"), lambda c: c.axes["lights"], fit_unit="light"),
+    Sweep("lights", "lights", "lights", lambda c: axis_number(c, "lights"), lambda c: c.axes["lights"], model_lines=True),
     # Pixels come from width and height, which every case carries, not from parsing "WxH".
     Sweep("size", "resolution", "pixels per frame", lambda c: c.width * c.height, lambda c: f"{c.width}x{c.height}"),
     Sweep("tessellation", "tessellation", "tessellation", lambda c: axis_number(c, "tessellation"), lambda c: c.axes["tessellation"]),
@@ -46,59 +46,45 @@ def sweep_series(cases, sweep):
     return kept
 
 
-def fitted_line(points):
-    """Least squares time = a + b*x (ns); None with fewer than 2 distinct x."""
-    xs = np.array([x for x, _ in points], dtype=float)
-    if len(set(xs)) < 2:
-        return None
-    b, a = np.polyfit(xs, [c.median_ns for _, c in points], 1)
-    return a, b
+def model_of(run, key):
+    """The cost model's lines for a series (family, scene, other axes), or None."""
+    family, scene, others = key
+    for sweep in run.light_sweeps:
+        if (sweep["family"], sweep["scene"], sweep["axes"]) == (family, scene, dict(others)):
+            return sweep
+    return None
 
 
-def crossovers(fits, x_range):
-    """Where two fitted lines cross inside the measured range: [(x, time ns, variant, variant)]."""
-    found, names = [], sorted(fits)
-    for i, p in enumerate(names):
-        for q in names[i + 1:]:
-            (a1, b1), (a2, b2) = fits[p], fits[q]
-            if b1 == b2:
-                continue
-            x = (a2 - a1) / (b1 - b2)
-            if x_range[0] <= x <= x_range[1]:
-                found.append((x, a1 + b1 * x, p, q))
-    return found
-
-
-def draw_fits(ax, fits, x_range, colours, unit):
-    """Dashed fitted lines, crossovers numbered on the chart and listed beside it:
-    with several variants their names would not fit next to the points."""
-    grid = np.geomspace(*x_range, 50)
-    for variant, (a, b) in fits.items():
-        t = a + b * grid
-        ax.plot(grid[t > 0], ms(t[t > 0]), "--", color=colours[variant], linewidth=0.8)
-    ax.plot([], [], "k--", linewidth=0.8, label=f"fit: time = a + b·{unit}s")
-    found = sorted(crossovers(fits, x_range))
-    for n, (x, t, _, _) in enumerate(found, 1):
-        ax.plot([x], [ms(t)], "kX", markersize=7, label="crossover of two fits" if n == 1 else None)
-        ax.annotate(str(n), (x, ms(t)), textcoords="offset points", xytext=(4, 4), fontsize=7, fontweight="bold")
+def draw_model(ax, model, colours):
+    """The model's dashed line per variant over the measured light counts, and
+    where two cross, numbered on the chart and listed beside it: with several
+    variants their names would not fit next to the points."""
+    grid = np.geomspace(max(model["fewest_lights"], 1), model["most_lights"], 50)
+    for line in model["lines"]:
+        t = line["fixed_ns"] + line["per_light_ns"] * grid
+        ax.plot(grid[t > 0], ms(t[t > 0]), "--", color=colours.get(line["variant"], "grey"), linewidth=0.8)
+    ax.plot([], [], "k--", linewidth=0.8, label="cost model: time = a + b·lights")
+    found = model["crossovers"]
+    for n, x in enumerate(found, 1):
+        ax.plot([x["lights"]], [ms(x["time_ns"])], "kX", markersize=7, label="crossover of two lines" if n == 1 else None)
+        ax.annotate(str(n), (x["lights"], ms(x["time_ns"])), textcoords="offset points", xytext=(4, 4), fontsize=7, fontweight="bold")
     if found:
-        listing = "\n".join(f"{n}: {p} = {q} at {x:.3g} {unit}s" for n, (x, _, p, q) in enumerate(found, 1))
+        listing = "\n".join(f"{n}: {x['a']} = {x['b']} at {x['lights']:.3g} lights" for n, x in enumerate(found, 1))
         ax.text(1.02, 0.0, "crossovers\n" + listing, transform=ax.transAxes, fontsize=6.5, va="bottom")
 
 
-def draw_sweep_lines(ax, lines, sweep, colours):
-    """One line per variant with CI whiskers; returns the fits {variant: (a, b)} when the sweep asks for them."""
-    fits = {}
+def draw_sweep_lines(ax, lines, colours, model):
+    """One line per variant with CI whiskers, its per-light cost from the model in the legend."""
+    per_light = {line["variant"]: line for line in model["lines"]} if model else {}
     for variant, points in sorted(lines.items()):
         cs = [c for _, c in points]
-        fit = fitted_line(points) if sweep.fit_unit else None
         label = variant
-        if fit:
-            fits[variant] = fit
-            label += f": {duration_text(fit[1])} per {sweep.fit_unit}"
+        if variant in per_light:
+            line = per_light[variant]
+            label += (f": {duration_text(line['per_light_ns'])} per light "
+                      f"[{duration_text(line['per_light_low'])}, {duration_text(line['per_light_high'])}]")
         ax.errorbar([x for x, _ in points], [ms(c.median_ns) for c in cs], yerr=ci_whiskers(cs),
                     marker="o", markersize=4, capsize=2, color=colours[variant], label=label)
-    return fits
 
 
 def sweep_axes(ax, lines, sweep):
@@ -114,22 +100,21 @@ def sweep_axes(ax, lines, sweep):
 
 
 @drawn_once()
-def sweep_chart(run, sweep, key, lines, folder):
+def sweep_chart(run, sweep, key, lines, model, folder):
     family, scene, others = key
     fig, ax = plt.subplots(figsize=(10, 5))
     colours = {v: f"C{i % 10}" for i, v in enumerate(sorted(lines))}
-    fits = draw_sweep_lines(ax, lines, sweep, colours)
-    xs = [x for points in lines.values() for x, _ in points]
-    if fits:
-        draw_fits(ax, fits, (min(xs), max(xs)), colours, sweep.fit_unit)
+    draw_sweep_lines(ax, lines, colours, model)
+    if model:
+        draw_model(ax, model, colours)
     sweep_axes(ax, lines, sweep)
     name = f"{family}@{scene}" + "".join(f"/{k}={v}" for k, v in others)
     set_title(ax, run, f"{name}: time against {sweep.x_label}", [c for points in lines.values() for _, c in points])
     fig.tight_layout()
     caption = f"{name}: median ms/frame against {sweep.x_label}, log-log"
-    if sweep.fit_unit:
-        caption += (f"; dashed: least-squares time = a + b·N, b per {sweep.fit_unit} in the legend; "
-                    "X: where two fits cross inside the measured range")
+    if model:
+        caption += ("; dashed: the cost model's time = a + b·lights (litbench's fit of the counted fragments; "
+                    "b with its 95% CI in the legend); X: where two lines cross inside the measured range")
     return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
 
 
@@ -137,4 +122,5 @@ def sweep_charts(run, folder, sweep):
     series = sweep_series(run.cases, sweep)
     if not series:
         print(f"skipped {sweep.kind} charts: no family sweeps axes.{sweep.axis} over two or more values")
-    return [sweep_chart(run, sweep, key, lines, folder) for key, lines in sorted(series.items())]
+    return [sweep_chart(run, sweep, key, lines, model_of(run, key) if sweep.model_lines else None, folder)
+            for key, lines in sorted(series.items())]

@@ -11,6 +11,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "results/cost_model.hpp"
+#include "results/light_sweeps.hpp"
 
 namespace litbench {
 namespace {
@@ -268,6 +269,7 @@ json to_json(const RunResults& results) {
     }
     // Derived from the cases, so never read back: written for the report and other tools.
     j["cost_model"] = to_json(fits);
+    j["light_sweeps"] = to_json(light_sweeps(fits, results.cases));
     if (clock.sweeps > 0 || std::ranges::any_of(results.cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; }))
         j["shader_clock"] = to_json(clock);
     return j;
