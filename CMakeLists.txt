@@ -35,6 +35,12 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# The static instruction mix compiles GLSL offline in-process (program/offline_compile.hpp).
+# glslang's CMake files name SPIRV-Tools' targets and Threads::Threads, so those come first.
+find_package(Threads REQUIRED)
+find_package(SPIRV-Tools REQUIRED)
+find_package(SPIRV-Tools-opt REQUIRED)
+find_package(glslang REQUIRED)
 
 # Designated initialisers leave members at their defaults on purpose; GCC 12's
 # -Wextra would flag every one of them.

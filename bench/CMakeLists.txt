@@ -23,7 +23,7 @@ litbench_layer(core PACKAGES fmt::fmt nlohmann_json::nlohmann_json)
 litbench_layer(gl LAYERS core PACKAGES PkgConfig::EGL PkgConfig::EPOXY)
 litbench_layer(image LAYERS core PACKAGES OpenImageIO::OpenImageIO)
 litbench_layer(spec LAYERS core PACKAGES glm::glm tomlplusplus::tomlplusplus)
-litbench_layer(program LAYERS spec gl)
+litbench_layer(program LAYERS spec gl PACKAGES glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools)
 litbench_layer(scene LAYERS spec PACKAGES tinyobjloader::tinyobjloader)
 litbench_layer(target LAYERS gl image)
 litbench_layer(draw LAYERS program scene target)
@@ -50,24 +50,6 @@ target_include_directories(litbench_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen
 target_compile_definitions(litbench_core PUBLIC LITBENCH_VERSION="${PROJECT_VERSION}")
 target_compile_definitions(litbench_spec PUBLIC LITBENCH_DATA_DIR="${LITBENCH_DATA_DIR}")
 target_compile_definitions(litbench_spec PUBLIC GLM_FORCE_CXX17)
-# The offline compilers of the static instruction mix (program/instruction_mix.hpp):
-# optional, litbench says which is missing when one is.
-find_program(LITBENCH_GLSLANG_VALIDATOR glslangValidator)
-find_program(LITBENCH_SPIRV_OPT spirv-opt)
-find_program(LITBENCH_SPIRV_DIS spirv-dis)
-foreach(tool LITBENCH_GLSLANG_VALIDATOR LITBENCH_SPIRV_OPT LITBENCH_SPIRV_DIS)
-  if(${tool})
-    set(${tool}_PATH ${${tool}})
-  else()
-    set(${tool}_PATH "")
-    message(STATUS "${tool} not found: no static instruction mix (glslang-tools, spirv-tools)")
-  endif()
-endforeach()
-target_compile_definitions(litbench_program PRIVATE
-  LITBENCH_GLSLANG_VALIDATOR="${LITBENCH_GLSLANG_VALIDATOR_PATH}"
-  LITBENCH_SPIRV_OPT="${LITBENCH_SPIRV_OPT_PATH}"
-  LITBENCH_SPIRV_DIS="${LITBENCH_SPIRV_DIS_PATH}")
-
 # Every layer but the CLI, for the tests and the fuzz targets.
 add_library(litbench_lib INTERFACE)
 target_link_libraries(litbench_lib INTERFACE litbench_run litbench_report litbench_view)

@@ -1,3 +1,6 @@
+#include <filesystem>
+#include <fstream>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -10,11 +13,24 @@ namespace lt = litbench::testing;
 
 namespace {
 
-bool tools_installed() { return !OfflineTools::found_at_build().unavailable(); }
-
 ProgramMix mix_of(const std::string& variant) {
-    InstructionMixes mixes(OfflineTools::found_at_build());
-    return *variant_mix(mixes, lt::catalogue(), lt::data(), lt::catalogue().variant(variant));
+    InstructionMixes mixes;
+    return variant_mix(mixes, lt::catalogue(), lt::data(), lt::catalogue().variant(variant));
+}
+
+// The command-line tools' disassembly of a stage, as litbench made it before
+// it compiled in-process: glslangValidator, `spirv-opt -O`, spirv-dis.
+std::string disassembled_by_the_tools(const ProgramSources& sources, const std::string& stage) {
+    const std::filesystem::path folder = lt::temporary_folder("spirv-tools-" + stage);
+    std::ofstream(folder / "program.vert", std::ios::binary) << sources.vertex.text;
+    std::ofstream(folder / "program.frag", std::ios::binary) << sources.fragment.text;
+    const std::string in = "cd " + folder.string() + " && ";
+    const lt::CommandResult compiled = lt::run_shell(
+        in + "glslangValidator -G --target-env opengl --auto-map-locations --auto-map-bindings program.vert program.frag");
+    EXPECT_EQ(compiled.exit_code, 0) << compiled.output;
+    const lt::CommandResult optimised = lt::run_shell(in + "spirv-opt -O " + stage + ".spv -o opt.spv && spirv-dis --no-color opt.spv");
+    EXPECT_EQ(optimised.exit_code, 0) << optimised.output;
+    return optimised.output;
 }
 
 }  // namespace
@@ -49,14 +65,12 @@ TEST(InstructionMix, CountsEachClassOfADisassembly) {
 }
 
 TEST(InstructionMix, AcosCostsOneTranscendentalMoreThanTheCosineTest) {
-    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const InstructionMix acos = mix_of("spot/acos").fragment, cosine = mix_of("spot/cos").fragment;
     EXPECT_EQ(acos.transcendental, cosine.transcendental + 1);
     EXPECT_EQ(acos.branches, cosine.branches);
 }
 
 TEST(InstructionMix, TheSpecialisedDirectionalShaderHasNoBranchOnW) {
-    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const InstructionMix branch = mix_of("directional/branch").fragment;
     const InstructionMix separate = mix_of("directional/separate-directional").fragment;
     // The lecture's if on w, and what optimising it leaves (4 against 2 with glslang 12 and spirv-tools 2023.1).
@@ -65,7 +79,6 @@ TEST(InstructionMix, TheSpecialisedDirectionalShaderHasNoBranchOnW) {
 }
 
 TEST(InstructionMix, SourcesThatDifferOnlyInCommentsAndLayoutCountTheSame) {
-    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const PreparedCase prepared = prepare_case(lt::catalogue(), lt::data(), gl43_minimum_limits, {.variant = "spot/cos"});
     ProgramSources reworded = prepared.sources;
     for (AssembledSource* s : {&reworded.vertex, &reworded.fragment}) {
@@ -73,22 +86,27 @@ TEST(InstructionMix, SourcesThatDifferOnlyInCommentsAndLayoutCountTheSame) {
         s->text.insert(end_of_version, "// a comment and blank lines change no instruction\n\n\n");
     }
     ASSERT_NE(reworded.fragment.text, prepared.sources.fragment.text);
-    InstructionMixes first(OfflineTools::found_at_build()), second(OfflineTools::found_at_build());
+    InstructionMixes first, second;
     EXPECT_EQ(first.of(prepared.sources), second.of(reworded));
-    EXPECT_GT(first.of(prepared.sources)->fragment.instructions, 0);
+    EXPECT_GT(first.of(prepared.sources).fragment.instructions, 0);
 }
 
-TEST(InstructionMix, MissingToolsAreNamedWithTheirPackage) {
-    const OfflineTools none{};
-    ASSERT_TRUE(none.unavailable());
-    EXPECT_NE(none.unavailable()->find("spirv-opt (Debian package spirv-tools)"), std::string::npos) << *none.unavailable();
-    EXPECT_NE(none.unavailable()->find("glslangValidator (Debian package glslang-tools)"), std::string::npos);
-    InstructionMixes mixes(none);
-    EXPECT_FALSE(variant_mix(mixes, lt::catalogue(), lt::data(), lt::catalogue().variant("spot/cos")));
+// In-process compiling must count what the tools it replaced counted, on
+// every shipped variant (their own scenes, light counts and defines).
+TEST(InstructionMix, InProcessCountsEqualTheCommandLineToolsOnEveryVariant) {
+    if (lt::run_shell("command -v glslangValidator && command -v spirv-opt && command -v spirv-dis").exit_code != 0)
+        GTEST_SKIP() << "glslang-tools or spirv-tools not installed";
+    InstructionMixes mixes;
+    for (const VariantSpec& v : lt::catalogue().variants()) {
+        const PreparedCase prepared =
+            prepare_case(lt::catalogue(), lt::data(), gl43_minimum_limits, {.scene = v.scenes.front(), .variant = v.id});
+        const ProgramMix in_process = mixes.of(prepared.sources);
+        EXPECT_EQ(in_process.vertex, count_instruction_mix(disassembled_by_the_tools(prepared.sources, "vert"))) << v.id;
+        EXPECT_EQ(in_process.fragment, count_instruction_mix(disassembled_by_the_tools(prepared.sources, "frag"))) << v.id;
+    }
 }
 
 TEST(InstructionMix, ListJsonGivesEveryVariantOfAFamilyItsMix) {
-    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const auto result = lt::run_litbench("list --json --family spot");
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const auto j = nlohmann::json::parse(result.output);
@@ -100,20 +118,19 @@ TEST(InstructionMix, ListJsonGivesEveryVariantOfAFamilyItsMix) {
     }
 }
 
-// One glslangValidator compiles both stages; a stage that does not compile
-// still names the files it was assembled from and carries the compiler's log.
+// A stage that does not compile names the stage and the files it was
+// assembled from, and carries the compiler's log.
 TEST(InstructionMix, AStageThatDoesNotCompileOfflineNamesItsFilesAndTheLog) {
-    if (!tools_installed()) GTEST_SKIP() << *OfflineTools::found_at_build().unavailable();
     const PreparedCase prepared = prepare_case(lt::catalogue(), lt::data(), gl43_minimum_limits, {.variant = "spot/cos"});
     ProgramSources broken = prepared.sources;
     broken.fragment.text += "\nvoid not_glsl( {\n";
     try {
-        program_mix(OfflineTools::found_at_build(), broken);
+        program_mix(OfflineCompiler(), broken);
         FAIL() << "a broken fragment stage compiled";
     } catch (const InputError& e) {
         const std::string message = e.what();
-        EXPECT_NE(message.find("glslangValidator failed on the program assembled from"), std::string::npos) << message;
+        EXPECT_NE(message.find("glslang failed on the fragment stage assembled from"), std::string::npos) << message;
         EXPECT_NE(message.find(prepared.sources.fragment.files.at(0).filename().string()), std::string::npos) << message;
-        EXPECT_NE(message.find("program.frag"), std::string::npos) << "the compiler's log names the stage\n" << message;
+        EXPECT_NE(message.find("ERROR:"), std::string::npos) << "the compiler's log\n" << message;
     }
 }

@@ -34,8 +34,7 @@ nlohmann::json variant_json(const VariantSpec& v, const Catalogue& catalogue, co
                                   {"max_abs", r.tolerance.max_abs},
                                   {"mean_abs", r.tolerance.mean_abs},
                                   {"edge_fraction", r.tolerance.edge_fraction}});
-    const auto mix = variant_mix(mixes, catalogue, paths, v);
-    j["instruction_mix"] = mix ? to_json(*mix) : nlohmann::json(nullptr);
+    j["instruction_mix"] = to_json(variant_mix(mixes, catalogue, paths, v));
     j["skipped"] = nlohmann::json::object();
     for (const SceneSpec& s : catalogue.scenes())
         if (const auto why = why_not_applicable(v, s)) j["skipped"][s.name] = *why;
@@ -67,12 +66,7 @@ Command add_list(CLI::App& app, const CommonOptions& common) {
                     if (family->empty() || v.family == *family) shown.push_back(&v);
                 if (*json) {
                     nlohmann::json j = {{"families", families}, {"variants", nlohmann::json::array()}};
-                    const OfflineTools tools = OfflineTools::found_at_build();
-                    if (const auto why = tools.unavailable()) {
-                        j["instruction_mix_unavailable"] = *why;
-                        fmt::print(stderr, "{}\n", *why);
-                    }
-                    InstructionMixes mixes(tools);
+                    InstructionMixes mixes;
                     const DataPaths paths = data_paths(common.data_root);
                     for (const auto* v : shown) j["variants"].push_back(variant_json(*v, catalogue, paths, mixes));
                     fmt::print("{}\n", j.dump(2));

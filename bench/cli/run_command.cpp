@@ -303,10 +303,6 @@ int run(const CommonOptions& common, RunOptions o) {
                                      {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"images_s", a.images_s},
                                      {"timer_check_s", a.timer_check_s}, {"counting_s", a.counting.pipeline_s},
                                      {"static_mix_s", a.counting.static_mix_s}, {"shader_clock_s", a.counting.clock_s}};
-    if (const auto why = OfflineTools::found_at_build().unavailable()) {
-        results.context["instruction_mix"] = *why;
-        fmt::print("{}\n", *why);
-    }
     results.context["machine"]["end"] = load_json(machine_load());
     add_findings(out, results, catalogue, baselines);
     write_results(out, results);

@@ -2,7 +2,7 @@
 
 namespace litbench {
 
-std::optional<ProgramMix> variant_mix(InstructionMixes& mixes, const Catalogue& catalogue, const DataPaths& paths,
+ProgramMix variant_mix(InstructionMixes& mixes, const Catalogue& catalogue, const DataPaths& paths,
                                       const VariantSpec& variant) {
     const PreparedCase prepared =
         prepare_case(catalogue, paths, gl43_minimum_limits, {.scene = variant.scenes.front(), .variant = variant.id});

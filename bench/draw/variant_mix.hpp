@@ -7,7 +7,7 @@
 
 namespace litbench {
 
-std::optional<ProgramMix> variant_mix(InstructionMixes& mixes, const Catalogue& catalogue, const DataPaths& paths,
+ProgramMix variant_mix(InstructionMixes& mixes, const Catalogue& catalogue, const DataPaths& paths,
                                       const VariantSpec& variant);
 
 }  // namespace litbench

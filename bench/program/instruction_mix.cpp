@@ -1,7 +1,5 @@
 #include "program/instruction_mix.hpp"
 
-#include <fstream>
-#include <future>
 #include <map>
 #include <set>
 #include <sstream>
@@ -9,8 +7,6 @@
 
 #include <fmt/core.h>
 
-#include "core/child_process.hpp"
-#include "core/error.hpp"
 
 namespace litbench {
 namespace {
@@ -101,80 +97,15 @@ InstructionMix count_instruction_mix(std::string_view disassembly) {
     return mix;
 }
 
-OfflineTools OfflineTools::found_at_build() {
-    return {.glslang = LITBENCH_GLSLANG_VALIDATOR, .spirv_opt = LITBENCH_SPIRV_OPT, .spirv_dis = LITBENCH_SPIRV_DIS};
+ProgramMix program_mix(const OfflineCompiler& compiler, const ProgramSources& sources) {
+    const SpirvText spirv = compiler.compile(sources);
+    return {count_instruction_mix(spirv.vertex), count_instruction_mix(spirv.fragment)};
 }
 
-std::optional<std::string> OfflineTools::unavailable() const {
-    std::vector<std::string> missing;
-    for (const auto& [path, name, package] : {std::tuple{&glslang, "glslangValidator", "glslang-tools"},
-                                              {&spirv_opt, "spirv-opt", "spirv-tools"}, {&spirv_dis, "spirv-dis", "spirv-tools"}})
-        if (path->empty() || !std::filesystem::is_regular_file(*path))
-            missing.push_back(fmt::format("{} (Debian package {})", name, package));
-    if (missing.empty()) return std::nullopt;
-    std::string why = "no static instruction mix: not found when litbench was configured: ";
-    for (std::size_t i = 0; i < missing.size(); ++i) why += (i ? ", " : "") + missing[i];
-    return why + "; install it and configure again";
-}
-
-namespace {
-
-std::string read_file(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
-}
-
-void run_tool(const std::filesystem::path& tool, const std::vector<std::string>& arguments, const std::filesystem::path& folder,
-              const std::string& log_name, const std::string& what) {
-    const std::filesystem::path log = folder / log_name;
-    if (run_program(tool, arguments, log, folder) != 0)
-        throw InputError(fmt::format("{} failed on {}:\n{}", tool.filename().string(), what, read_file(log)));
-}
-
-std::string first_file(const AssembledSource& source) { return source.files.empty() ? "?" : source.files[0].string(); }
-
-// Both stages in one glslangValidator: most of its 0.12 s a call is starting
-// up and building its built-in symbol tables, not compiling (half the static
-// mix's time in a run). Named by their extensions, it writes vert.spv and
-// frag.spv into the folder it runs in.
-void compile_offline(const OfflineTools& tools, const ProgramSources& sources, const std::filesystem::path& folder) {
-    std::ofstream(folder / "program.vert", std::ios::binary) << sources.vertex.text;
-    std::ofstream(folder / "program.frag", std::ios::binary) << sources.fragment.text;
-    const std::string what = fmt::format("the program assembled from {} and {}", first_file(sources.vertex), first_file(sources.fragment));
-    // OpenGL semantics (default-block uniforms allowed), locations and bindings filled in as a driver would.
-    run_tool(tools.glslang, {"-G", "--target-env", "opengl", "--auto-map-locations", "--auto-map-bindings", "program.vert", "program.frag"},
-             folder, "glslang.log", what);
-}
-
-InstructionMix stage_mix(const OfflineTools& tools, const AssembledSource& source, const std::string& stage,
-                         const std::filesystem::path& folder) {
-    const std::string what = fmt::format("the {} stage assembled from {}", stage, first_file(source));
-    run_tool(tools.spirv_opt, {"-O", stage + ".spv", "-o", stage + ".opt.spv"}, folder, stage + ".log", what);
-    run_tool(tools.spirv_dis, {"--no-color", stage + ".opt.spv", "-o", stage + ".dis"}, folder, stage + ".log", what);
-    return count_instruction_mix(read_file(folder / (stage + ".dis")));
-}
-
-}  // namespace
-
-ProgramMix program_mix(const OfflineTools& tools, const ProgramSources& sources) {
-    if (const auto why = tools.unavailable()) throw std::runtime_error(*why);
-    const TemporaryFolder folder("litbench-spirv");
-    compile_offline(tools, sources, folder.path());
-    // The two stages' optimiser and disassembler run side by side: most of their time is starting up.
-    auto vertex = std::async(std::launch::async, [&] { return stage_mix(tools, sources.vertex, "vert", folder.path()); });
-    const InstructionMix fragment = stage_mix(tools, sources.fragment, "frag", folder.path());
-    return {vertex.get(), fragment};
-}
-
-}  // namespace litbench
-
-namespace litbench {
-
-std::optional<ProgramMix> InstructionMixes::of(const ProgramSources& sources) {
-    if (tools_.unavailable()) return std::nullopt;
+ProgramMix InstructionMixes::of(const ProgramSources& sources) {
     const std::string key = sources.vertex.text + '\x1f' + sources.fragment.text;
     auto it = counted_.find(key);
-    if (it == counted_.end()) it = counted_.emplace(key, program_mix(tools_, sources)).first;
+    if (it == counted_.end()) it = counted_.emplace(key, program_mix(compiler_, sources)).first;
     return it->second;
 }
 

@@ -1,17 +1,15 @@
 #pragma once
 // The static instruction mix of a program: its assembled GLSL compiled
-// offline to SPIR-V (glslangValidator, OpenGL semantics), optimised
-// (spirv-opt -O) and disassembled (spirv-dis), then counted per class. The
-// driver compiles to something else, but the optimised SPIR-V is the same
-// for every driver, so it tells what differs between two variants' math.
-#include <filesystem>
+// offline to optimised SPIR-V (offline_compile.hpp), then counted per class.
+// The driver compiles to something else, but the optimised SPIR-V is the
+// same for every driver, so it tells what differs between two variants' math.
 #include <map>
-#include <optional>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
 
+#include "program/offline_compile.hpp"
 #include "program/program.hpp"
 
 namespace litbench {
@@ -43,29 +41,16 @@ nlohmann::json to_json(const ProgramMix& mix);  // {"vertex": {...}, "fragment":
 // The counts of one module's disassembly, as spirv-dis prints it.
 InstructionMix count_instruction_mix(std::string_view disassembly);
 
-// The three tools, as CMake found them when litbench was configured.
-struct OfflineTools {
-    std::filesystem::path glslang, spirv_opt, spirv_dis;
-
-    static OfflineTools found_at_build();
-    // Why the mix cannot be counted (which tool is missing, from which
-    // Debian package); nullopt when all three are there.
-    std::optional<std::string> unavailable() const;
-};
-
-// InputError with the compiler's log when a stage does not compile offline;
-// std::runtime_error when a tool is missing.
-ProgramMix program_mix(const OfflineTools& tools, const ProgramSources& sources);
+// InputError with the compiler's log when a stage does not compile offline.
+ProgramMix program_mix(const OfflineCompiler& compiler, const ProgramSources& sources);
 
 // Each distinct program counted once: a sweep shares programs across scenes.
 class InstructionMixes {
 public:
-    explicit InstructionMixes(OfflineTools tools) : tools_(std::move(tools)) {}
-    // nullopt where the tools are not installed.
-    std::optional<ProgramMix> of(const ProgramSources& sources);
+    ProgramMix of(const ProgramSources& sources);
 
 private:
-    OfflineTools tools_;
+    OfflineCompiler compiler_;
     std::map<std::string, ProgramMix> counted_;  // by vertex and fragment text
 };
 

@@ -1,9 +1,6 @@
 #include "run/cost_counters.hpp"
 
-#include <algorithm>
 #include <chrono>
-
-#include "core/parallel.hpp"
 
 #include "draw/shader_clock.hpp"
 #include "draw/variant_mix.hpp"
@@ -43,16 +40,8 @@ CostCounters::CostCounters(GlContext& context, const Catalogue& catalogue, const
 
 void CostCounters::count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds) {
     timed(seconds.static_mix_s, [&] {
-        std::vector<const VariantSpec*> missing;
         for (const VariantSpec* v : variants)
-            if (!variant_mixes_.contains(v->id) && std::ranges::find(missing, v) == missing.end()) missing.push_back(v);
-        std::vector<std::optional<ProgramMix>> mixes(missing.size());
-        // One InstructionMixes each: its memo is not shared between threads.
-        run_in_parallel(missing.size(), [&](std::size_t i) {
-            InstructionMixes own(OfflineTools::found_at_build());
-            mixes[i] = variant_mix(own, *catalogue_, *paths_, *missing[i]);
-        });
-        for (std::size_t i = 0; i < missing.size(); ++i) variant_mixes_.emplace(missing[i]->id, std::move(mixes[i]));
+            if (!variant_mixes_.contains(v->id)) variant_mixes_.emplace(v->id, variant_mix(mixes_, *catalogue_, *paths_, *v));
     });
 }
 

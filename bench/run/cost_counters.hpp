@@ -2,9 +2,8 @@
 // The counting phase after a case's measured batches, never inside them:
 // what explains its time. Pipeline statistics (measure/pipeline_statistics.hpp), the
 // static instruction mix of its variant (draw/variant_mix.hpp: the same as
-// `list --json` shows, once per variant, since each offline compile costs a
-// few tenths of a second) and, when asked, the shader clock of an
-// instrumented build (draw/shader_clock.hpp).
+// `list --json` shows, once per variant) and, when asked, the shader clock of
+// an instrumented build (draw/shader_clock.hpp).
 #include <map>
 #include <vector>
 
@@ -33,9 +32,7 @@ struct CountingSeconds {
 class CostCounters {
 public:
     CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock);
-    // The static mixes of `variants`, counted before anything is measured,
-    // on every core: their offline compiles were 5% of the main job's run
-    // when each waited its turn inside the counting phase.
+    // The static mixes of `variants`, counted before anything is measured.
     void count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds);
     // Fills `result`'s counts; its median_ns must be final (the derived costs
     // divide it). Draws one frame, left in the renderer's target.
@@ -46,7 +43,8 @@ private:
     const Catalogue* catalogue_;
     const DataPaths* paths_;
     bool shader_clock_;
-    std::map<std::string, std::optional<ProgramMix>> variant_mixes_;  // by variant id
+    InstructionMixes mixes_;
+    std::map<std::string, ProgramMix> variant_mixes_;  // by variant id
 };
 
 }  // namespace litbench
