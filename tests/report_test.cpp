@@ -188,6 +188,26 @@ TEST(Report, MalformedResultsExitTwoNamingTheFileAndTheKey) {
     }
 }
 
+// A real light sweep, counted: the report explains its cost. The cost
+// model's table, the light chart's model lines and the chart of time against
+// static instruction count come from what litbench wrote into results.json.
+TEST(Report, AMeasuredLightSweepGetsItsCostModelAndTheInstructionChart) {
+    const fs::path out = lt::temporary_folder("counted-sweep") / "run";
+    const lt::CommandResult r = lt::run_litbench("run --filter '^multilight/(array|ubo)@multilight/' --axis lights=1,4,16 --size 64x48 "
+                                                 "--timeout 0.2 --max-noise 20% --cache '' --quiet --out " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const nlohmann::json results = nlohmann::json::parse(read_text(out / "results.json"));
+    ASSERT_EQ(results["light_sweeps"].size(), 1u) << results["light_sweeps"].dump();
+    EXPECT_EQ(results["light_sweeps"][0]["lines"].size(), 2u) << "a line for each variant";
+    EXPECT_EQ(results["cost_model"].size(), 2u);
+    EXPECT_GT(fs::file_size(out / "charts" / "instructions-multilight.png"), 1000u);
+    EXPECT_GT(fs::file_size(out / "charts" / "lights-multilight@multilight.svg"), 1000u);
+    const std::string report = read_text(out / "report.html");
+    EXPECT_NE(report.find("Why: the cost model"), std::string::npos);
+    EXPECT_NE(report.find("ns/fragment/light</td>"), std::string::npos) << "each fit's per-light term with its interval";
+    EXPECT_NE(report.find("charts/instructions-multilight.png"), std::string::npos);
+}
+
 // The charts read results through results_reader.py, which knows the schema
 // it was written for; litbench refuses a newer file before the charts run,
 // so the script is run here directly, as a user may.

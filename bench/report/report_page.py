@@ -15,6 +15,7 @@ DETAIL_SECTIONS = [  # report section -> heading; also the order of the charts
     ("resolution", "Resolution sweeps"),
     ("tessellation", "Tessellation sweeps"),
     ("error", "Run time against error"),
+    ("instructions", "Time against static instruction count"),
 ]
 
 
@@ -137,7 +138,7 @@ def interval(value, low, high):
 
 
 def percent(c):
-    return 100 * (c.ci_high_ns - c.ci_low_ns) / 2 / c.median_ns if c.median_ns else math.nan
+    return 100 * c.noise  # the relative half-width of the median's CI, as litbench computed it
 
 
 FINDINGS_HEAD = ["family", "where", "recommended", "ratio [95% CI]", "vs", "verdict", "ref p99", "ref max", "stress",
@@ -198,6 +199,25 @@ def group_row(c):
             (interval(c.ratio, c.ratio_low, c.ratio_high), True), (num(c.anchor_ratio) if c.anchor_ratio else "–", True),
             (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (num(c.ref_p99_abs), True),
             (num(c.ref_max_abs), True), ("★" if c.pareto else "", False), (f"<small>{e(c.why)}</small>", False)]
+
+
+COST_HEAD = ["variant", "scene", "terms (95% CI)", "held-out max error", "unexplained cases"]
+
+
+def cost_model_table(run):
+    """litbench's cost model per variant and scene: time = a + b·fragments + c·fragments·lights, the terms its axes vary."""
+    if not run.cost_model:
+        return ("<p>No cost model in this run: it needs counted fragments (pipeline statistics) on cases whose fragments "
+                "or lights vary.</p>")
+    head = "".join(f"<th>{e(h)}</th>" for h in COST_HEAD)
+    rows = []
+    for f in run.cost_model:
+        terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}" for t in f["terms"])
+        unexplained = ", ".join(f"{e(c['id'])} ({num(100 * c['residual'])}%)" for c in f["cases"] if c["unexplained"])
+        rows.append(f"<tr><td>{e(f['variant'])}</td><td>{e(f['scene'])}</td><td>{terms}</td>"
+                    f'<td class="num">{num(100 * f["held_out_max_error"])}%</td><td>{unexplained or "–"}</td></tr>')
+    return ("<p>Held out: each case predicted by a fit without it; unexplained: the fit misses the case's CI by more "
+            f"than 10%.</p><table><tr>{head}</tr>{''.join(rows)}</table>")
 
 
 def group_tables(run):
@@ -305,6 +325,8 @@ def report_html(folder, run, charts, stress):
 {self_test_paragraph(run.context)}
 <h2>Per group, fastest first</h2>
 {group_tables(run)}
+<h2>Why: the cost model</h2>
+{cost_model_table(run)}
 {chart_sections(folder, charts, DETAIL_SECTIONS)}
 {stress_section(folder, stress, charts)}
 <h2>Images and heatmaps against the float64 reference</h2>

@@ -48,6 +48,7 @@ class Case:
     anchor_ratio: float = 0.0  # time relative to the anchor workload (0: results older than the anchor)
     visits: int = 1
     why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
+    fragment_instructions: int = None  # of the fragment stage's static mix; None where it was not counted
 
     @property
     def is_baseline(self):
@@ -65,6 +66,7 @@ class Run:
     cases: list
     findings: list = field(default_factory=list)  # litbench's recommendation per family (empty in older results)
     light_sweeps: list = field(default_factory=list)  # the cost model's line per variant on each light-count series
+    cost_model: list = field(default_factory=list)  # per variant and scene: the fit's terms, held-out error, cases
 
     @property
     def device(self):
@@ -128,6 +130,12 @@ LIGHT_SWEEP_KEYS = {"family": "string", "scene": "string", "axes": "object", "fe
 SWEEP_LINE_KEYS = {"variant": "string", "fixed_ns": "number", "per_light_ns": "number", "per_light_low": "number",
                    "per_light_high": "number"}
 SWEEP_CROSSOVER_KEYS = {"a": "string", "b": "string", "lights": "number", "time_ns": "number"}
+# What "cost_model" rows hold (results/cost_model.hpp writes them).
+COST_FIT_KEYS = {"family": "string", "scene": "string", "variant": "string", "held_out_max_error": "number",
+                 "terms": "array", "cases": "array"}
+COST_TERM_KEYS = {"unit": "string", "value": "number", "low": "number", "high": "number"}
+COST_CASE_KEYS = {"id": "string", "measured_ns": "number", "predicted_ns": "number", "held_out_ns": "number",
+                  "residual": "number", "unexplained": "boolean"}
 
 
 def is_kind(value, kind):
@@ -172,6 +180,10 @@ def case_from(entry, where):
         values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
     if "why" in entry:
         values["why"] = required(entry, "why", "string", where)
+    if "instruction_mix" in entry:
+        mix = required(entry, "instruction_mix", "object", where)
+        stage = required(mix, "fragment", "object", f"{where}: instruction_mix")
+        values["fragment_instructions"] = required(stage, "instructions", "integer", f"{where}: instruction_mix.fragment")
     for name, value in values["axes"].items():
         if not isinstance(value, str):
             raise ResultsError(f"{where}: key 'axes.{name}' should be a string")
@@ -210,7 +222,7 @@ def read_run(path):
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
     findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
-    return Run(file, context, cases, findings, light_sweeps_of(data, file))
+    return Run(file, context, cases, findings, light_sweeps_of(data, file), cost_model_of(data, file))
 
 
 def checked_rows(rows, keys, where):
@@ -246,3 +258,14 @@ def read_stress(folder):
     where = str(file)
     return StressRun(required(stress, "cases", "array", where), required(stress, "scores", "array", where),
                      required(stress, "variants", "array", where))
+
+
+def cost_model_of(data, file):
+    """results.json's "cost_model" (absent in results older than it)."""
+    fits = checked_rows(data.get("cost_model", []), COST_FIT_KEYS, f"{file}: cost_model")
+    for i, fit in enumerate(fits):
+        where = f"{file}: cost_model[{i}]"
+        fit["terms"] = checked_rows(fit["terms"], COST_TERM_KEYS, f"{where}.terms")
+        fit["cases"] = checked_rows(fit["cases"], COST_CASE_KEYS, f"{where}.cases")
+    return fits
+
