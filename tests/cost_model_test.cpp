@@ -91,3 +91,53 @@ TEST(CostModel, FitsFragmentsWhereTheyVaryAndNothingWithoutASlope) {
     for (CaseResult& c : cases) c.fragment_invocations = 0;
     EXPECT_TRUE(fit_cost_models(cases).empty());
 }
+
+namespace {
+
+// A variant's light sweep following the model with 1% noise, its fragment
+// stage's mix given: `instructions` apart, the same math and loads per light.
+std::vector<CaseResult> sweep_of(const std::string& variant, double per_light, int instructions, LightCulling culling,
+                                 std::mt19937& random) {
+    std::normal_distribution<double> relative(0, 0.01);
+    std::vector<CaseResult> cases;
+    for (const int lights : light_counts) {
+        CaseResult c;
+        const std::string family = "f", scene = "s";
+        c.variant = variant, c.family = family, c.scene = scene;
+        c.id = variant + "@" + scene + "/lights=" + std::to_string(lights);
+        c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights);
+        c.light_culling = culling;
+        c.median_ns = (fixed_ns + per_light * static_cast<double>(fragments) * lights) * (1 + relative(random));
+        c.ci_low_ns = c.median_ns * 0.98, c.ci_high_ns = c.median_ns * 1.02;
+        ProgramMix mix;
+        mix.fragment = {.arithmetic = 17, .transcendental = 5, .branches = 2, .loops = 1, .uniform_loads = 7, .instructions = instructions};
+        c.instruction_mix = mix;
+        cases.push_back(c);
+    }
+    return cases;
+}
+
+std::vector<PerLightAgreement> agreement_of(const std::vector<std::vector<CaseResult>>& sweeps) {
+    std::vector<CaseResult> cases;
+    for (const auto& s : sweeps) cases.insert(cases.end(), s.begin(), s.end());
+    return same_code_agreement(fit_cost_models(cases), cases);
+}
+
+}  // namespace
+
+TEST(CostModel, StoragesWithTheSameMathPerLightAreComparedAndCulledVariantsAreNot) {
+    std::mt19937 random(7);
+    // Two storages: their access chains differ (56 and 60 instructions), the math and loads do not.
+    auto found = agreement_of({sweep_of("f/array", per_light_ns, 56, LightCulling::none, random),
+                               sweep_of("f/ssbo", per_light_ns, 60, LightCulling::none, random)});
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_TRUE(found[0].agree);
+    found = agreement_of({sweep_of("f/array", per_light_ns, 56, LightCulling::none, random),
+                          sweep_of("f/ssbo", 2 * per_light_ns, 60, LightCulling::none, random)});
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_FALSE(found[0].agree) << "twice the cost per light is a difference the intervals see";
+    // A culled variant shades fewer lights than it draws: it is not held to the same cost.
+    EXPECT_TRUE(agreement_of({sweep_of("f/ssbo", per_light_ns, 60, LightCulling::none, random),
+                              sweep_of("f/ssbo-culled", per_light_ns / 4, 60, LightCulling::budget, random)})
+                    .empty());
+}

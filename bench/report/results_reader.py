@@ -222,7 +222,9 @@ def read_run(path):
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
     findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
-    return Run(file, context, cases, findings, light_sweeps_of(data, file), cost_model_of(data, file))
+    light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
+    cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file)
+    return Run(file, context, cases, findings, light_sweeps, cost_model)
 
 
 def checked_rows(rows, keys, where):
@@ -232,14 +234,14 @@ def checked_rows(rows, keys, where):
             for i, r in enumerate(rows)]
 
 
-def light_sweeps_of(data, file):
-    """results.json's "light_sweeps" (absent in results older than it: no model lines)."""
-    sweeps = checked_rows(data.get("light_sweeps", []), LIGHT_SWEEP_KEYS, f"{file}: light_sweeps")
-    for i, sweep in enumerate(sweeps):
-        where = f"{file}: light_sweeps[{i}]"
-        sweep["lines"] = checked_rows(sweep["lines"], SWEEP_LINE_KEYS, f"{where}.lines")
-        sweep["crossovers"] = checked_rows(sweep["crossovers"], SWEEP_CROSSOVER_KEYS, f"{where}.crossovers")
-    return sweeps
+def nested_rows(data, key, keys, children, file):
+    """results.json's array `key` of rows holding arrays of rows (`children`: key -> their keys); [] where absent,
+    as in results older than it."""
+    rows = checked_rows(data.get(key, []), keys, f"{file}: {key}")
+    for i, row in enumerate(rows):
+        for child, child_keys in children.items():
+            row[child] = checked_rows(row[child], child_keys, f"{file}: {key}[{i}].{child}")
+    return rows
 
 
 @dataclass
@@ -258,14 +260,3 @@ def read_stress(folder):
     where = str(file)
     return StressRun(required(stress, "cases", "array", where), required(stress, "scores", "array", where),
                      required(stress, "variants", "array", where))
-
-
-def cost_model_of(data, file):
-    """results.json's "cost_model" (absent in results older than it)."""
-    fits = checked_rows(data.get("cost_model", []), COST_FIT_KEYS, f"{file}: cost_model")
-    for i, fit in enumerate(fits):
-        where = f"{file}: cost_model[{i}]"
-        fit["terms"] = checked_rows(fit["terms"], COST_TERM_KEYS, f"{where}.terms")
-        fit["cases"] = checked_rows(fit["cases"], COST_CASE_KEYS, f"{where}.cases")
-    return fits
-

@@ -181,13 +181,18 @@ std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases) {
 }
 
 std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
-    // A variant's code: its fragment mix at its fewest lights (more may unroll a loop further).
+    // A variant's per-light code: its fragment mix at its fewest lights (more
+    // may unroll a loop further), every class but the instruction total, which
+    // counts the access chains that differ between storages. A culled variant
+    // shades fewer lights than it draws: its cost per drawn light is its own.
     const auto code_of = [&](const CostFit& f) -> std::optional<InstructionMix> {
         const CaseResult* fewest = nullptr;
         for (const CaseResult& c : cases)
             if (c.variant == f.variant && c.scene == f.scene && c.instruction_mix && (!fewest || c.lights < fewest->lights)) fewest = &c;
-        if (!fewest) return std::nullopt;
-        return fewest->instruction_mix->fragment;
+        if (!fewest || fewest->light_culling != LightCulling::none) return std::nullopt;
+        InstructionMix code = fewest->instruction_mix->fragment;
+        code.instructions = 0;
+        return code;
     };
     std::vector<PerLightAgreement> out;
     for (std::size_t i = 0; i < fits.size(); ++i)

@@ -51,9 +51,9 @@ double t_quantile_975(int degrees_of_freedom);
 // without fragment counts, and A/A copies, are left out.
 std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases);
 
-// Variants on one scene whose fragment stage has the same static mix
-// (the same code per light, storage aside) should cost the same per
-// fragment and light: whether their c intervals overlap.
+// Unculled variants on one scene whose fragment stage has the same static
+// mix (the same math and loads per light, storage aside) should cost the same
+// per fragment and light: whether their c intervals overlap.
 struct PerLightAgreement {
     std::string scene, a, b;
     bool agree = false;

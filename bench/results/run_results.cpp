@@ -121,6 +121,7 @@ json aggregate_entry(const CaseResult& c) {
     if (c.fragment_invocations > 0) {
         for (const auto& f : count_fields) e[f.key] = c.*f.member;
         for (const auto& f : count_number_fields) e[f.key] = c.*f.member;
+        e["light_culling"] = name_of(light_culling_names, c.light_culling);
     }
     if (c.instruction_mix) e["instruction_mix"] = to_json(*c.instruction_mix);
     return e;
@@ -224,6 +225,8 @@ CaseResult case_from(const json& e, const std::string& where) {
     if (e.contains("fragment_invocations")) {
         for (const auto& f : count_fields) c.*f.member = field<std::uint64_t>(e, f.key, where);
         for (const auto& f : count_number_fields) c.*f.member = field<double>(e, f.key, where);
+        // Written since culled variants were told apart; older files read as unculled.
+        if (e.contains("light_culling")) c.light_culling = named_field(light_culling_names, e, "light_culling", where);
     }
     if (e.contains("instruction_mix")) c.instruction_mix = mix_from(e.at("instruction_mix"), where + ": instruction_mix");
     return c;

@@ -16,6 +16,7 @@
 #include "measure/timer_mode.hpp"
 #include "program/instruction_mix.hpp"
 #include "results/findings.hpp"
+#include "spec/variant_spec.hpp"
 
 namespace litbench {
 
@@ -70,6 +71,9 @@ struct CaseResult {
     std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
     std::uint64_t covered_pixels = 0;  // of the G-buffer: pixels some mesh covers
     std::uint64_t lights = 0;          // drawn in the case
+    // The variant's per-draw light lists: a culled case shades fewer lights
+    // per fragment than it draws, so its per-light cost is per drawn light.
+    LightCulling light_culling = LightCulling::none;
     // Derived from them and median_ns; 0 where a count needed is 0.
     double ns_per_fragment = 0, ns_per_fragment_light = 0;
     double overdraw = 0;  // fragment invocations per covered pixel

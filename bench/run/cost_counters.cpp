@@ -25,6 +25,7 @@ void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GB
     r.clipping_output_primitives = counts->clipping_output_primitives;
     r.covered_pixels = coverage.covered_pixels();
     r.lights = renderer.prepared().scene.lights.size();
+    r.light_culling = renderer.prepared().variant->cull_lights;
     derive_invocation_costs(r);
 }
 

@@ -19,8 +19,6 @@ constexpr NamedValue<LightStorage> storage_names[] = {{LightStorage::uniform, "u
                                                       {LightStorage::uniform_array, "uniform_array"},
                                                       {LightStorage::ubo, "ubo"},
                                                       {LightStorage::ssbo, "ssbo"}};
-constexpr NamedValue<LightCulling> culling_names[] = {
-    {LightCulling::none, "none"}, {LightCulling::budget, "budget"}, {LightCulling::range, "range"}};
 constexpr NamedValue<bool> world_space_names[] = {{false, "eye"}, {true, "world"}};
 constexpr NamedValue<RelationKind> relation_names[] = {{RelationKind::identical, "identical"},
                                                        {RelationKind::approximates, "approximates"},
@@ -41,7 +39,7 @@ void read_lights(const TableReader& t, VariantSpec& v) {
     v.lights_name = t.string("name", v.lights_name);
     v.vec4s_per_light = t.integer("vec4s_per_light", v.vec4s_per_light);
     if (v.vec4s_per_light < 1) t.fail("vec4s_per_light", "must be at least 1");
-    v.cull_lights = t.named("cull", culling_names, "light culling", LightCulling::none);
+    v.cull_lights = t.named("cull", light_culling_names, "light culling", LightCulling::none);
     if (v.cull_lights != LightCulling::none && v.storage != LightStorage::ssbo)
         t.fail("cull", "per-draw light lists need storage = \"ssbo\"");
     v.world_space = t.named("space", world_space_names, "light space", false);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/name_table.hpp"
 #include "spec/shader_inputs.hpp"
 #include "spec/scene_spec.hpp"
 
@@ -24,6 +25,8 @@ enum class SceneFeature { fog, light_ring, spot };
 const char* to_string(SceneFeature feature);
 
 enum class LightCulling { none, budget, range };
+inline constexpr NamedValue<LightCulling> light_culling_names[] = {
+    {LightCulling::none, "none"}, {LightCulling::budget, "budget"}, {LightCulling::range, "range"}};
 
 enum class RelationKind { identical, approximates, must_differ };
 
