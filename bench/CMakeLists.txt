@@ -24,6 +24,11 @@ litbench_layer(gl LAYERS core PACKAGES PkgConfig::EGL PkgConfig::EPOXY)
 litbench_layer(image LAYERS core PACKAGES OpenImageIO::OpenImageIO)
 litbench_layer(spec LAYERS core PACKAGES glm::glm tomlplusplus::tomlplusplus)
 litbench_layer(program LAYERS spec gl PACKAGES glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools)
+# Debian's glslang is built without RTTI, so UBSan's vptr check, which needs
+# the typeinfo of glslang's classes, cannot be linked where they are used.
+if(LITBENCH_SANITIZE)
+  set_source_files_properties(program/offline_compile.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 litbench_layer(scene LAYERS spec PACKAGES tinyobjloader::tinyobjloader)
 litbench_layer(target LAYERS gl image)
 litbench_layer(draw LAYERS program scene target)
