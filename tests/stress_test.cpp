@@ -307,7 +307,8 @@ TEST(StressCommand, WritesJsonAndTheImagesOfWhatBroke) {
 TEST(StressCommand, ReportShowsStressResultsKeptBesideARun) {
     const auto dir = lt::temporary_folder("stress-report") / "run";
     std::filesystem::copy(std::filesystem::path(LITBENCH_TEST_DATA) / "small-run", dir, std::filesystem::copy_options::recursive);
-    ASSERT_EQ(lt::run_litbench("stress --cases '^toon-facing-light$' --filter '^toon/' --out " + dir.string()).exit_code, 0);
+    const auto stressed = lt::run_litbench("stress --cases '^toon-facing-light$' --filter '^toon/' --out " + dir.string());
+    ASSERT_EQ(stressed.exit_code, 0) << stressed.output;
     const auto chart = lt::run_litbench("chart " + dir.string());
     ASSERT_EQ(chart.exit_code, 0) << chart.output;
     std::stringstream html;
