@@ -60,6 +60,43 @@ TEST(CostModel, PerLightIntervalsCoverTheTruthAtTheirLevelAndHeldOutLightCountsA
     EXPECT_GE(predicted_within_10, runs * 0.95);
 }
 
+// A light sweep's counts are different groups, measured minutes apart: the
+// machine's drift between them (here up to 15%) moves each group's times,
+// and the anchor sampled in the same rounds moves with them.
+TEST(CostModel, TheAnchorCancelsTheDriftBetweenTheGroupsOfALightSweep) {
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> drift(0.85, 1.15);
+    constexpr double anchor_ns = 5e6;
+    const int runs = 300;
+    int anchor_within_10 = 0, time_within_10 = 0, anchor_covered = 0;
+    for (int r = 0; r < runs; ++r) {
+        std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
+        for (CaseResult& c : cases) {
+            c.anchor_ratio = c.median_ns / anchor_ns;
+            c.anchor_low = c.anchor_ratio * 0.98, c.anchor_high = c.anchor_ratio * 1.02;
+            const double d = drift(random);
+            c.median_ns *= d, c.ci_low_ns *= d, c.ci_high_ns *= d;
+        }
+        const auto on_anchor = fit_cost_models(cases, anchor_ns), on_time = fit_cost_models(cases);
+        ASSERT_EQ(on_anchor.size(), 1u);
+        EXPECT_EQ(on_anchor[0].basis, CostBasis::anchor);
+        EXPECT_EQ(on_time[0].basis, CostBasis::time) << "no anchor median: the measured times";
+        const CostTerm* c = on_anchor[0].term(CostTermKind::per_fragment_light);
+        anchor_covered += c->low <= per_light_ns && per_light_ns <= c->high;
+        anchor_within_10 += on_anchor[0].held_out_max_error < 0.10;
+        time_within_10 += on_time[0].held_out_max_error < 0.10;
+    }
+    EXPECT_GE(anchor_covered, runs * 0.91);
+    EXPECT_GE(anchor_within_10, runs * 0.95);
+    EXPECT_LT(time_within_10, anchor_within_10 - runs / 4) << "the drift the anchor cancels is what a fit of times sees";
+    // One case without an anchor ratio (an older file merged in) puts the whole fit on its times.
+    std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
+    for (CaseResult& c : cases) c.anchor_ratio = c.median_ns / anchor_ns, c.anchor_low = c.anchor_high = INFINITY;
+    EXPECT_EQ(fit_cost_models(cases, anchor_ns)[0].basis, CostBasis::anchor) << "no interval: the time's relative one";
+    cases[2].anchor_ratio = 0;
+    EXPECT_EQ(fit_cost_models(cases, anchor_ns)[0].basis, CostBasis::time);
+}
+
 TEST(CostModel, FlagsTheCaseTheModelDoesNotExplainAndOnlyThat) {
     std::mt19937 random(7);
     std::vector<CaseResult> cases = simulated_sweep(random, 0.005);
@@ -94,50 +131,94 @@ TEST(CostModel, FitsFragmentsWhereTheyVaryAndNothingWithoutASlope) {
 
 namespace {
 
-// A variant's light sweep following the model with 1% noise, its fragment
-// stage's mix given: `instructions` apart, the same math and loads per light.
-std::vector<CaseResult> sweep_of(const std::string& variant, double per_light, int instructions, LightCulling culling,
-                                 std::mt19937& random) {
+// The fragment mix of the multilight storages: a uniform array and a UBO read
+// their lights as uniforms (their access chains differ, 56 and 58
+// instructions); an SSBO reads three of its loads from storage.
+constexpr InstructionMix uniform_array_code{.arithmetic = 17, .transcendental = 5, .branches = 2, .loops = 1, .uniform_loads = 7, .instructions = 56};
+constexpr InstructionMix ubo_code{.arithmetic = 17, .transcendental = 5, .branches = 2, .loops = 1, .uniform_loads = 7, .instructions = 58};
+constexpr InstructionMix ssbo_code{
+    .arithmetic = 17, .transcendental = 5, .branches = 2, .loops = 1, .uniform_loads = 4, .storage_loads = 3, .instructions = 60};
+
+struct SweepOf {
+    std::string variant;
+    double per_light = per_light_ns;
+    InstructionMix code = uniform_array_code;
+    LightCulling culling = LightCulling::none;
+    bool light_count_in_code = false;
+};
+
+// A variant's light sweep following the model with 1% noise.
+std::vector<CaseResult> sweep_of(const SweepOf& sweep, std::mt19937& random) {
     std::normal_distribution<double> relative(0, 0.01);
     std::vector<CaseResult> cases;
     for (const int lights : light_counts) {
         CaseResult c;
         const std::string family = "f", scene = "s";
-        c.variant = variant, c.family = family, c.scene = scene;
-        c.id = variant + "@" + scene + "/lights=" + std::to_string(lights);
+        c.variant = sweep.variant, c.family = family, c.scene = scene;
+        c.id = sweep.variant + "@" + scene + "/lights=" + std::to_string(lights);
         c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights);
-        c.light_culling = culling;
-        c.median_ns = (fixed_ns + per_light * static_cast<double>(fragments) * lights) * (1 + relative(random));
+        c.light_culling = sweep.culling, c.light_count_in_code = sweep.light_count_in_code;
+        c.median_ns = (fixed_ns + sweep.per_light * static_cast<double>(fragments) * lights) * (1 + relative(random));
         c.ci_low_ns = c.median_ns * 0.98, c.ci_high_ns = c.median_ns * 1.02;
         ProgramMix mix;
-        mix.fragment = {.arithmetic = 17, .transcendental = 5, .branches = 2, .loops = 1, .uniform_loads = 7, .instructions = instructions};
+        mix.fragment = sweep.code;
         c.instruction_mix = mix;
         cases.push_back(c);
     }
     return cases;
 }
 
-std::vector<PerLightAgreement> agreement_of(const std::vector<std::vector<CaseResult>>& sweeps) {
+std::vector<PerLightAgreement> agreement_of(const std::vector<SweepOf>& sweeps, std::mt19937& random) {
     std::vector<CaseResult> cases;
-    for (const auto& s : sweeps) cases.insert(cases.end(), s.begin(), s.end());
+    for (const SweepOf& s : sweeps) {
+        const auto sweep = sweep_of(s, random);
+        cases.insert(cases.end(), sweep.begin(), sweep.end());
+    }
     return same_code_agreement(fit_cost_models(cases), cases);
 }
 
 }  // namespace
 
-TEST(CostModel, StoragesWithTheSameMathPerLightAreComparedAndCulledVariantsAreNot) {
+TEST(CostModel, StoragesWithTheSameMathAndMemoryPerLightAreComparedAndOthersAreNot) {
     std::mt19937 random(7);
-    // Two storages: their access chains differ (56 and 60 instructions), the math and loads do not.
-    auto found = agreement_of({sweep_of("f/array", per_light_ns, 56, LightCulling::none, random),
-                               sweep_of("f/ssbo", per_light_ns, 60, LightCulling::none, random)});
+    auto found = agreement_of({{"f/array"}, {"f/ubo", per_light_ns, ubo_code}}, random);
     ASSERT_EQ(found.size(), 1u);
     EXPECT_TRUE(found[0].agree);
-    found = agreement_of({sweep_of("f/array", per_light_ns, 56, LightCulling::none, random),
-                          sweep_of("f/ssbo", 2 * per_light_ns, 60, LightCulling::none, random)});
+    found = agreement_of({{"f/array"}, {"f/ubo", 2 * per_light_ns, ubo_code}}, random);
     ASSERT_EQ(found.size(), 1u);
     EXPECT_FALSE(found[0].agree) << "twice the cost per light is a difference the intervals see";
-    // A culled variant shades fewer lights than it draws: it is not held to the same cost.
-    EXPECT_TRUE(agreement_of({sweep_of("f/ssbo", per_light_ns, 60, LightCulling::none, random),
-                              sweep_of("f/ssbo-culled", per_light_ns / 4, 60, LightCulling::budget, random)})
+    // Storage loads take another path through the driver than uniform loads.
+    EXPECT_TRUE(agreement_of({{"f/array"}, {"f/ssbo", per_light_ns, ssbo_code}}, random).empty());
+    // A code per light count is not held to the cost of one code.
+    EXPECT_TRUE(agreement_of({{"f/array", per_light_ns, uniform_array_code, LightCulling::none, true}, {"f/ubo", per_light_ns, ubo_code}},
+                             random)
                     .empty());
+    // A culled variant shades fewer lights than it draws: it is not held to the same cost.
+    EXPECT_TRUE(agreement_of({{"f/ssbo", per_light_ns, ssbo_code}, {"f/ssbo-culled", per_light_ns / 4, ssbo_code, LightCulling::budget}},
+                             random)
+                    .empty());
+}
+
+// Where each light count is its own code, the driver may switch code
+// generation inside the sweep (llvmpipe unrolls 8 lights, not 16): the fit
+// says so, and the summary says its held-out error is not the model's test.
+TEST(CostModel, AFitOverACodePerLightCountSaysSo) {
+    std::mt19937 random(5);
+    std::vector<CaseResult> cases = sweep_of({"f/array", per_light_ns, uniform_array_code, LightCulling::none, true}, random);
+    for (CaseResult& c : cases)
+        if (c.lights <= 8) c.median_ns -= 0.5 * per_light_ns * fragments * c.lights, c.ci_low_ns = c.median_ns * 0.98, c.ci_high_ns = c.median_ns * 1.02;
+    const auto one_code = sweep_of({"f/array-max"}, random);
+    cases.insert(cases.end(), one_code.begin(), one_code.end());
+    const auto fits = fit_cost_models(cases);
+    ASSERT_EQ(fits.size(), 2u);
+    const CostFit& per_count = fits[0].variant == "f/array" ? fits[0] : fits[1];
+    const CostFit& one = fits[0].variant == "f/array" ? fits[1] : fits[0];
+    EXPECT_TRUE(per_count.light_count_in_code);
+    EXPECT_FALSE(one.light_count_in_code);
+    EXPECT_GT(per_count.held_out_max_error, 0.10) << "a switch of code inside the sweep no line predicts";
+    EXPECT_LT(one.held_out_max_error, 0.10);
+    const std::string md = cost_model_markdown(fits, cases);
+    EXPECT_NE(md.find("| f/array | s |"), std::string::npos) << md;
+    EXPECT_NE(md.find("(a code per light count)"), std::string::npos) << md;
+    EXPECT_EQ(to_json(fits).at(per_count.variant == fits[0].variant ? 0 : 1).at("light_count_in_code"), true);
 }

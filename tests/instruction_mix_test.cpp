@@ -64,6 +64,60 @@ TEST(InstructionMix, CountsEachClassOfADisassembly) {
     EXPECT_EQ(mix.instructions, 9);  // labels and function brackets are no instructions
 }
 
+// OpenGL's SPIR-V 1.0 has no StorageBuffer class: a shader storage block is
+// a Uniform variable of a struct decorated BufferBlock, read through access chains.
+TEST(InstructionMix, LoadsFromAShaderStorageBlockAreStorageLoadsNotUniformLoads) {
+    const InstructionMix mix = count_instruction_mix(R"(
+               OpDecorate %Lights BufferBlock
+               OpDecorate %Material Block
+      %float = OpTypeFloat 32
+     %Lights = OpTypeStruct %float
+   %Material = OpTypeStruct %float
+%_ptr_Uniform_Lights = OpTypePointer Uniform %Lights
+%_ptr_Uniform_Material = OpTypePointer Uniform %Material
+%_ptr_Uniform_float = OpTypePointer Uniform %float
+        %int = OpTypeInt 32 1
+      %int_0 = OpConstant %int 0
+     %lights = OpVariable %_ptr_Uniform_Lights Uniform
+   %material = OpVariable %_ptr_Uniform_Material Uniform
+       %main = OpFunction %void None %3
+          %5 = OpLabel
+          %6 = OpAccessChain %_ptr_Uniform_float %lights %int_0
+          %7 = OpLoad %float %6
+          %8 = OpAccessChain %_ptr_Uniform_float %material %int_0
+          %9 = OpLoad %float %8
+         %10 = OpCopyObject %_ptr_Uniform_float %6
+         %11 = OpLoad %float %10
+               OpReturn
+               OpFunctionEnd
+)");
+    EXPECT_EQ(mix.storage_loads, 2);  // through the access chain, and through a copy of it
+    EXPECT_EQ(mix.uniform_loads, 1);  // the UBO's
+}
+
+// The shipped variants the lecture's storages give: the uniform array reads
+// its lights as uniforms, the SSBO variant as storage, with the same math.
+TEST(InstructionMix, TheSsboVariantReadsItsLightsAsStorageAndTheArrayAsUniforms) {
+    const InstructionMix array = mix_of("multilight/array").fragment, ssbo = mix_of("multilight/ssbo").fragment;
+    EXPECT_EQ(array.storage_loads, 0);
+    EXPECT_GT(ssbo.storage_loads, 0);
+    EXPECT_EQ(array.arithmetic, ssbo.arithmetic);
+    EXPECT_EQ(array.transcendental, ssbo.transcendental);
+}
+
+// A light count compiled in (a #define sizing the loop) makes a code per
+// count; a loop to a uniform count or to an SSBO's length is one code.
+TEST(InstructionMix, ALightCountCompiledInIsACodePerCountAndAUniformCountIsOneCode) {
+    InstructionMixes mixes;
+    const auto in_code = [&](const std::string& variant) {
+        return light_count_in_code(mixes, lt::catalogue(), lt::data(), lt::catalogue().variant(variant));
+    };
+    EXPECT_TRUE(in_code("multilight/array"));
+    EXPECT_TRUE(in_code("multilight/ubo"));
+    EXPECT_FALSE(in_code("multilight/array-max"));
+    EXPECT_FALSE(in_code("multilight/ssbo"));
+}
+
 TEST(InstructionMix, AcosCostsOneTranscendentalMoreThanTheCosineTest) {
     const InstructionMix acos = mix_of("spot/acos").fragment, cosine = mix_of("spot/cos").fragment;
     EXPECT_EQ(acos.transcendental, cosine.transcendental + 1);

@@ -99,3 +99,18 @@ TEST(LightSweeps, NoSeriesWithoutTwoLightCountsAndNoLineForACopy) {
         EXPECT_EQ(s.lines[0].variant, "f/steep");
     }
 }
+
+// A variant whose light counts are several codes is not one line: no line
+// for it, and so no crossover claimed from one.
+TEST(LightSweeps, NoLineAndNoCrossoverForAVariantThatCompilesItsLightCountIn) {
+    std::vector<CaseResult> cases = two_variants({1, 8, 64, 512});
+    for (CaseResult& c : cases)
+        if (c.variant == "f/flat") c.light_count_in_code = true;
+    const std::vector<LightSweep> sweeps = light_sweeps(fit_cost_models(cases), cases);
+    ASSERT_EQ(sweeps.size(), 2u);
+    for (const LightSweep& s : sweeps) {
+        ASSERT_EQ(s.lines.size(), 1u);
+        EXPECT_EQ(s.lines[0].variant, "f/steep");
+        EXPECT_TRUE(s.crossovers.empty());
+    }
+}

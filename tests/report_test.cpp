@@ -10,9 +10,11 @@
 #include <sstream>
 
 #include <OpenImageIO/imageio.h>
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "results/run_results.hpp"
 #include "test_support.hpp"
 
 namespace lt = litbench::testing;
@@ -193,19 +195,25 @@ TEST(Report, MalformedResultsExitTwoNamingTheFileAndTheKey) {
 // static instruction count come from what litbench wrote into results.json.
 TEST(Report, AMeasuredLightSweepGetsItsCostModelAndTheInstructionChart) {
     const fs::path out = lt::temporary_folder("counted-sweep") / "run";
-    const lt::CommandResult r = lt::run_litbench("run --filter '^multilight/(array|ubo)@multilight/' --axis lights=1,4,16 --size 64x48 "
-                                                 "--timeout 0.2 --max-noise 20% --cache '' --quiet --out " + out.string());
+    const lt::CommandResult r = lt::run_litbench("run --filter '^multilight/(array|array-max)@multilight/' --axis lights=1,4,16 "
+                                                 "--size 64x48 --timeout 0.2 --max-noise 20% --cache '' --quiet --out " + out.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const nlohmann::json results = nlohmann::json::parse(read_text(out / "results.json"));
+    ASSERT_EQ(results["cost_model"].size(), 2u);
+    for (const auto& fit : results["cost_model"]) {
+        EXPECT_EQ(fit["basis"], "anchor") << "every case has its ratio to the anchor of its rounds";
+        EXPECT_EQ(fit["light_count_in_code"], fit["variant"] == "multilight/array") << fit.dump();
+    }
     ASSERT_EQ(results["light_sweeps"].size(), 1u) << results["light_sweeps"].dump();
-    EXPECT_EQ(results["light_sweeps"][0]["lines"].size(), 2u) << "a line for each variant";
-    EXPECT_EQ(results["cost_model"].size(), 2u);
+    ASSERT_EQ(results["light_sweeps"][0]["lines"].size(), 1u) << "a line for the one code, none for a code per count";
+    EXPECT_EQ(results["light_sweeps"][0]["lines"][0]["variant"], "multilight/array-max");
     EXPECT_GT(fs::file_size(out / "charts" / "instructions-multilight.png"), 1000u);
     EXPECT_GT(fs::file_size(out / "charts" / "lights-multilight@multilight.svg"), 1000u);
     const std::string report = read_text(out / "report.html");
     EXPECT_NE(report.find("Why: the cost model"), std::string::npos);
     EXPECT_NE(report.find("ns/fragment/light</td>"), std::string::npos) << "each fit's per-light term with its interval";
     EXPECT_NE(report.find("charts/instructions-multilight.png"), std::string::npos);
+    EXPECT_NE(report.find("(a code per light count)"), std::string::npos) << "the compile-time array's caveat";
 }
 
 // The charts read results through results_reader.py, which knows the schema
@@ -215,12 +223,15 @@ TEST(Report, TheChartsRefuseANewerSchemaAndLeaveNoBytecodeInTheSourceTree) {
     const fs::path folder = copy_of_small_run("newer-schema");
     std::string text = read_text(folder / "results.json");
     ASSERT_EQ(text.find("schema_version"), std::string::npos) << "written before versions: it reads as version 1";
-    text.replace(text.find('{'), 1, "{\"schema_version\": 2, ");
+    text.replace(text.find('{'), 1, fmt::format("{{\"schema_version\": {}, ", litbench::results_schema_version + 1));
     std::ofstream(folder / "results.json") << text;
     const fs::path report = fs::path(LITBENCH_DATA_DIR) / "bench" / "report";
     const lt::CommandResult r = lt::run_shell((report / "charts.py").string() + " " + folder.string());
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_NE(r.output.find("schema_version 2 is newer than these charts read (1)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(fmt::format("schema_version {} is newer than these charts read ({})", litbench::results_schema_version + 1,
+                                        litbench::results_schema_version)),
+              std::string::npos)
+        << r.output;
     EXPECT_FALSE(fs::exists(folder / "report.html"));
     EXPECT_FALSE(fs::exists(report / "__pycache__")) << "the chart modules write no bytecode beside themselves";
 }

@@ -29,7 +29,8 @@ const std::set<std::pair<std::string, std::string>> foreign_keywords = {
     {"program/instruction_mix.cpp", "OpTypePointer"}, {"program/instruction_mix.cpp", "OpFunction"},
     {"program/instruction_mix.cpp", "OpLabel"},       {"program/instruction_mix.cpp", "OpFunctionEnd"},
     {"program/instruction_mix.cpp", "OpLoopMerge"},   {"program/instruction_mix.cpp", "OpExtInst"},
-    {"program/instruction_mix.cpp", "OpLoad"},
+    {"program/instruction_mix.cpp", "OpLoad"},        {"program/instruction_mix.cpp", "OpDecorate"},
+    {"program/instruction_mix.cpp", "Uniform"},  // a storage class
     // Google Benchmark's JSON: its run types and aggregate names.
     {"results/run_results.cpp", "iteration"}, {"results/run_results.cpp", "aggregate"},
     {"results/run_results.cpp", "median"},    {"results/dashboard_formats.cpp", "aggregate"},

@@ -204,6 +204,15 @@ def group_row(c):
 COST_HEAD = ["variant", "scene", "terms (95% CI)", "held-out max error", "unexplained cases"]
 
 
+def caveat(fit):
+    """Why a fit's held-out error is not the model's test, where it is not (results/cost_model.cpp says the same)."""
+    if fit["light_count_in_code"]:
+        return " <small>(a code per light count)</small>"
+    if fit["light_culling"] != "none" and any(t["unit"] == "ns/fragment/light" for t in fit["terms"]):
+        return " <small>(lights culled per draw)</small>"
+    return ""
+
+
 def cost_model_table(run):
     """litbench's cost model per variant and scene: time = a + b·fragments + c·fragments·lights, the terms its axes vary."""
     if not run.cost_model:
@@ -214,10 +223,23 @@ def cost_model_table(run):
     for f in run.cost_model:
         terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}" for t in f["terms"])
         unexplained = ", ".join(f"{e(c['id'])} ({num(100 * c['residual'])}%)" for c in f["cases"] if c["unexplained"])
+        codes = caveat(f)
         rows.append(f"<tr><td>{e(f['variant'])}</td><td>{e(f['scene'])}</td><td>{terms}</td>"
-                    f'<td class="num">{num(100 * f["held_out_max_error"])}%</td><td>{unexplained or "–"}</td></tr>')
+                    f'<td class="num">{num(100 * f["held_out_max_error"])}%{codes}</td><td>{unexplained or "–"}</td></tr>')
+    note = ""
+    if any(f["light_count_in_code"] for f in run.cost_model):
+        note += ("<p>A code per light count: the variant compiles its light count into its code, so each count is a "
+                 "different program, which the driver may compile differently (unrolling short loops, not long ones). "
+                 "Its held-out error measures that, not the model, which takes one code with a fixed cost per light.</p>")
+    if any(f["light_culling"] != "none" for f in run.cost_model):
+        note += ("<p>Lights culled per draw: each draw shades only the lights that reach its mesh, a share of those "
+                 "drawn that changes with their count, so its cost per drawn light is no constant and its held-out "
+                 "error is not the model's test.</p>")
+    basis = (" Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the "
+             "anchor's median over the run, so the machine's drift between the groups a sweep spans cancels."
+             if any(f["basis"] == "anchor" for f in run.cost_model) else "")
     return ("<p>Held out: each case predicted by a fit without it; unexplained: the fit misses the case's CI by more "
-            f"than 10%.</p><table><tr>{head}</tr>{''.join(rows)}</table>")
+            f"than 10%.{basis}</p><table><tr>{head}</tr>{''.join(rows)}</table>{note}")
 
 
 def group_tables(run):

@@ -12,7 +12,7 @@ from pathlib import Path
 
 
 # results_schema_version in bench/results/run_results.hpp; a file without one is version 1.
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 
 class ResultsError(Exception):
@@ -133,6 +133,10 @@ SWEEP_CROSSOVER_KEYS = {"a": "string", "b": "string", "lights": "number", "time_
 # What "cost_model" rows hold (results/cost_model.hpp writes them).
 COST_FIT_KEYS = {"family": "string", "scene": "string", "variant": "string", "held_out_max_error": "number",
                  "terms": "array", "cases": "array"}
+# Written since the cost model told one code from a code per light count and fitted times on the anchor;
+# older fits read as one code, unculled, on measured times.
+COST_FIT_OPTIONAL_KEYS = {"light_count_in_code": ("boolean", False), "basis": ("string", "time"),
+                          "light_culling": ("string", "none")}
 COST_TERM_KEYS = {"unit": "string", "value": "number", "low": "number", "high": "number"}
 COST_CASE_KEYS = {"id": "string", "measured_ns": "number", "predicted_ns": "number", "held_out_ns": "number",
                   "residual": "number", "unexplained": "boolean"}
@@ -223,21 +227,29 @@ def read_run(path):
         c.samples_ns = samples.get(c.id, [])
     findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
     light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
-    cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file)
+    cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file,
+                             COST_FIT_OPTIONAL_KEYS)
     return Run(file, context, cases, findings, light_sweeps, cost_model)
 
 
-def checked_rows(rows, keys, where):
+def checked_rows(rows, keys, where, optional_keys=None):
+    """Each row's `keys`, checked, and its `optional_keys` (key -> (kind, value where absent))."""
     if not isinstance(rows, list):
         raise ResultsError(f"{where}: should be an array")
-    return [{key: required(r if isinstance(r, dict) else {}, key, kind, f"{where}[{i}]") for key, kind in keys.items()}
-            for i, r in enumerate(rows)]
+    checked = []
+    for i, r in enumerate(rows):
+        r = r if isinstance(r, dict) else {}
+        row = {key: required(r, key, kind, f"{where}[{i}]") for key, kind in keys.items()}
+        for key, (kind, absent) in (optional_keys or {}).items():
+            row[key] = required(r, key, kind, f"{where}[{i}]") if key in r else absent
+        checked.append(row)
+    return checked
 
 
-def nested_rows(data, key, keys, children, file):
+def nested_rows(data, key, keys, children, file, optional_keys=None):
     """results.json's array `key` of rows holding arrays of rows (`children`: key -> their keys); [] where absent,
     as in results older than it."""
-    rows = checked_rows(data.get(key, []), keys, f"{file}: {key}")
+    rows = checked_rows(data.get(key, []), keys, f"{file}: {key}", optional_keys)
     for i, row in enumerate(rows):
         for child, child_keys in children.items():
             row[child] = checked_rows(row[child], child_keys, f"{file}: {key}[{i}].{child}")

@@ -114,7 +114,8 @@ def sweep_chart(run, sweep, key, lines, model, folder):
     caption = f"{name}: median ms/frame against {sweep.x_label}, log-log"
     if model:
         caption += ("; dashed: the cost model's time = a + b·lights (litbench's fit of the counted fragments; "
-                    "b with its 95% CI in the legend); X: where two lines cross inside the measured range")
+                    "b with its 95% CI in the legend; none for a variant that compiles its light count in, whose counts "
+                    "are different codes); X: where two lines cross inside the measured range")
     return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
 
 

@@ -51,10 +51,6 @@ std::string anchor_hash(const RunResults& r) {
     return a.is_object() ? a.value("hash", "") : "";
 }
 
-double anchor_median(const RunResults& r) {
-    const auto& a = r.context.value("anchor", nlohmann::json::object());
-    return a.is_object() ? a.value("median_ns", 0.0) : 0.0;
-}
 
 bool baseline_unchanged(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
     if (a.id == a.baseline || a.baseline != b.baseline || a.ratio_blocks.empty() || b.ratio_blocks.empty()) return false;
@@ -141,8 +137,8 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
     const RunView earlier(before), later(after);
     RunComparison out;
     std::vector<SeriesPair> calls;  // each common case's series, after and before
-    out.anchor_before_ns = anchor_median(before);
-    out.anchor_after_ns = anchor_median(after);
+    out.anchor_before_ns = anchor_median_ns(before);
+    out.anchor_after_ns = anchor_median_ns(after);
     out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
     for (const auto& c : after.cases) {
         const CaseResult* b = earlier.find(c.id);

@@ -64,31 +64,69 @@ struct Solution {
     Matrix unscaled_covariance;  // (X'X)^-1
 };
 
-// A case's weight: the inverse square of its CI's half-width, since times
-// over a sweep differ 50-fold and so does their noise; equal weights where
-// any case has no interval (an exact simulation, a hand-made file).
-std::vector<double> weights_of(const std::vector<const CaseResult*>& cases) {
+// A case's time as the fit takes it, with its 95% interval.
+struct Observation {
+    const CaseResult* c;
+    double ns, low, high;
+};
+
+// Where the run sampled its anchor in every round, each case's time over the
+// anchor's in the same rounds, times the anchor's median over the run: a
+// light sweep's counts are different groups measured minutes apart, and the
+// machine's drift between them moves a case and the anchor alike, so it
+// cancels in their ratio. Its interval is the anchor ratio's, or the time's
+// relative one where the ratio has none.
+std::optional<Observation> on_anchor(const CaseResult& c, double anchor_ns) {
+    if (anchor_ns <= 0 || c.anchor_ratio <= 0) return std::nullopt;
+    const double ns = c.anchor_ratio * anchor_ns;
+    if (std::isfinite(c.anchor_low) && std::isfinite(c.anchor_high) && c.anchor_high > c.anchor_low)
+        return Observation{&c, ns, c.anchor_low * anchor_ns, c.anchor_high * anchor_ns};
+    return Observation{&c, ns, ns * c.ci_low_ns / c.median_ns, ns * c.ci_high_ns / c.median_ns};
+}
+
+// The fit's observations on one basis for all its cases: the anchor where
+// every case has a ratio to it, else the measured time.
+std::pair<std::vector<Observation>, CostBasis> observations(const std::vector<const CaseResult*>& cases, double anchor_ns) {
+    std::vector<Observation> on;
+    for (const CaseResult* c : cases)
+        if (const auto o = on_anchor(*c, anchor_ns)) on.push_back(*o);
+    if (on.size() == cases.size()) return {on, CostBasis::anchor};
+    on.clear();
+    for (const CaseResult* c : cases) on.push_back({c, c->median_ns, c->ci_low_ns, c->ci_high_ns});
+    return {on, CostBasis::time};
+}
+
+// An observation's weight: the inverse square of its CI's half-width, since
+// times over a sweep differ 50-fold and so does their noise; equal weights
+// where any has no interval (an exact simulation, a hand-made file).
+std::vector<double> weights_of(const std::vector<Observation>& obs) {
     std::vector<double> w;
-    for (const CaseResult* c : cases) w.push_back(std::pow((c->ci_high_ns - c->ci_low_ns) / 2, -2));
+    for (const Observation& o : obs) w.push_back(std::pow((o.high - o.low) / 2, -2));
     if (std::ranges::any_of(w, [](double x) { return !std::isfinite(x); })) std::ranges::fill(w, 1.0);
     return w;
 }
 
+std::vector<const CaseResult*> cases_of(const std::vector<Observation>& obs) {
+    std::vector<const CaseResult*> cases;
+    for (const Observation& o : obs) cases.push_back(o.c);
+    return cases;
+}
+
 // Weighted least squares on regressors scaled to unit size, so the normal
 // equations stay well conditioned when fragments * lights reach 1e7.
-std::optional<Solution> least_squares(const std::vector<const CaseResult*>& cases, const std::vector<CostTermKind>& terms) {
-    const std::vector<double> w = weights_of(cases);
+std::optional<Solution> least_squares(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms) {
+    const std::vector<double> w = weights_of(obs);
     const std::size_t p = terms.size();
     std::vector<double> scale(p, 0);
     for (std::size_t j = 0; j < p; ++j)
-        for (const CaseResult* c : cases) scale[j] = std::max(scale[j], std::abs(regressor(terms[j], *c)));
+        for (const Observation& o : obs) scale[j] = std::max(scale[j], std::abs(regressor(terms[j], *o.c)));
     Matrix xtx(p, std::vector<double>(p, 0));
     std::vector<double> xty(p, 0);
-    for (std::size_t i = 0; i < cases.size(); ++i)
+    for (std::size_t i = 0; i < obs.size(); ++i)
         for (std::size_t j = 0; j < p; ++j) {
-            const double xj = w[i] * regressor(terms[j], *cases[i]) / scale[j];
-            xty[j] += xj * cases[i]->median_ns;
-            for (std::size_t k = 0; k < p; ++k) xtx[j][k] += xj * regressor(terms[k], *cases[i]) / scale[k];
+            const double xj = w[i] * regressor(terms[j], *obs[i].c) / scale[j];
+            xty[j] += xj * obs[i].ns;
+            for (std::size_t k = 0; k < p; ++k) xtx[j][k] += xj * regressor(terms[k], *obs[i].c) / scale[k];
         }
     const auto inv = inverse(xtx);
     if (!inv) return std::nullopt;
@@ -107,39 +145,49 @@ double predict(const Solution& s, const std::vector<CostTermKind>& terms, const 
     return y;
 }
 
-std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases) {
+// Each case predicted by a fit without it, where the rest still determine every term.
+void hold_out(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms, CostFit& fit) {
+    for (std::size_t i = 0; i < obs.size(); ++i) {
+        std::vector<Observation> others = obs;
+        others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
+        if (others.size() <= terms.size() || terms_for(cases_of(others)).size() != terms.size()) continue;
+        if (const auto without = least_squares(others, terms)) {
+            CaseFit& f = fit.cases[i];
+            f.held_out_ns = predict(*without, terms, *obs[i].c);
+            fit.held_out_max_error = std::max(fit.held_out_max_error, std::abs(f.held_out_ns - obs[i].ns) / obs[i].ns);
+        }
+    }
+}
+
+std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, double anchor_ns) {
     const std::vector<CostTermKind> terms = terms_for(cases);
     const std::size_t n = cases.size(), p = terms.size();
     if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
-    const auto s = least_squares(cases, terms);
+    const auto [obs, basis] = observations(cases, anchor_ns);
+    const auto s = least_squares(obs, terms);
     if (!s) return std::nullopt;
-    CostFit fit{cases.front()->family, cases.front()->scene, cases.front()->variant, {}, {}, 0};
+    CostFit fit{cases.front()->family, cases.front()->scene, cases.front()->variant, basis, {}, {}, 0};
+    fit.light_count_in_code = std::ranges::find(terms, CostTermKind::per_fragment_light) != terms.end() &&
+                              std::ranges::any_of(cases, &CaseResult::light_count_in_code);
+    fit.light_culling = cases.front()->light_culling;
     // The residuals' scale is estimated, not taken from the CIs: the intervals
     // then also hold where the cases' CIs understate the spread between them.
-    const std::vector<double> w = weights_of(cases);
+    const std::vector<double> w = weights_of(obs);
     double rss = 0;
-    for (std::size_t i = 0; i < n; ++i) rss += w[i] * std::pow(cases[i]->median_ns - predict(*s, terms, *cases[i]), 2);
+    for (std::size_t i = 0; i < n; ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
     const double t = t_quantile_975(static_cast<int>(n - p)), s2 = rss / static_cast<double>(n - p);
     for (std::size_t j = 0; j < p; ++j) {
         const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
         fit.terms.push_back({terms[j], s->beta[j], s->beta[j] - half, s->beta[j] + half});
     }
-    for (std::size_t i = 0; i < n; ++i) {
-        const CaseResult& c = *cases[i];
-        CaseFit f{c.id, c.median_ns, predict(*s, terms, c)};
-        f.residual = (c.median_ns - f.predicted_ns) / c.median_ns;
-        const bool outside_ci = f.predicted_ns < c.ci_low_ns || f.predicted_ns > c.ci_high_ns;
+    for (const Observation& o : obs) {
+        CaseFit f{o.c->id, o.ns, predict(*s, terms, *o.c)};
+        f.residual = (o.ns - f.predicted_ns) / o.ns;
+        const bool outside_ci = f.predicted_ns < o.low || f.predicted_ns > o.high;
         f.unexplained = outside_ci && std::abs(f.residual) > unexplained_residual;
-        std::vector<const CaseResult*> others = cases;
-        others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
-        // Held out only where the rest still determine every term.
-        if (others.size() > p && terms_for(others).size() == p)
-            if (const auto without = least_squares(others, terms)) {
-                f.held_out_ns = predict(*without, terms, c);
-                fit.held_out_max_error = std::max(fit.held_out_max_error, std::abs(f.held_out_ns - c.median_ns) / c.median_ns);
-            }
         fit.cases.push_back(f);
     }
+    hold_out(obs, terms, fit);
     return fit;
 }
 
@@ -170,20 +218,28 @@ double t_quantile_975(int dof) {
            (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
 }
 
-std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases) {
+const char* to_string(CostBasis basis) {
+    switch (basis) {
+        case CostBasis::anchor: return "anchor";
+        case CostBasis::time: return "time";
+    }
+    return "?";
+}
+
+std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, double anchor_ns) {
     std::map<std::pair<std::string, std::string>, std::vector<const CaseResult*>> by_variant;
     for (const CaseResult& c : cases)
         if (!c.aa_copy && c.fragment_invocations > 0) by_variant[{c.variant, c.scene}].push_back(&c);
     std::vector<CostFit> fits;
     for (const auto& [key, members] : by_variant)
-        if (auto fit = fit_one(members)) fits.push_back(std::move(*fit));
+        if (auto fit = fit_one(members, anchor_ns)) fits.push_back(std::move(*fit));
     return fits;
 }
 
 std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
-    // A variant's per-light code: its fragment mix at its fewest lights (more
-    // may unroll a loop further), every class but the instruction total, which
-    // counts the access chains that differ between storages. A culled variant
+    // A variant's per-light code: its fragment mix at its fewest lights, every
+    // class but the instruction total, which counts the access chains that
+    // differ between a default-block array and a block. A culled variant
     // shades fewer lights than it draws: its cost per drawn light is its own.
     const auto code_of = [&](const CostFit& f) -> std::optional<InstructionMix> {
         const CaseResult* fewest = nullptr;
@@ -199,7 +255,7 @@ std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& f
         for (std::size_t j = i + 1; j < fits.size(); ++j) {
             const CostFit &a = fits[i], &b = fits[j];
             const CostTerm *ca = a.term(CostTermKind::per_fragment_light), *cb = b.term(CostTermKind::per_fragment_light);
-            if (a.scene != b.scene || a.family != b.family || !ca || !cb) continue;
+            if (a.scene != b.scene || a.family != b.family || !ca || !cb || a.light_count_in_code != b.light_count_in_code) continue;
             const auto code_a = code_of(a), code_b = code_of(b);
             if (!code_a || code_a != code_b) continue;
             out.push_back({a.scene, a.variant, b.variant, ca->low <= cb->high && cb->low <= ca->high});
@@ -263,8 +319,10 @@ nlohmann::json to_json(const ShaderClockCheck& c) {
 nlohmann::json to_json(const std::vector<CostFit>& fits) {
     nlohmann::json j = nlohmann::json::array();
     for (const CostFit& f : fits) {
-        nlohmann::json e = {{"family", f.family}, {"scene", f.scene}, {"variant", f.variant},
-                            {"held_out_max_error", f.held_out_max_error}, {"terms", nlohmann::json::array()},
+        nlohmann::json e = {{"family", f.family}, {"scene", f.scene}, {"variant", f.variant}, {"basis", to_string(f.basis)},
+                            {"held_out_max_error", f.held_out_max_error}, {"light_count_in_code", f.light_count_in_code},
+                            {"light_culling", name_of(light_culling_names, f.light_culling)},
+                            {"terms", nlohmann::json::array()},
                             {"cases", nlohmann::json::array()}};
         for (const CostTerm& t : f.terms) e["terms"].push_back({{"unit", to_string(t.kind)}, {"value", t.value}, {"low", t.low}, {"high", t.high}});
         for (const CaseFit& c : f.cases)
@@ -294,19 +352,41 @@ std::string difference_from_baseline(const CaseResult& c, const CaseResult& base
     return fmt::format("{}", fmt::join(parts, "; "));
 }
 
+namespace {
+
+// Why a fit's held-out error is not the model's test, where it is not.
+std::string caveat(const CostFit& f) {
+    if (f.light_count_in_code) return " (a code per light count)";
+    if (f.light_culling != LightCulling::none && f.term(CostTermKind::per_fragment_light)) return " (lights culled per draw)";
+    return {};
+}
+
+}  // namespace
+
 std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
     if (fits.empty()) return {};
-    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights (the terms its axes vary)\n\n"
-                     "| variant | scene | terms (95% CI) | held-out max error | unexplained cases |\n|---|---|---|---:|---|\n";
+    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights (the terms its axes vary)\n\n";
+    if (std::ranges::any_of(fits, [](const CostFit& f) { return f.basis == CostBasis::anchor; }))
+        md += "Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the anchor's "
+              "median over the run, so the machine's drift between the groups a sweep spans cancels.\n\n";
+    md += "| variant | scene | terms (95% CI) | held-out max error | unexplained cases |\n|---|---|---|---:|---|\n";
     for (const CostFit& f : fits) {
         std::string terms, unexplained;
         for (const CostTerm& t : f.terms)
             terms += fmt::format("{}{:.4g} {} [{:.4g}, {:.4g}]", terms.empty() ? "" : "; ", t.value, to_string(t.kind), t.low, t.high);
         for (const CaseFit& c : f.cases)
             if (c.unexplained) unexplained += fmt::format("{}{} ({:+.0f}%)", unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
-        md += fmt::format("| {} | {} | {} | {:.1f}% | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,
-                          unexplained.empty() ? "-" : unexplained);
+        md += fmt::format("| {} | {} | {} | {:.1f}%{} | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,
+                          caveat(f), unexplained.empty() ? "-" : unexplained);
     }
+    if (std::ranges::any_of(fits, &CostFit::light_count_in_code))
+        md += "\n\"a code per light count\": the variant compiles its light count into its code, so each count is a different "
+              "program, which the driver may compile differently (unrolling short loops, not long ones); its held-out error "
+              "measures that, not the model, which takes one code with a fixed cost per light.\n";
+    if (std::ranges::any_of(fits, [](const CostFit& f) { return f.light_culling != LightCulling::none; }))
+        md += "\n\"lights culled per draw\": each draw shades only the lights that reach its mesh, a share of those drawn "
+              "that changes with their count, so its cost per drawn light is no constant and its held-out error is not the "
+              "model's test.\n";
     if (std::ranges::any_of(cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; })) {
         const ShaderClockCheck clock = validate_shader_clock(fits, cases);
         md += fmt::format("\nshader clock {} on this device: {}.\n", clock.trusted ? "trusted" : "NOT trusted", clock.reason);

@@ -8,6 +8,10 @@
 // coefficients with 95% t intervals; each case's residual, the case flagged
 // where the model does not explain it; and each case predicted from a fit
 // without it (held out), the model's test. Cases are weighted by their CIs.
+// The model takes one code whose cost per light is fixed: where the light
+// count is compiled in, each count is its own code and the held-out error
+// measures how the driver's code changes with the count, not the model; where
+// lights are culled per draw, the lights shaded are not those drawn.
 #include <string>
 #include <vector>
 
@@ -25,18 +29,31 @@ struct CostTerm {
     double value = 0, low = 0, high = 0;
 };
 
+// What a fit's times are: each case's time on the anchor (its ratio to the
+// anchor sampled in the same rounds, times the anchor's median over the run),
+// which cancels the machine's drift between the groups a sweep spans; or,
+// where a case has no anchor ratio (older results, a hand-made file), its
+// measured time.
+enum class CostBasis { anchor, time };
+const char* to_string(CostBasis basis);
+
 struct CaseFit {
     std::string id;
-    double measured_ns = 0, predicted_ns = 0, held_out_ns = 0;  // held out: predicted by a fit without this case
+    double measured_ns = 0, predicted_ns = 0, held_out_ns = 0;  // on the fit's basis; held out: predicted by a fit without this case
     double residual = 0;                                           // (measured - predicted) / measured
     bool unexplained = false;  // the prediction is outside the case's 95% CI and more than unexplained_residual off
 };
 
 struct CostFit {
     std::string family, scene, variant;
+    CostBasis basis = CostBasis::time;
     std::vector<CostTerm> terms;
     std::vector<CaseFit> cases;
     double held_out_max_error = 0;  // max |held_out - measured| / measured; 0 when too few cases to hold one out
+    bool light_count_in_code = false;  // its light counts are several codes (CaseResult::light_count_in_code)
+    // Per-draw light lists shade a share of the drawn lights that changes
+    // with their count, so c is per drawn light and no constant.
+    LightCulling light_culling = LightCulling::none;
     const CostTerm* term(CostTermKind kind) const;
 };
 
@@ -48,11 +65,14 @@ inline constexpr double unexplained_residual = 0.10;
 double t_quantile_975(int degrees_of_freedom);
 
 // One fit per variant and scene with more counted cases than terms; cases
-// without fragment counts, and A/A copies, are left out.
-std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases);
+// without fragment counts, and A/A copies, are left out. `anchor_ns`: the
+// run's anchor median (anchor_median_ns), 0 to fit measured times.
+std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, double anchor_ns = 0);
 
 // Unculled variants on one scene whose fragment stage has the same static
-// mix (the same math and loads per light, storage aside) should cost the same
+// mix (the same math, and as many loads from the same kind of memory: a
+// uniform array and a UBO both read constant buffers, an SSBO does not) and
+// whose light counts are one code or a code each alike should cost the same
 // per fragment and light: whether their c intervals overlap.
 struct PerLightAgreement {
     std::string scene, a, b;

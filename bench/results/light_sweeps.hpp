@@ -4,7 +4,9 @@
 // light count, the fragments F are the same, so a variant's model is the line
 //   time = (a + b * F) + (c * F) * lights,
 // its slope's interval c's scaled by F. Where two variants' lines cross
-// inside the measured light counts, one overtakes the other.
+// inside the measured light counts, one overtakes the other. A variant that
+// compiles its light count in gets no line: its counts are several codes,
+// which one line does not model (CostFit::light_count_in_code).
 #include <map>
 #include <string>
 #include <vector>

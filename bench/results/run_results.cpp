@@ -122,6 +122,7 @@ json aggregate_entry(const CaseResult& c) {
         for (const auto& f : count_fields) e[f.key] = c.*f.member;
         for (const auto& f : count_number_fields) e[f.key] = c.*f.member;
         e["light_culling"] = name_of(light_culling_names, c.light_culling);
+        e["light_count_in_code"] = c.light_count_in_code;
     }
     if (c.instruction_mix) e["instruction_mix"] = to_json(*c.instruction_mix);
     return e;
@@ -193,7 +194,9 @@ ProgramMix mix_from(const json& j, const std::string& where) {
     ProgramMix mix;
     for (const auto& [stage, counts] : {std::pair{"vertex", &mix.vertex}, {"fragment", &mix.fragment}}) {
         const json& s = present(j, stage, where);
-        for (const MixField& f : instruction_mix_fields) counts->*f.member = field<int>(s, f.key, where + "." + stage);
+        for (const MixField& f : instruction_mix_fields)
+            // Schema version 1 counted SSBO loads among the uniform loads.
+            if (f.member != &InstructionMix::storage_loads || s.contains(f.key)) counts->*f.member = field<int>(s, f.key, where + "." + stage);
     }
     return mix;
 }
@@ -227,6 +230,8 @@ CaseResult case_from(const json& e, const std::string& where) {
         for (const auto& f : count_number_fields) c.*f.member = field<double>(e, f.key, where);
         // Written since culled variants were told apart; older files read as unculled.
         if (e.contains("light_culling")) c.light_culling = named_field(light_culling_names, e, "light_culling", where);
+        // Written since the cost model told one code from a code per light count.
+        if (e.contains("light_count_in_code")) c.light_count_in_code = field<bool>(e, "light_count_in_code", where);
     }
     if (e.contains("instruction_mix")) c.instruction_mix = mix_from(e.at("instruction_mix"), where + ": instruction_mix");
     return c;
@@ -251,13 +256,20 @@ Finding finding_from(const json& e, const std::string& where) {
 
 }  // namespace
 
+double anchor_median_ns(const RunResults& results) {
+    // A snapshot written while the run goes has no context yet.
+    if (!results.context.is_object() || !results.context.contains("anchor")) return 0;
+    const json& a = results.context.at("anchor");
+    return a.is_object() && a.contains("median_ns") && a.at("median_ns").is_number() ? a.at("median_ns").get<double>() : 0.0;
+}
+
 json to_json(const RunResults& results) {
     json j = {{"schema_version", results_schema_version},
               {"context", results.context},
               {"benchmarks", json::array()},
               {"findings", json::array()}};
     for (const Finding& f : results.findings) j["findings"].push_back(finding_json(f));
-    const std::vector<CostFit> fits = fit_cost_models(results.cases);
+    const std::vector<CostFit> fits = fit_cost_models(results.cases, anchor_median_ns(results));
     const ShaderClockCheck clock = validate_shader_clock(fits, results.cases);
     for (const CaseResult& c : results.cases) {
         for (std::size_t i = 0; i < c.samples_ns.size(); ++i)
@@ -399,7 +411,7 @@ std::string group_tables_markdown(const RunResults& results) {
                           scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
                           c.pareto ? "*" : "", counts_cells(c));
     }
-    return md + cost_model_markdown(fit_cost_models(results.cases), results.cases);
+    return md + cost_model_markdown(fit_cost_models(results.cases, anchor_median_ns(results)), results.cases);
 }
 
 SelfTest self_test(const std::vector<CaseResult>& cases) {

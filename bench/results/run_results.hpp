@@ -74,6 +74,9 @@ struct CaseResult {
     // The variant's per-draw light lists: a culled case shades fewer lights
     // per fragment than it draws, so its per-light cost is per drawn light.
     LightCulling light_culling = LightCulling::none;
+    // Its variant's light count is compiled into the fragment code
+    // (draw/variant_mix.hpp): each count of a light sweep is its own code.
+    bool light_count_in_code = false;
     // Derived from them and median_ns; 0 where a count needed is 0.
     double ns_per_fragment = 0, ns_per_fragment_light = 0;
     double overdraw = 0;  // fragment invocations per covered pixel
@@ -97,9 +100,15 @@ struct RunResults {
     std::vector<Finding> findings;  // recommend()'s answer; empty in files written before it
 };
 
+// The anchor workload's median time over the run (context's "anchor"); 0
+// where the run had none.
+double anchor_median_ns(const RunResults& results);
+
 // The layout of results.json, written into every file as "schema_version".
 // Raised when a key changes meaning or goes; a file without it is version 1.
-inline constexpr int results_schema_version = 1;
+// 2: instruction_mix's uniform_loads no longer count SSBO loads, which
+// storage_loads counts (a version 1 mix reads with storage_loads 0).
+inline constexpr int results_schema_version = 2;
 
 nlohmann::json to_json(const RunResults& results);
 // InputError naming the file and the entry for anything malformed, and for

@@ -4,6 +4,7 @@
 
 #include "draw/shader_clock.hpp"
 #include "draw/variant_mix.hpp"
+#include "spec/axis.hpp"
 
 namespace litbench {
 namespace {
@@ -42,15 +43,25 @@ CostCounters::CostCounters(GlContext& context, const Catalogue& catalogue, const
 void CostCounters::count_mixes(const std::vector<const VariantSpec*>& variants, CountingSeconds& seconds) {
     timed(seconds.static_mix_s, [&] {
         for (const VariantSpec* v : variants)
-            if (!variant_mixes_.contains(v->id)) variant_mixes_.emplace(v->id, variant_mix(mixes_, *catalogue_, *paths_, *v));
+            if (!variant_mixes_.contains(v->id)) variant_mixes_.emplace(v->id, variant_code(*v));
     });
+}
+
+CostCounters::VariantCode CostCounters::variant_code(const VariantSpec& v) {
+    // Only a light sweep asks whether its counts share one code; other
+    // variants' scenes need not take another light count.
+    const bool sweeps_lights = v.axes.contains(name_of(builtin_axis_names, BuiltinAxis::lights));
+    return {variant_mix(mixes_, *catalogue_, *paths_, v),
+            sweeps_lights && light_count_in_code(mixes_, *catalogue_, *paths_, v)};
 }
 
 void CostCounters::count(CaseRenderer& renderer, const GBuffer& coverage, CaseResult& r, CountingSeconds& seconds) {
     timed(seconds.pipeline_s, [&] { record_pipeline_counts(*context_, renderer, coverage, r); });
     const VariantSpec& variant = *renderer.prepared().variant;
     count_mixes({&variant}, seconds);  // a no-op for the variants counted before measuring
-    r.instruction_mix = variant_mixes_.at(variant.id);
+    const VariantCode& code = variant_mixes_.at(variant.id);
+    r.instruction_mix = code.mix;
+    r.light_count_in_code = code.light_count_in_code;
     if (shader_clock_)
         timed(seconds.clock_s, [&] { r.clock_ticks_per_fragment = clocked_ticks_per_fragment(*context_, renderer.prepared()).value_or(0); });
 }

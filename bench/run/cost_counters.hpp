@@ -43,8 +43,14 @@ private:
     const Catalogue* catalogue_;
     const DataPaths* paths_;
     bool shader_clock_;
+    struct VariantCode {
+        ProgramMix mix;
+        bool light_count_in_code = false;
+    };
+    VariantCode variant_code(const VariantSpec& variant);
+
     InstructionMixes mixes_;
-    std::map<std::string, ProgramMix> variant_mixes_;  // by variant id
+    std::map<std::string, VariantCode> variant_mixes_;  // by variant id
 };
 
 }  // namespace litbench
