@@ -23,7 +23,7 @@ std::vector<CaseResult> simulated_sweep(std::mt19937& random, double noise) {
         const std::string variant = "f/v", family = "f", scene = "s";  // copies, not literals: GCC 12's -Wrestrict misfires on those
         c.id = variant + "@" + scene + "/lights=" + std::to_string(lights);
         c.variant = variant, c.family = family, c.scene = scene;
-        c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights);
+        c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights), c.light_fragments = fragments * c.lights;
         const double truth = fixed_ns + per_light_ns * static_cast<double>(fragments) * lights;
         c.median_ns = truth * (1 + relative(random));
         c.ci_low_ns = c.median_ns * (1 - 2 * noise), c.ci_high_ns = c.median_ns * (1 + 2 * noise);
@@ -112,6 +112,7 @@ TEST(CostModel, FitsFragmentsWhereTheyVaryAndNothingWithoutASlope) {
     std::vector<CaseResult> cases = simulated_sweep(random, 0.0);
     for (std::size_t i = 0; i < cases.size(); ++i) {
         cases[i].fragment_invocations = fragments * (1 + i % 3);
+        cases[i].light_fragments = cases[i].fragment_invocations * cases[i].lights;
         cases[i].median_ns = fixed_ns + 0.5 * static_cast<double>(cases[i].fragment_invocations) +
                              per_light_ns * static_cast<double>(cases[i].fragment_invocations * cases[i].lights);
         cases[i].ci_low_ns = cases[i].ci_high_ns = cases[i].median_ns;
@@ -141,11 +142,17 @@ constexpr InstructionMix ssbo_code{
 
 struct SweepOf {
     std::string variant;
-    double per_light = per_light_ns;
+    double per_light = per_light_ns;  // per light shaded
     InstructionMix code = uniform_array_code;
     LightCulling culling = LightCulling::none;
     bool light_count_in_code = false;
 };
+
+// Where lights are culled, the draws shade a share of those drawn that falls
+// as more are drawn (a quarter of them plus one kept at every count).
+std::uint64_t lights_shaded(const SweepOf& sweep, int drawn) {
+    return sweep.culling == LightCulling::none ? static_cast<std::uint64_t>(drawn) : static_cast<std::uint64_t>(1 + drawn / 4);
+}
 
 // A variant's light sweep following the model with 1% noise.
 std::vector<CaseResult> sweep_of(const SweepOf& sweep, std::mt19937& random) {
@@ -158,7 +165,8 @@ std::vector<CaseResult> sweep_of(const SweepOf& sweep, std::mt19937& random) {
         c.id = sweep.variant + "@" + scene + "/lights=" + std::to_string(lights);
         c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights);
         c.light_culling = sweep.culling, c.light_count_in_code = sweep.light_count_in_code;
-        c.median_ns = (fixed_ns + sweep.per_light * static_cast<double>(fragments) * lights) * (1 + relative(random));
+        c.light_fragments = fragments * lights_shaded(sweep, lights);
+        c.median_ns = (fixed_ns + sweep.per_light * static_cast<double>(c.light_fragments)) * (1 + relative(random));
         c.ci_low_ns = c.median_ns * 0.98, c.ci_high_ns = c.median_ns * 1.02;
         ProgramMix mix;
         mix.fragment = sweep.code;
@@ -193,10 +201,14 @@ TEST(CostModel, StoragesWithTheSameMathAndMemoryPerLightAreComparedAndOthersAreN
     EXPECT_TRUE(agreement_of({{"f/array", per_light_ns, uniform_array_code, LightCulling::none, true}, {"f/ubo", per_light_ns, ubo_code}},
                              random)
                     .empty());
-    // A culled variant shades fewer lights than it draws: it is not held to the same cost.
-    EXPECT_TRUE(agreement_of({{"f/ssbo", per_light_ns, ssbo_code}, {"f/ssbo-culled", per_light_ns / 4, ssbo_code, LightCulling::budget}},
-                             random)
-                    .empty());
+    // A culled variant shades fewer lights than it draws: per light shaded it costs what its unculled twin does.
+    found = agreement_of({{"f/ssbo", per_light_ns, ssbo_code}, {"f/ssbo-culled", per_light_ns, ssbo_code, LightCulling::budget}}, random);
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_TRUE(found[0].agree);
+    const auto fits = fit_cost_models(sweep_of({"f/ssbo-culled", per_light_ns, ssbo_code, LightCulling::budget}, random));
+    ASSERT_EQ(fits.size(), 1u);
+    EXPECT_NEAR(fits[0].term(CostTermKind::per_fragment_light)->value, per_light_ns, 0.05 * per_light_ns);
+    EXPECT_LT(fits[0].held_out_max_error, 0.10);
 }
 
 // Where each light count is its own code, the driver may switch code

@@ -25,6 +25,7 @@ std::vector<CaseResult> cases_of(const Truth& truth, const std::vector<int>& lig
             c.axes = {{"lights", std::to_string(lights)}, {"tessellation", tessellation}};
             c.id = c.variant + "@" + scene + "/lights=" + c.axes["lights"] + "/tessellation=" + tessellation;
             c.fragment_invocations = static_cast<std::uint64_t>(fragments), c.lights = static_cast<std::uint64_t>(lights);
+            c.light_fragments = c.fragment_invocations * c.lights;
             c.median_ns = truth.fixed_ns + truth.ns_per_fragment_light * fragments * lights;
             c.ci_low_ns = c.median_ns * 0.99, c.ci_high_ns = c.median_ns * 1.01;
             cases.push_back(c);

@@ -110,14 +110,41 @@ TEST(PipelineStatistics, OverlappingMeshesDrawnBackToFrontShadeEveryRasterisedFr
 TEST(PipelineStatistics, DerivedCostsDivideTheMeasuredTimeByTheCounts) {
     const GBuffer g{2, 1, {0, 0, 0, 0, 0, 0, 0, -1}, {}};  // one pixel covered, one background
     CaseResult r;
-    r.median_ns = 1e6, r.fragment_invocations = 4, r.lights = 8, r.covered_pixels = g.covered_pixels();
+    r.median_ns = 1e6, r.fragment_invocations = 4, r.lights = 8, r.light_fragments = 32, r.covered_pixels = g.covered_pixels();
     ASSERT_EQ(r.covered_pixels, 1u);
     derive_invocation_costs(r);
     EXPECT_DOUBLE_EQ(r.ns_per_fragment, 250000);
     EXPECT_DOUBLE_EQ(r.ns_per_fragment_light, 31250);
     EXPECT_DOUBLE_EQ(r.overdraw, 4);
-    r.lights = 0, r.covered_pixels = 0;
+    r.lights = 0, r.light_fragments = 0, r.covered_pixels = 0;
     derive_invocation_costs(r);
     EXPECT_EQ(r.ns_per_fragment_light, 0);
     EXPECT_EQ(r.overdraw, 0);
+}
+
+// Each draw counted apart: the draws sum to the frame, and where lights are
+// culled per draw the frame shades fewer light-fragments than fragments times
+// the lights drawn (the cost model's per-light regressor), elsewhere exactly as many.
+TEST(PipelineStatistics, DrawsCountedApartSumToTheFrameAndCulledDrawsShadeFewerLights) {
+    const auto light_fragments_of = [](const std::string& variant) {
+        const PreparedCase prepared = prepare_case(lt::catalogue(), lt::data(), lt::context().info().limits,
+                                                   {.variant = variant, .width = width, .height = height, .light_count = 64});
+        CaseRenderer renderer(lt::context(), prepared);
+        const auto counts = count_pipeline(lt::context(), renderer);
+        EXPECT_TRUE(counts.has_value());
+        if (!counts) return std::pair<std::uint64_t, std::uint64_t>{};
+        EXPECT_EQ(counts->fragment_invocations_per_draw.size(), prepared.scene.meshes.size());
+        std::uint64_t sum = 0;
+        for (const std::uint64_t f : counts->fragment_invocations_per_draw) sum += f;
+        EXPECT_EQ(sum, counts->fragment_invocations);
+        EXPECT_GT(counts->fragment_invocations, 0u);
+        return std::pair{counts->light_fragments(renderer.lights_per_draw()), counts->fragment_invocations * 64};
+    };
+    const auto [culled, culled_drawn] = light_fragments_of("multilight/ssbo-culled");
+    EXPECT_GT(culled, 0u);
+    EXPECT_LT(culled, culled_drawn);
+    const auto [ranged, ranged_drawn] = light_fragments_of("multilight/ssbo-windowed-culled");
+    EXPECT_LT(ranged, ranged_drawn / 2) << "lights whose range ends short of a sphere: each is reached by few of the 64";
+    const auto [unculled, unculled_drawn] = light_fragments_of("multilight/ssbo-attenuated");
+    EXPECT_EQ(unculled, unculled_drawn);
 }

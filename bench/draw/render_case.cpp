@@ -71,6 +71,11 @@ void CaseRenderer::draw_batch(int frames) const {
     for (int i = 0; i < frames; ++i) renderer_->draw_frame();
 }
 
+void CaseRenderer::draw_wrapped(const SceneRenderer::DrawWrapper& around_draw) const {
+    buffers_.target->bind();
+    renderer_->draw_frame(around_draw);
+}
+
 void CaseRenderer::draw_first() const {
     const RenderTarget& target = *buffers_.target;
     target.bind();

@@ -63,6 +63,9 @@ public:
     void draw_frame() const { renderer_->draw_frame(); }
     // Binds this case's target and draws `frames` frames back to back.
     void draw_batch(int frames) const;
+    // One frame into this case's target, each draw wrapped (SceneRenderer::draw_frame).
+    void draw_wrapped(const SceneRenderer::DrawWrapper& around_draw) const;
+    const std::vector<std::size_t>& lights_per_draw() const { return renderer_->lights_per_draw(); }
     // A first frame that pays the first-use costs (the driver compiles on the
     // first draw; the target's memory is touched) but shades only the pixel
     // at the centre: costs of a frame that no one measures, at a fraction.

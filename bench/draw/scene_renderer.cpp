@@ -40,9 +40,13 @@ SceneRenderer::SceneRenderer(const Scene& scene, const VariantSpec& variant, std
     require_matching_light_space(*program_, variant);
     assert(meshes_->size() == scene.meshes.size());
     for (const PlacedMesh& m : scene.meshes) {
-        if (variant.cull_lights == LightCulling::none) continue;
+        if (variant.cull_lights == LightCulling::none) {
+            lights_per_draw_.push_back(scene.lights.size());
+            continue;
+        }
         const CulledLights culled = cull_lights(scene.lights, m, variant.cull_lights);
         dropped_lights_ += culled.dropped;
+        lights_per_draw_.push_back(culled.lights.size());
         mesh_lights_.emplace_back(*program_, variant, culled.lights, limits);
     }
     set_constants();
@@ -65,7 +69,7 @@ void SceneRenderer::set_constants() const {
     program_->set_constants_owner(this);
 }
 
-void SceneRenderer::draw_frame() const {
+void SceneRenderer::draw_frame(const DrawWrapper& around_draw) const {
     const glm::vec3 c = scene_->spec.clear_color;
     glClearColor(c.r, c.g, c.b, 1);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -76,7 +80,9 @@ void SceneRenderer::draw_frame() const {
     for (std::size_t i = 0; i < meshes_->size(); ++i) {
         if (!mesh_lights_.empty()) mesh_lights_[i].bind();
         set_mesh_uniforms(*program_, scene_->meshes[i]);
-        (*meshes_)[i].draw(draws_per_frame_);
+        const auto draw = [&] { (*meshes_)[i].draw(draws_per_frame_); };
+        if (around_draw) around_draw(i, draw);
+        else draw();
     }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // Draws one scene with one variant's program into a bound render target.
 // Everything constant across frames (meshes, lights, fog) is uploaded once.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,7 +24,13 @@ public:
                   const GlLimits& limits, std::shared_ptr<const SceneMeshes> meshes = nullptr);
 
     // Clears and draws every mesh; no synchronisation (the caller times it).
-    void draw_frame() const;
+    // `around_draw`, where given, is handed each mesh's index and the call
+    // that draws it, to wrap (pipeline statistics count per draw).
+    using DrawWrapper = std::function<void(std::size_t mesh, const std::function<void()>& draw)>;
+    void draw_frame(const DrawWrapper& around_draw = {}) const;
+    // The lights each mesh's draw loops over: all the shader's, or where
+    // lights are culled, those kept plus the one ambient-only light.
+    const std::vector<std::size_t>& lights_per_draw() const { return lights_per_draw_; }
     // Each mesh drawn `draws` times per frame, the copies on the same depth
     // (GL_LEQUAL), so the image is unchanged: how a CPU-bound case is made
     // GPU-bound under a GPU timer.
@@ -41,6 +48,7 @@ private:
     LightUpload lights_;
     std::vector<LightUpload> mesh_lights_;  // per draw, when culling
     std::size_t dropped_lights_ = 0;
+    std::vector<std::size_t> lights_per_draw_;
     int draws_per_frame_ = 1;
 };
 

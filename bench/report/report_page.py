@@ -206,11 +206,7 @@ COST_HEAD = ["variant", "scene", "terms (95% CI)", "held-out max error", "unexpl
 
 def caveat(fit):
     """Why a fit's held-out error is not the model's test, where it is not (results/cost_model.cpp says the same)."""
-    if fit["light_count_in_code"]:
-        return " <small>(a code per light count)</small>"
-    if fit["light_culling"] != "none" and any(t["unit"] == "ns/fragment/light" for t in fit["terms"]):
-        return " <small>(lights culled per draw)</small>"
-    return ""
+    return " <small>(a code per light count)</small>" if fit["light_count_in_code"] else ""
 
 
 def cost_model_table(run):
@@ -231,10 +227,6 @@ def cost_model_table(run):
         note += ("<p>A code per light count: the variant compiles its light count into its code, so each count is a "
                  "different program, which the driver may compile differently (unrolling short loops, not long ones). "
                  "Its held-out error measures that, not the model, which takes one code with a fixed cost per light.</p>")
-    if any(f["light_culling"] != "none" for f in run.cost_model):
-        note += ("<p>Lights culled per draw: each draw shades only the lights that reach its mesh, a share of those "
-                 "drawn that changes with their count, so its cost per drawn light is no constant and its held-out "
-                 "error is not the model's test.</p>")
     basis = (" Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the "
              "anchor's median over the run, so the machine's drift between the groups a sweep spans cancels."
              if any(f["basis"] == "anchor" for f in run.cost_model) else "")

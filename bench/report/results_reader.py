@@ -134,9 +134,8 @@ SWEEP_CROSSOVER_KEYS = {"a": "string", "b": "string", "lights": "number", "time_
 COST_FIT_KEYS = {"family": "string", "scene": "string", "variant": "string", "held_out_max_error": "number",
                  "terms": "array", "cases": "array"}
 # Written since the cost model told one code from a code per light count and fitted times on the anchor;
-# older fits read as one code, unculled, on measured times.
-COST_FIT_OPTIONAL_KEYS = {"light_count_in_code": ("boolean", False), "basis": ("string", "time"),
-                          "light_culling": ("string", "none")}
+# older fits read as one code, on measured times.
+COST_FIT_OPTIONAL_KEYS = {"light_count_in_code": ("boolean", False), "basis": ("string", "time")}
 COST_TERM_KEYS = {"unit": "string", "value": "number", "low": "number", "high": "number"}
 COST_CASE_KEYS = {"id": "string", "measured_ns": "number", "predicted_ns": "number", "held_out_ns": "number",
                   "residual": "number", "unexplained": "boolean"}

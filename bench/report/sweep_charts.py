@@ -116,7 +116,8 @@ def sweep_chart(run, sweep, key, lines, model, folder):
         caption += ("; dashed: the cost model's time = a + b·lights (litbench's fit of the counted fragments, on times "
                     "relative to the anchor where the run has one, so a point may sit off its line by the drift "
                     "between groups; b with its 95% CI in the legend; none for a variant that compiles its light count "
-                    "in, whose counts are different codes); X: where two lines cross inside the measured range")
+                    "in, whose counts are different codes, or culls lights per draw, whose shaded lights are no line in "
+                    "those drawn); X: where two lines cross inside the measured range")
     return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
 
 

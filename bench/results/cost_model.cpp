@@ -18,7 +18,7 @@ double regressor(CostTermKind kind, const CaseResult& c) {
     switch (kind) {
         case CostTermKind::fixed: return 1;
         case CostTermKind::per_fragment: return fragments;
-        case CostTermKind::per_fragment_light: return fragments * static_cast<double>(c.lights);
+        case CostTermKind::per_fragment_light: return static_cast<double>(c.light_fragments);
     }
     return 0;
 }
@@ -239,13 +239,13 @@ std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, doubl
 std::vector<PerLightAgreement> same_code_agreement(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
     // A variant's per-light code: its fragment mix at its fewest lights, every
     // class but the instruction total, which counts the access chains that
-    // differ between a default-block array and a block. A culled variant
-    // shades fewer lights than it draws: its cost per drawn light is its own.
+    // differ between a default-block array and a block. A culled variant's c
+    // is per light shaded (light_fragments), so it compares with its unculled twin.
     const auto code_of = [&](const CostFit& f) -> std::optional<InstructionMix> {
         const CaseResult* fewest = nullptr;
         for (const CaseResult& c : cases)
             if (c.variant == f.variant && c.scene == f.scene && c.instruction_mix && (!fewest || c.lights < fewest->lights)) fewest = &c;
-        if (!fewest || fewest->light_culling != LightCulling::none) return std::nullopt;
+        if (!fewest) return std::nullopt;
         InstructionMix code = fewest->instruction_mix->fragment;
         code.instructions = 0;
         return code;
@@ -352,20 +352,9 @@ std::string difference_from_baseline(const CaseResult& c, const CaseResult& base
     return fmt::format("{}", fmt::join(parts, "; "));
 }
 
-namespace {
-
-// Why a fit's held-out error is not the model's test, where it is not.
-std::string caveat(const CostFit& f) {
-    if (f.light_count_in_code) return " (a code per light count)";
-    if (f.light_culling != LightCulling::none && f.term(CostTermKind::per_fragment_light)) return " (lights culled per draw)";
-    return {};
-}
-
-}  // namespace
-
 std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
     if (fits.empty()) return {};
-    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights (the terms its axes vary)\n\n";
+    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights shaded (the terms its axes vary)\n\n";
     if (std::ranges::any_of(fits, [](const CostFit& f) { return f.basis == CostBasis::anchor; }))
         md += "Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the anchor's "
               "median over the run, so the machine's drift between the groups a sweep spans cancels.\n\n";
@@ -377,16 +366,12 @@ std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vec
         for (const CaseFit& c : f.cases)
             if (c.unexplained) unexplained += fmt::format("{}{} ({:+.0f}%)", unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
         md += fmt::format("| {} | {} | {} | {:.1f}%{} | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,
-                          caveat(f), unexplained.empty() ? "-" : unexplained);
+                          f.light_count_in_code ? " (a code per light count)" : "", unexplained.empty() ? "-" : unexplained);
     }
     if (std::ranges::any_of(fits, &CostFit::light_count_in_code))
         md += "\n\"a code per light count\": the variant compiles its light count into its code, so each count is a different "
               "program, which the driver may compile differently (unrolling short loops, not long ones); its held-out error "
               "measures that, not the model, which takes one code with a fixed cost per light.\n";
-    if (std::ranges::any_of(fits, [](const CostFit& f) { return f.light_culling != LightCulling::none; }))
-        md += "\n\"lights culled per draw\": each draw shades only the lights that reach its mesh, a share of those drawn "
-              "that changes with their count, so its cost per drawn light is no constant and its held-out error is not the "
-              "model's test.\n";
     if (std::ranges::any_of(cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; })) {
         const ShaderClockCheck clock = validate_shader_clock(fits, cases);
         md += fmt::format("\nshader clock {} on this device: {}.\n", clock.trusted ? "trusted" : "NOT trusted", clock.reason);

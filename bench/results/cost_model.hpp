@@ -2,7 +2,9 @@
 // Why a case costs what it does, as a linear model per variant and scene:
 //   time = a + b * fragments + c * fragments * lights
 // over the cases its axes produce (fragments: the fragment shader invocations
-// counted, lights: drawn). A term is fitted only where its regressor varies:
+// counted; fragments * lights: light_fragments, each draw's fragments times
+// the lights it loops over, so that where lights are culled per draw c is
+// still the cost of one light shaded at one fragment). A term is fitted only where its regressor varies:
 // on a light-count sweep the fragments are constant, so a absorbs b * fragments
 // and c is the cost of one light at one fragment. Weighted least squares,
 // coefficients with 95% t intervals; each case's residual, the case flagged
@@ -10,8 +12,7 @@
 // without it (held out), the model's test. Cases are weighted by their CIs.
 // The model takes one code whose cost per light is fixed: where the light
 // count is compiled in, each count is its own code and the held-out error
-// measures how the driver's code changes with the count, not the model; where
-// lights are culled per draw, the lights shaded are not those drawn.
+// measures how the driver's code changes with the count, not the model.
 #include <string>
 #include <vector>
 
@@ -52,7 +53,8 @@ struct CostFit {
     double held_out_max_error = 0;  // max |held_out - measured| / measured; 0 when too few cases to hold one out
     bool light_count_in_code = false;  // its light counts are several codes (CaseResult::light_count_in_code)
     // Per-draw light lists shade a share of the drawn lights that changes
-    // with their count, so c is per drawn light and no constant.
+    // with their count: c is per light shaded, and no line in the lights
+    // drawn draws the fit (light_sweeps.hpp).
     LightCulling light_culling = LightCulling::none;
     const CostTerm* term(CostTermKind kind) const;
 };
@@ -69,7 +71,7 @@ double t_quantile_975(int degrees_of_freedom);
 // run's anchor median (anchor_median_ns), 0 to fit measured times.
 std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, double anchor_ns = 0);
 
-// Unculled variants on one scene whose fragment stage has the same static
+// Variants on one scene whose fragment stage has the same static
 // mix (the same math, and as many loads from the same kind of memory: a
 // uniform array and a UBO both read constant buffers, an SSBO does not) and
 // whose light counts are one code or a code each alike should cost the same

@@ -13,7 +13,7 @@ using SeriesKey = std::tuple<std::string, std::string, std::map<std::string, std
 
 std::optional<SweepLine> line_of(const CostFit& fit, double fragments) {
     const CostTerm* per_light = fit.term(CostTermKind::per_fragment_light);
-    if (!per_light || fit.light_count_in_code) return std::nullopt;
+    if (!per_light || fit.light_count_in_code || fit.light_culling != LightCulling::none) return std::nullopt;
     SweepLine line{.variant = fit.variant, .fixed_ns = fit.term(CostTermKind::fixed)->value};
     if (const CostTerm* per_fragment = fit.term(CostTermKind::per_fragment)) line.fixed_ns += per_fragment->value * fragments;
     line.per_light_ns = per_light->value * fragments;

@@ -6,7 +6,8 @@
 // its slope's interval c's scaled by F. Where two variants' lines cross
 // inside the measured light counts, one overtakes the other. A variant that
 // compiles its light count in gets no line: its counts are several codes,
-// which one line does not model (CostFit::light_count_in_code).
+// which one line does not model (CostFit::light_count_in_code). Nor does one
+// that culls lights per draw: the lights it shades are no line in those drawn.
 #include <map>
 #include <string>
 #include <vector>

@@ -123,6 +123,7 @@ json aggregate_entry(const CaseResult& c) {
         for (const auto& f : count_number_fields) e[f.key] = c.*f.member;
         e["light_culling"] = name_of(light_culling_names, c.light_culling);
         e["light_count_in_code"] = c.light_count_in_code;
+        e["light_fragments"] = c.light_fragments;
     }
     if (c.instruction_mix) e["instruction_mix"] = to_json(*c.instruction_mix);
     return e;
@@ -232,6 +233,9 @@ CaseResult case_from(const json& e, const std::string& where) {
         if (e.contains("light_culling")) c.light_culling = named_field(light_culling_names, e, "light_culling", where);
         // Written since the cost model told one code from a code per light count.
         if (e.contains("light_count_in_code")) c.light_count_in_code = field<bool>(e, "light_count_in_code", where);
+        // Written since draws were counted apart; before, every draw shaded every light drawn.
+        c.light_fragments = e.contains("light_fragments") ? field<std::uint64_t>(e, "light_fragments", where)
+                                                          : c.fragment_invocations * c.lights;
     }
     if (e.contains("instruction_mix")) c.instruction_mix = mix_from(e.at("instruction_mix"), where + ": instruction_mix");
     return c;

@@ -71,6 +71,10 @@ struct CaseResult {
     std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
     std::uint64_t covered_pixels = 0;  // of the G-buffer: pixels some mesh covers
     std::uint64_t lights = 0;          // drawn in the case
+    // Fragment invocations times the lights each one's draw loops over, summed
+    // over the draws (PipelineCounts::light_fragments): fragments * lights
+    // unless lights are culled per draw.
+    std::uint64_t light_fragments = 0;
     // The variant's per-draw light lists: a culled case shades fewer lights
     // per fragment than it draws, so its per-light cost is per drawn light.
     LightCulling light_culling = LightCulling::none;

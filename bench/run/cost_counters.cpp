@@ -26,6 +26,7 @@ void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GB
     r.clipping_output_primitives = counts->clipping_output_primitives;
     r.covered_pixels = coverage.covered_pixels();
     r.lights = renderer.prepared().scene.lights.size();
+    r.light_fragments = counts->light_fragments(renderer.lights_per_draw());
     r.light_culling = renderer.prepared().variant->cull_lights;
     derive_invocation_costs(r);
 }
@@ -33,7 +34,7 @@ void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GB
 void derive_invocation_costs(CaseResult& r) {
     const auto fragments = static_cast<double>(r.fragment_invocations);
     r.ns_per_fragment = fragments > 0 ? r.median_ns / fragments : 0;
-    r.ns_per_fragment_light = r.lights > 0 ? r.ns_per_fragment / static_cast<double>(r.lights) : 0;
+    r.ns_per_fragment_light = r.light_fragments > 0 ? r.median_ns / static_cast<double>(r.light_fragments) : 0;
     r.overdraw = r.covered_pixels > 0 ? fragments / static_cast<double>(r.covered_pixels) : 0;
 }
 

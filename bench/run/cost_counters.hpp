@@ -20,7 +20,7 @@ namespace litbench {
 // cannot count.
 void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& result);
 // From the counts and median_ns: ns per fragment invocation, per fragment
-// and light, and overdraw; 0 for each whose divisor is 0.
+// and light shaded (light_fragments), and overdraw; 0 for each whose divisor is 0.
 void derive_invocation_costs(CaseResult& result);
 
 // Where the counting phase's wall time went.
