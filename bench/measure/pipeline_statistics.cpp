@@ -1,6 +1,7 @@
 #include "measure/pipeline_statistics.hpp"
 
 #include <array>
+#include <cassert>
 
 #include "gl/objects.hpp"
 
@@ -53,9 +54,9 @@ std::optional<PipelineCounts> count_pipeline(GlContext& context, CaseRenderer& r
 }
 
 std::uint64_t PipelineCounts::light_fragments(const std::vector<std::size_t>& lights_per_draw) const {
+    assert(lights_per_draw.size() == fragment_invocations_per_draw.size());  // one of each per mesh
     std::uint64_t sum = 0;
-    for (std::size_t i = 0; i < fragment_invocations_per_draw.size() && i < lights_per_draw.size(); ++i)
-        sum += fragment_invocations_per_draw[i] * lights_per_draw[i];
+    for (std::size_t i = 0; i < fragment_invocations_per_draw.size(); ++i) sum += fragment_invocations_per_draw[i] * lights_per_draw[i];
     return sum;
 }
 
