@@ -179,7 +179,7 @@ TEST(InstructionMix, AStageThatDoesNotCompileOfflineNamesItsFilesAndTheLog) {
     ProgramSources broken = prepared.sources;
     broken.fragment.text += "\nvoid not_glsl( {\n";
     try {
-        program_mix(OfflineCompiler(), broken);
+        InstructionMixes().of(broken);
         FAIL() << "a broken fragment stage compiled";
     } catch (const InputError& e) {
         const std::string message = e.what();

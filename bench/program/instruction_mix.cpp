@@ -9,7 +9,6 @@
 
 #include "core/hash.hpp"
 
-
 namespace litbench {
 namespace {
 
@@ -133,11 +132,6 @@ InstructionMix count_instruction_mix(std::string_view disassembly) {
         if (i.op == "OpLoad" && i.operands.size() >= 2) memory.count_load(i.operands[1], mix);
     }
     return mix;
-}
-
-ProgramMix program_mix(const OfflineCompiler& compiler, const ProgramSources& sources) {
-    const SpirvText spirv = compiler.compile(sources);
-    return {count_instruction_mix(spirv.vertex), count_instruction_mix(spirv.fragment)};
 }
 
 const InstructionMixes::Compiled& InstructionMixes::compiled(const ProgramSources& sources) {

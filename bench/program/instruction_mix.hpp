@@ -46,12 +46,10 @@ nlohmann::json to_json(const ProgramMix& mix);  // {"vertex": {...}, "fragment":
 // The counts of one module's disassembly, as spirv-dis prints it.
 InstructionMix count_instruction_mix(std::string_view disassembly);
 
-// InputError with the compiler's log when a stage does not compile offline.
-ProgramMix program_mix(const OfflineCompiler& compiler, const ProgramSources& sources);
-
 // Each distinct program compiled offline once: a sweep shares programs across scenes.
 class InstructionMixes {
 public:
+    // InputError with the compiler's log when a stage does not compile offline.
     ProgramMix of(const ProgramSources& sources);
     // A hash of the fragment stage's optimised SPIR-V, the code its mix
     // counts: equal where two sources compile to the same code, e.g. where

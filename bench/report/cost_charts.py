@@ -1,6 +1,6 @@
 """Per family: measured time against the fragment stage's static instruction count."""
 
-from drawing import Chart, ci_whiskers, drawn_once, file_stem, log_axes, ms, plt, save_figure, set_title
+from drawing import Chart, ci_whiskers, drawn_once, file_stem, frame_time_axes, log_axes, ms, plt, save_figure, set_title
 
 
 @drawn_once()
@@ -15,10 +15,7 @@ def instruction_chart(run, family, cases, folder):
             where = c.scene + "".join(f" {k}={v}" for k, v in sorted(c.axes.items()))
             ax.annotate(where, (c.fragment_instructions, ms(c.median_ns)), textcoords="offset points", xytext=(3, 2), fontsize=5.5)
     log_axes(ax, x=False)
-    ax.set_xlabel("fragment-stage instructions (optimised SPIR-V, static)")
-    ax.set_ylabel("ms per frame (median, 95% CI)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    frame_time_axes(ax, "fragment-stage instructions (optimised SPIR-V, static)")
     set_title(ax, run, f"{family}: time against static instruction count", cases)
     fig.tight_layout()
     return Chart("instructions", save_figure(fig, folder / f"instructions-{file_stem(family)}"),

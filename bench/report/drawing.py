@@ -124,6 +124,14 @@ def ci_whiskers(cases):
     return [[whisker(c.median_ns - c.ci_low_ns) for c in cases], [whisker(c.ci_high_ns - c.median_ns) for c in cases]]
 
 
+def frame_time_axes(ax, x_label):
+    """The axes of a chart of time per frame against `x_label`: labels, grid, the legend beside them."""
+    ax.set_xlabel(x_label)
+    ax.set_ylabel("ms per frame (median, 95% CI)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+
+
 def log_axes(ax, x=True, y=True):
     for on, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
         if on:

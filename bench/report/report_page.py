@@ -219,9 +219,8 @@ def cost_model_table(run):
     for f in run.cost_model:
         terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}" for t in f["terms"])
         unexplained = ", ".join(f"{e(c['id'])} ({num(100 * c['residual'])}%)" for c in f["cases"] if c["unexplained"])
-        codes = caveat(f)
         rows.append(f"<tr><td>{e(f['variant'])}</td><td>{e(f['scene'])}</td><td>{terms}</td>"
-                    f'<td class="num">{num(100 * f["held_out_max_error"])}%{codes}</td><td>{unexplained or "–"}</td></tr>')
+                    f'<td class="num">{num(100 * f["held_out_max_error"])}%{caveat(f)}</td><td>{unexplained or "–"}</td></tr>')
     note = ""
     if any(f["light_count_in_code"] for f in run.cost_model):
         note += ("<p>A code per light count: the variant compiles its light count into its code, so each count is a "

@@ -2,7 +2,8 @@
 
 from dataclasses import dataclass
 
-from drawing import Chart, ci_whiskers, drawn_once, duration_text, file_stem, log_axes, ms, np, plt, save_figure, set_title, ticker
+from drawing import (Chart, ci_whiskers, drawn_once, duration_text, file_stem, frame_time_axes, log_axes, ms, np, plt,
+                     save_figure, set_title, ticker)
 from results_reader import ResultsError
 
 
@@ -93,10 +94,7 @@ def sweep_axes(ax, lines, sweep):
     ticks = {x: sweep.tick_of(c) for points in lines.values() for x, c in points}
     ax.set_xticks(sorted(ticks), [ticks[x] for x in sorted(ticks)])
     ax.xaxis.set_minor_locator(ticker.NullLocator())
-    ax.set_xlabel(sweep.x_label)
-    ax.set_ylabel("ms per frame (median, 95% CI)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1))
+    frame_time_axes(ax, sweep.x_label)
 
 
 @drawn_once()

@@ -76,7 +76,7 @@ struct CaseResult {
     // unless lights are culled per draw.
     std::uint64_t light_fragments = 0;
     // The variant's per-draw light lists: a culled case shades fewer lights
-    // per fragment than it draws, so its per-light cost is per drawn light.
+    // per fragment than it draws (light_fragments counts those it shades).
     LightCulling light_culling = LightCulling::none;
     // Its variant's light count is compiled into the fragment code
     // (draw/variant_mix.hpp): each count of a light sweep is its own code.
