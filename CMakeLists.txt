@@ -14,21 +14,11 @@ pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
-find_package(OpenImageIO REQUIRED)
-# Debian 12's OpenImageIO config lists /usr/include/opencv4 even without
-# libopencv-dev installed; drop include folders that do not exist.
-foreach(target OpenImageIO::OpenImageIO OpenImageIO::OpenImageIO_Util)
-  if(TARGET ${target})
-    get_target_property(dirs ${target} INTERFACE_INCLUDE_DIRECTORIES)
-    set(existing)
-    foreach(dir IN LISTS dirs)
-      if(EXISTS "${dir}")
-        list(APPEND existing "${dir}")
-      endif()
-    endforeach()
-    set_target_properties(${target} PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${existing}")
-  endif()
-endforeach()
+# OpenImageIO through its pkg-config file: Debian 12's CMake export also
+# imports the command-line tools (iconvert, iv, ...) and stops at configure
+# when openimageio-tools, which pulls in Qt 5 for its viewer, is not installed
+# (docs/setup.md). The .pc file names just the two libraries.
+pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO>=2.4)
 find_package(benchmark REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -36,7 +26,8 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
 # The static instruction mix compiles GLSL offline in-process (program/offline_compile.hpp).
-# glslang's CMake files name SPIRV-Tools' targets and Threads::Threads, so those come first.
+# glslang's CMake files name SPIRV-Tools' targets and Threads::Threads, so those come first;
+# they also import glslangValidator and spirv-remap, so glslang-tools is a main-job package.
 find_package(Threads REQUIRED)
 find_package(SPIRV-Tools REQUIRED)
 find_package(SPIRV-Tools-opt REQUIRED)

@@ -21,7 +21,7 @@ endfunction()
 
 litbench_layer(core PACKAGES fmt::fmt nlohmann_json::nlohmann_json)
 litbench_layer(gl LAYERS core PACKAGES PkgConfig::EGL PkgConfig::EPOXY)
-litbench_layer(image LAYERS core PACKAGES OpenImageIO::OpenImageIO)
+litbench_layer(image LAYERS core PACKAGES PkgConfig::OpenImageIO)
 litbench_layer(spec LAYERS core PACKAGES glm::glm tomlplusplus::tomlplusplus)
 litbench_layer(program LAYERS spec gl PACKAGES glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools)
 # Debian's glslang is built without RTTI, so UBSan's vptr check, which needs

@@ -5,13 +5,16 @@ SCRIPT="$(cd "$(dirname "$0")" && pwd)/$(basename "$0")"  # the calling script, 
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 # What the main job builds and runs with, as Debian 12 packages (docs/setup.md
-# gives Ubuntu's and Fedora's names).
+# gives Ubuntu's and Fedora's names). glslang-tools is here, not among the
+# tests' packages, because glslang's CMake export imports its two programs and
+# configure stops without them; scripts/fresh-debian-check proves the list on
+# a brand-new root filesystem.
 MAIN_PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev \
 libglfw3-dev libglm-dev libopenimageio-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
-libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev spirv-tools"
+libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools"
 # What the tests need besides. The one browser test (report_test.cpp) skips
 # without chromium, so it is not here; .ci/run installs it and makes it count.
-TEST_PACKAGES="$MAIN_PACKAGES libgtest-dev glslang-tools openimageio-tools libbenchmark-tools python3-scipy xvfb xauth"
+TEST_PACKAGES="$MAIN_PACKAGES libgtest-dev openimageio-tools libbenchmark-tools python3-scipy xvfb xauth"
 
 # install_missing PACKAGES...: as root, apt-get installs what is missing; as
 # anyone else, prints the one line to run as root and exits 2.
