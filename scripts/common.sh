@@ -13,7 +13,8 @@ MAIN_PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl
 libglfw3-dev libglm-dev libopenimageio-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
 libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools"
 # What the tests need besides. The one browser test (report_test.cpp) skips
-# without chromium, so it is not here; .ci/run installs it and makes it count.
+# without chromium, so it is not here; CI (scripts/fresh-debian-check) installs
+# it and makes it count.
 TEST_PACKAGES="$MAIN_PACKAGES libgtest-dev openimageio-tools libbenchmark-tools python3-scipy xvfb xauth"
 
 # install_missing PACKAGES...: as root, apt-get installs what is missing; as

@@ -82,7 +82,7 @@ TEST(Report, ChartsOfEveryKindAsPngAndSvgAndTheReportShowsThem) {
 }
 
 // The tests that need a browser: optional on a desktop, mandatory in CI
-// (.ci/run installs chromium and sets LITBENCH_REQUIRE_CHROMIUM=1).
+// (CI's scripts/fresh-debian-check installs chromium and sets LITBENCH_REQUIRE_CHROMIUM=1).
 #define LITBENCH_NEEDS_CHROMIUM()                                                                                            \
     if (!fs::exists("/usr/bin/chromium")) {                                                                                 \
         const std::string how = "/usr/bin/chromium is not installed: on Debian `apt-get install chromium` (docs/setup.md)"; \
