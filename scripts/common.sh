@@ -8,10 +8,12 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # gives Ubuntu's and Fedora's names). glslang-tools is here, not among the
 # tests' packages, because glslang's CMake export imports its two programs and
 # configure stops without them; scripts/fresh-debian-check proves the list on
-# a brand-new root filesystem.
+# a brand-new root filesystem. fonts-dejavu-core labels the heatmaps' colour
+# bars (compare/heatmap.cpp).
 MAIN_PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev \
 libglfw3-dev libglm-dev libopenimageio-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
-libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools"
+libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools \
+fonts-dejavu-core"
 # What the tests need besides. The one browser test (report_test.cpp) skips
 # without chromium, so it is not here; CI (scripts/fresh-debian-check) installs
 # it and makes it count.

@@ -54,7 +54,7 @@ Command add_diff(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--scene", o->scene, "scene for two variants");
     sub->add_option("--size", o->size, "WIDTHxHEIGHT for two variants")->capture_default_str();
     sub->add_option("--threshold", o->threshold, "count pixels with a channel over this")->capture_default_str();
-    sub->add_option("-o,--output", o->heatmap, "write an abs-difference heatmap (inferno, .png) here");
+    sub->add_option("-o,--output", o->heatmap, "write an abs-difference heatmap here (.png: inferno on the shared log scale, with its colour bar)");
     return {sub, [&common, o] {
                 const auto [a, b] = load_pair(common, *o);
                 const PixelDiff d = diff_images(a, b, o->threshold);
@@ -63,8 +63,10 @@ Command add_diff(CLI::App& app, const CommonOptions& common) {
                 fmt::print("pixels over {:.3g}: {} of {} ({:.3f}%)\n", o->threshold, d.pixels_over, d.pixels,
                            100.0 * static_cast<double>(d.pixels_over) / static_cast<double>(d.pixels));
                 if (!o->heatmap.empty()) {
-                    const HeatmapScale s = write_heatmap(o->heatmap, a, b);
-                    fmt::print("heatmap -> {} (full colour = {:.3g})\n", o->heatmap, s.scale);
+                    const Heatmap heatmap = difference_heatmap(a, b);
+                    write_heatmap(o->heatmap, heatmap);
+                    fmt::print("heatmap -> {} (log scale shared by every heatmap: black <= {:g}, full colour >= {:g}; worst {:.3g} at ({}, {}), boxed)\n",
+                               o->heatmap, heatmap_floor, heatmap_top, heatmap.worst, heatmap.worst_x, heatmap.worst_y);
                 }
                 return 0;
             }};

@@ -265,11 +265,11 @@ def chart_sections(folder, charts, sections):
     return "".join(parts)
 
 
-# compare/evidence.hpp names a heatmap <stem>--vs--<other>.heat-<scale>.png.
+# compare/evidence.hpp names a heatmap <stem>--vs--<other>.heat-<worst>.png.
 REFERENCE_HEATMAP = "--vs--reference.heat-"
 
 
-def heat_scale(heatmap, stem):
+def heat_worst(heatmap, stem):
     return heatmap.name[len(stem) + len(REFERENCE_HEATMAP):-len(".png")]
 
 
@@ -284,7 +284,7 @@ def case_images(folder, case):
         figures.append(f'<figure class="frame"><img src="{href(folder, frame)}" alt="{e(case.id)}"><figcaption>image</figcaption></figure>')
     for h in heatmaps:
         figures.append(f'<figure class="frame"><img src="{href(folder, h)}" alt="{e(case.id)} heatmap">'
-                       f"<figcaption>|image − reference|, full scale {num(float(heat_scale(h, stem)))}</figcaption></figure>")
+                       f"<figcaption>|image − reference|, worst {num(float(heat_worst(h, stem)))} (boxed)</figcaption></figure>")
     if not figures:
         return ""
     return f'<div class="case"><div>{"".join(figures)}</div><p>{e(case.id)}</p></div>'
@@ -343,6 +343,7 @@ def report_html(folder, run, charts, stress):
 {chart_sections(folder, charts, DETAIL_SECTIONS)}
 {stress_section(folder, stress, charts)}
 <h2>Images and heatmaps against the float64 reference</h2>
+<p>Every heatmap is drawn on one logarithmic scale, shown by the bar beside it, so colours compare across cases; the worst pixel is boxed in cyan.</p>
 {image_sections(folder, run)}
 <h2>Appendix</h2>
 {chart_sections(folder, charts, APPENDIX_SECTIONS)}
