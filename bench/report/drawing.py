@@ -53,6 +53,38 @@ def plain_log_formatter_class():
     return PlainLog
 
 
+@functools.cache
+def distinct_formatter_class():
+    class Distinct(ticker.Formatter):
+        """Tick labels with the fewest significant digits (3 at least) that tell every tick apart:
+        0.995, 1, 1.005 rather than 1, 1, 1.01 on a narrow ratio axis."""
+
+        def format_ticks(self, values):
+            for digits in range(3, 10):
+                labels = [f"{v:.{digits}g}" for v in values]
+                if len(set(labels)) == len(labels):
+                    break
+            return labels
+
+        def __call__(self, x, pos=None):
+            return f"{x:.3g}"
+
+    return Distinct
+
+
+def ratio_ticks(axis):
+    """A log ratio axis labelled so that no two ticks read alike. Narrower than a factor of 4 (most
+    ratio axes: 0.9 to 1.1), log spacing is nearly even, so a plain locator picks round ratios and
+    minor ticks go unlabelled; wider, decades and their minor ticks are labelled."""
+    low, high = axis.get_view_interval()
+    if high < 4 * low:
+        axis.set_major_locator(ticker.MaxNLocator(nbins=6, steps=[1, 2, 2.5, 5, 10]))
+        axis.set_minor_formatter(ticker.NullFormatter())
+    else:
+        axis.set_minor_formatter(distinct_formatter_class()())
+    axis.set_major_formatter(distinct_formatter_class()())
+
+
 SAVE_METADATA = {"png": {"Software": None}, "svg": {"Date": None}}
 
 
@@ -242,8 +274,7 @@ def forest(ax, rows, floor=None):
         ax.annotate(f"×{r:.3g} [{lo:.3g}, {hi:.3g}]{note}", (r, yi), textcoords="offset points", xytext=(0, 5), ha="center", fontsize=7)
     ax.axvline(1, color="black", linewidth=0.8)
     ax.set_xscale("log")
-    ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%.3g"))
-    ax.xaxis.set_minor_formatter(ticker.FormatStrFormatter("%.3g"))
+    ratio_ticks(ax.xaxis)
     ax.tick_params(axis="x", which="minor", labelsize=6)
     ax.set_yticks(y, [label for label, *_ in rows], fontsize=7)
     ax.set_ylim(len(rows) - 0.5, -0.7)
