@@ -234,3 +234,18 @@ TEST(CostModel, AFitOverACodePerLightCountSaysSo) {
     EXPECT_NE(md.find("(a code per light count)"), std::string::npos) << md;
     EXPECT_EQ(to_json(fits).at(per_count.variant == fits[0].variant ? 0 : 1).at("light_count_in_code"), true);
 }
+
+// The summary prints terms as the report does (no raw e-notation) and says
+// when a term's interval holds 0, so the data do not pin it down.
+TEST(CostModel, TheSummaryPrintsReadableTermsAndSaysWhichIntervalsHoldZero) {
+    CostFit fit{.family = "f", .scene = "s", .variant = "f/v"};
+    fit.terms = {{CostTermKind::fixed, 6.896e6, -4.295e7, 5.674e7}, {CostTermKind::per_fragment, 2.5, 2.25, 2.75}};
+    EXPECT_FALSE(fit.terms[0].determined());
+    EXPECT_TRUE(fit.terms[1].determined());
+    const std::string md = cost_model_markdown({fit}, {});
+    EXPECT_EQ(md.find("e+0"), std::string::npos) << md;
+    EXPECT_NE(md.find("6.9×10^6 [-4.29×10^7, 5.67×10^7]"), std::string::npos) << md;
+    EXPECT_NE(md.find("(undetermined: its interval holds 0)"), std::string::npos) << md;
+    EXPECT_EQ(md.find("2.5 [2.25, 2.75] ns/fragment (undetermined"), std::string::npos) << md;
+    EXPECT_EQ(to_json(std::vector<CostFit>{fit}).at(0).at("terms").at(0).at("determined"), false);
+}

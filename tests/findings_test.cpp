@@ -150,13 +150,6 @@ TEST(Findings, SurviveResultsJsonAndOlderFilesReadWithout) {
     EXPECT_TRUE(read_results(fs::path(LITBENCH_TEST_DATA) / "small-run").findings.empty());
 }
 
-TEST(Findings, AxisValuesSortAsNumbers) {
-    EXPECT_TRUE(axis_value_less("8", "32"));
-    EXPECT_FALSE(axis_value_less("32", "8"));
-    EXPECT_TRUE(axis_value_less("32x24", "128x96"));
-    EXPECT_TRUE(axis_value_less("eye", "world")) << "text without numbers sorts as text";
-}
-
 // The same answer over two scenes and one axis is one short line of the
 // findings table, not a list of every group: it must fit the first screen.
 TEST(Findings, TheSameAnswerOverScenesWithTheSameAxisValuesIsOneShortPlace) {

@@ -217,7 +217,8 @@ def cost_model_table(run):
     head = "".join(f"<th>{e(h)}</th>" for h in COST_HEAD)
     rows = []
     for f in run.cost_model:
-        terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}" for t in f["terms"])
+        terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}"
+                          + ("" if t.get("determined", True) else " (undetermined: its interval holds 0)") for t in f["terms"])
         unexplained = ", ".join(f"{e(c['id'])} ({num(100 * c['residual'])}%)" for c in f["cases"] if c["unexplained"])
         rows.append(f"<tr><td>{e(f['variant'])}</td><td>{e(f['scene'])}</td><td>{terms}</td>"
                     f'<td class="num">{num(100 * f["held_out_max_error"])}%{caveat(f)}</td><td>{unexplained or "–"}</td></tr>')

@@ -137,6 +137,7 @@ COST_FIT_KEYS = {"family": "string", "scene": "string", "variant": "string", "he
 # older fits read as one code, on measured times.
 COST_FIT_OPTIONAL_KEYS = {"light_count_in_code": ("boolean", False), "basis": ("string", "time")}
 COST_TERM_KEYS = {"unit": "string", "value": "number", "low": "number", "high": "number"}
+COST_TERM_OPTIONAL_KEYS = {"determined": ("boolean", True)}  # absent before litbench said whether the interval holds 0
 COST_CASE_KEYS = {"id": "string", "measured_ns": "number", "predicted_ns": "number", "held_out_ns": "number",
                   "residual": "number", "unexplained": "boolean"}
 
@@ -227,7 +228,7 @@ def read_run(path):
     findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
     light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
     cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file,
-                             COST_FIT_OPTIONAL_KEYS)
+                             COST_FIT_OPTIONAL_KEYS, {"terms": COST_TERM_OPTIONAL_KEYS})
     return Run(file, context, cases, findings, light_sweeps, cost_model)
 
 
@@ -245,13 +246,13 @@ def checked_rows(rows, keys, where, optional_keys=None):
     return checked
 
 
-def nested_rows(data, key, keys, children, file, optional_keys=None):
-    """results.json's array `key` of rows holding arrays of rows (`children`: key -> their keys); [] where absent,
-    as in results older than it."""
+def nested_rows(data, key, keys, children, file, optional_keys=None, child_optional_keys=None):
+    """results.json's array `key` of rows holding arrays of rows (`children`: key -> their keys,
+    `child_optional_keys`: key -> their optional keys); [] where absent, as in results older than it."""
     rows = checked_rows(data.get(key, []), keys, f"{file}: {key}", optional_keys)
     for i, row in enumerate(rows):
         for child, child_keys in children.items():
-            row[child] = checked_rows(row[child], child_keys, f"{file}: {key}[{i}].{child}")
+            row[child] = checked_rows(row[child], child_keys, f"{file}: {key}[{i}].{child}", (child_optional_keys or {}).get(child))
     return rows
 
 

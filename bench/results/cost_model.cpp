@@ -324,7 +324,7 @@ nlohmann::json to_json(const std::vector<CostFit>& fits) {
                             {"light_culling", name_of(light_culling_names, f.light_culling)},
                             {"terms", nlohmann::json::array()},
                             {"cases", nlohmann::json::array()}};
-        for (const CostTerm& t : f.terms) e["terms"].push_back({{"unit", to_string(t.kind)}, {"value", t.value}, {"low", t.low}, {"high", t.high}});
+        for (const CostTerm& t : f.terms) e["terms"].push_back({{"unit", to_string(t.kind)}, {"value", t.value}, {"low", t.low}, {"high", t.high}, {"determined", t.determined()}});
         for (const CaseFit& c : f.cases)
             e["cases"].push_back({{"id", c.id}, {"measured_ns", c.measured_ns}, {"predicted_ns", c.predicted_ns},
                                   {"held_out_ns", c.held_out_ns}, {"residual", c.residual}, {"unexplained", c.unexplained}});
@@ -352,6 +352,17 @@ std::string difference_from_baseline(const CaseResult& c, const CaseResult& base
     return fmt::format("{}", fmt::join(parts, "; "));
 }
 
+namespace {
+
+// Three significant figures, powers of ten outside [0.001, 10^6): the report's numbers, in text.
+std::string readable(double value) {
+    if (value == 0 || !std::isfinite(value) || (std::abs(value) >= 1e-3 && std::abs(value) < 1e6)) return fmt::format("{:.3g}", value);
+    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
+    return fmt::format("{:.3g}×10^{}", value / std::pow(10.0, exponent), exponent);
+}
+
+}  // namespace
+
 std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
     if (fits.empty()) return {};
     std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights shaded (the terms its axes vary)\n\n";
@@ -362,7 +373,8 @@ std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vec
     for (const CostFit& f : fits) {
         std::string terms, unexplained;
         for (const CostTerm& t : f.terms)
-            terms += fmt::format("{}{:.4g} {} [{:.4g}, {:.4g}]", terms.empty() ? "" : "; ", t.value, to_string(t.kind), t.low, t.high);
+            terms += fmt::format("{}{} [{}, {}] {}{}", terms.empty() ? "" : "; ", readable(t.value), readable(t.low), readable(t.high),
+                                 to_string(t.kind), t.determined() ? "" : " (undetermined: its interval holds 0)");
         for (const CaseFit& c : f.cases)
             if (c.unexplained) unexplained += fmt::format("{}{} ({:+.0f}%)", unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
         md += fmt::format("| {} | {} | {} | {:.1f}%{} | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,

@@ -28,6 +28,9 @@ const char* to_string(CostTermKind kind);  // "ns", "ns/fragment", "ns/fragment/
 struct CostTerm {
     CostTermKind kind;
     double value = 0, low = 0, high = 0;
+    // The data pin the term down only when its interval excludes 0: one
+    // holding 0 (a fixed cost of 6.9 ms [-43, 57] ms) says nothing of its size.
+    bool determined() const { return low > 0 || high < 0; }
 };
 
 // What a fit's times are: each case's time on the anchor (its ratio to the

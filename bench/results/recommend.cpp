@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "results/stress_results.hpp"
+#include "results/sweep_order.hpp"
 
 namespace litbench {
 namespace {
@@ -164,28 +165,7 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     return g;
 }
 
-std::vector<double> numbers_in(const std::string& text) {
-    std::vector<double> out;
-    for (std::size_t i = 0; i < text.size();) {
-        if (!std::isdigit(static_cast<unsigned char>(text[i]))) {
-            ++i;
-            continue;
-        }
-        std::size_t used = 0;
-        out.push_back(std::stod(text.substr(i), &used));
-        i += used;
-    }
-    return out;
-}
-
-bool groups_in_order(const GroupAnswer& a, const GroupAnswer& b) {
-    if (a.scene != b.scene) return a.scene < b.scene;
-    for (auto ia = a.axes.begin(), ib = b.axes.begin(); ia != a.axes.end() && ib != b.axes.end(); ++ia, ++ib) {
-        if (ia->first != ib->first) return ia->first < ib->first;
-        if (ia->second != ib->second) return axis_value_less(ia->second, ib->second);
-    }
-    return a.axes.size() < b.axes.size();
-}
+bool groups_in_order(const GroupAnswer& a, const GroupAnswer& b) { return place_less(a.scene, a.axes, b.scene, b.axes); }
 
 std::string group_place(const GroupAnswer& g) {
     std::string text = g.scene;
@@ -267,12 +247,6 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
 }
 
 }  // namespace
-
-bool axis_value_less(const std::string& a, const std::string& b) {
-    const std::vector<double> x = numbers_in(a), y = numbers_in(b);
-    if (x.empty() || y.empty() || x == y) return a < b;
-    return std::ranges::lexicographical_compare(x, y);
-}
 
 Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
     if (b.id == a.baseline) return {a.ratio, {a.ratio_low, a.ratio_high}};

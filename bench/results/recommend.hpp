@@ -44,7 +44,4 @@ std::vector<Finding> recommend_in_folder(const std::filesystem::path& folder, co
 // same rounds' machine state), resampled over visits as compare does.
 Ratio member_ratio(const CaseResult& a, const CaseResult& b);
 
-// Axis values compared as the numbers they hold ("8" < "32", "32x24" < "128x96"), else as text.
-bool axis_value_less(const std::string& a, const std::string& b);
-
 }  // namespace litbench

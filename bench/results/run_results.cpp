@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "results/cost_model.hpp"
 #include "results/light_sweeps.hpp"
+#include "results/sweep_order.hpp"
 
 namespace litbench {
 namespace {
@@ -390,21 +391,17 @@ std::string summary_markdown(const RunResults& results) {
     return md + group_tables_markdown(results);
 }
 
-std::string group_tables_markdown(const RunResults& results) {
-    std::string md;
-    if (const SelfTest t = self_test(results.cases); t.pairs > 0)
-        md += fmt::format("\nA/A self-test, measured on this machine: {} of {} identical pairs called different (95% CI excludes 1); "
-                          "worst |ratio - 1| {:.1f}%.\n",
-                          t.called_different, t.pairs, 100 * t.worst);
-    std::string group;
-    for (const CaseResult& c : results.cases) {
-        if (c.group != group) {
-            group = c.group;
-            md += fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front "
-                              "| ns/frag | ns/frag/light | overdraw |\n"
-                              "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|---:|---:|---:|\n",
-                              group, c.baseline.substr(0, c.baseline.find('@')));
-        }
+namespace {
+
+// One group's table: its members in their stored order (the baseline first).
+std::string group_table_markdown(const std::vector<const CaseResult*>& group) {
+    const CaseResult& first = *group.front();
+    std::string md = fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front "
+                                 "| ns/frag | ns/frag/light | overdraw |\n"
+                                 "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|---:|---:|---:|\n",
+                                 first.group, first.baseline.substr(0, first.baseline.find('@')));
+    for (const CaseResult* member : group) {
+        const CaseResult& c = *member;
         const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
         // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
         const bool scored = c.ref_psnr_db != 0;
@@ -415,6 +412,18 @@ std::string group_tables_markdown(const RunResults& results) {
                           scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
                           c.pareto ? "*" : "", counts_cells(c));
     }
+    return md;
+}
+
+}  // namespace
+
+std::string group_tables_markdown(const RunResults& results) {
+    std::string md;
+    if (const SelfTest t = self_test(results.cases); t.pairs > 0)
+        md += fmt::format("\nA/A self-test, measured on this machine: {} of {} identical pairs called different (95% CI excludes 1); "
+                          "worst |ratio - 1| {:.1f}%.\n",
+                          t.called_different, t.pairs, 100 * t.worst);
+    for (const std::vector<const CaseResult*>& group : groups_in_sweep_order(results.cases)) md += group_table_markdown(group);
     return md + cost_model_markdown(fit_cost_models(results.cases, anchor_median_ns(results)), results.cases);
 }
 
