@@ -94,6 +94,19 @@ TEST(CompareBasis, RunsThatBatchedACaseDifferentlyGiveNoVerdict) {
     }
 }
 
+// A GPU timer and the wall clock, or one draw per frame and several: times
+// measured differently are not a change in the code (issue 28, risk 3).
+TEST(CompareBasis, RunsThatTimedACaseOnAnotherClockOrWorkGiveNoVerdict) {
+    RunResults before = run(1.0, 1.0, "b", "a", 1), clocked = run(1.0, 1.2, "b", "a", 2), drawn = clocked;
+    for (CaseResult& c : clocked.cases) c.clock = TimerMode::plain;
+    for (CaseResult& c : drawn.cases) c.draws_per_frame = 8;
+    for (const auto& [after, said] : {std::pair{&clocked, "clock wall-clock vs gl-timer"}, {&drawn, "1 vs 8 draws per frame"}})
+        for (const auto& c : compare_runs(before, *after, {}).common) {
+            EXPECT_EQ(c.verdict, Verdict::unsure) << c.id;
+            EXPECT_EQ(c.caveat, said);
+        }
+}
+
 namespace {
 
 // One run of `cases` members of one group, each ratio to the baseline

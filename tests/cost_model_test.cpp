@@ -42,6 +42,21 @@ TEST(CostModel, TQuantilesMatchTheTables) {
     EXPECT_NEAR(t_quantile_975(30), 2.042, 1e-3);
 }
 
+// Issue 28, risk 3: cases of one variant timed on two clocks, or with two
+// draws per frame, are two fits, never one line through both.
+TEST(CostModel, CasesMeasuredDifferentlyAreFittedApart) {
+    std::mt19937 random(3);
+    std::vector<CaseResult> cases = simulated_sweep(random, 0.01), clocked = simulated_sweep(random, 0.01);
+    for (CaseResult& c : clocked) c.clock = TimerMode::plain, c.id += "~gpu";
+    cases.insert(cases.end(), clocked.begin(), clocked.end());
+    EXPECT_EQ(fit_cost_models(cases).size(), 2u);
+    for (CaseResult& c : clocked) c.clock = TimerMode::wall, c.draws_per_frame = 4;
+    cases.resize(light_counts.size());
+    cases.insert(cases.end(), clocked.begin(), clocked.end());
+    EXPECT_EQ(fit_cost_models(cases).size(), 2u);
+    for (const CostFit& f : fit_cost_models(cases)) EXPECT_EQ(f.cases.size(), light_counts.size());
+}
+
 TEST(CostModel, PerLightIntervalsCoverTheTruthAtTheirLevelAndHeldOutLightCountsArePredicted) {
     std::mt19937 random(18);
     const int runs = 400;

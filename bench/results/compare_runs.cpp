@@ -59,6 +59,17 @@ bool baseline_unchanged(const CaseResult& b, const CaseResult& a, const RunView&
     return base_before && base_after && !base_before->source_hash.empty() && base_before->source_hash == base_after->source_hash;
 }
 
+// Two runs' times of a case compare only when measured the same way: the
+// same clock (a GPU timer and the wall clock differ by the glFinish round
+// trip and by what the timer covers), the same draws per frame (more draws
+// spread the submission thinner) and the same batch size.
+std::string measured_differently(const CaseResult& b, const CaseResult& a) {
+    if (b.clock != a.clock) return fmt::format("clock {} vs {}", to_string(b.clock), to_string(a.clock));
+    if (b.draws_per_frame != a.draws_per_frame) return fmt::format("{} vs {} draws per frame", b.draws_per_frame, a.draws_per_frame);
+    if (b.frames_per_sample != a.frames_per_sample) return fmt::format("batched {} vs {} frames per sample", b.frames_per_sample, a.frames_per_sample);
+    return {};
+}
+
 Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after, bool anchors_match) {
     if (baseline_unchanged(b, a, before, after)) return Basis::baseline;
     if (anchors_match && !a.anchor_blocks.empty() && !b.anchor_blocks.empty()) return Basis::anchor;
@@ -154,8 +165,8 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         CompareSettings on_basis = settings;
         if (cmp.basis != Basis::baseline) on_basis.effect_floor = std::max(settings.effect_floor, settings.machine_floor);
         cmp.verdict = judge(cmp.ratio, on_basis);
-        if (b->frames_per_sample != c.frames_per_sample) {
-            cmp.caveat = fmt::format("batched {} vs {} frames per sample", b->frames_per_sample, c.frames_per_sample);
+        if (const std::string differs = measured_differently(*b, c); !differs.empty()) {
+            cmp.caveat = differs;
             cmp.verdict = Verdict::unsure;
         }
         out.common.push_back(cmp);

@@ -5,6 +5,7 @@
 #include <map>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -227,9 +228,12 @@ const char* to_string(CostBasis basis) {
 }
 
 std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, double anchor_ns) {
-    std::map<std::pair<std::string, std::string>, std::vector<const CaseResult*>> by_variant;
+    // Cases timed on another clock or with other draws per frame are fitted
+    // apart: their fixed costs differ by construction (glFinish's round
+    // trip, submission spread over more draws), not by the code.
+    std::map<std::tuple<std::string, std::string, TimerMode, int>, std::vector<const CaseResult*>> by_variant;
     for (const CaseResult& c : cases)
-        if (!c.aa_copy && c.fragment_invocations > 0) by_variant[{c.variant, c.scene}].push_back(&c);
+        if (!c.aa_copy && c.fragment_invocations > 0) by_variant[{c.variant, c.scene, c.clock, c.draws_per_frame}].push_back(&c);
     std::vector<CostFit> fits;
     for (const auto& [key, members] : by_variant)
         if (auto fit = fit_one(members, anchor_ns)) fits.push_back(std::move(*fit));

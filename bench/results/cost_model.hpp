@@ -66,7 +66,7 @@ inline constexpr double unexplained_residual = 0.10;
 // exact values for 1 and 2 degrees of freedom).
 double t_quantile_975(int degrees_of_freedom);
 
-// One fit per variant and scene with more counted cases than terms; cases
+// One fit per variant, scene, clock and draws per frame with more counted cases than terms; cases
 // without fragment counts, and A/A copies, are left out. `anchor_ns`: the
 // run's anchor median (anchor_median_ns), 0 to fit measured times.
 std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, double anchor_ns = 0);
