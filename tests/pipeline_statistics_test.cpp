@@ -60,12 +60,21 @@ Counted counted(const std::string& scene) {
 // mask"), so there the count is exact only in blocks: docs/driver-behaviour.md.
 bool counts_per_block() { return lt::context().info().renderer.find("llvmpipe") != std::string::npos; }
 
+// Elsewhere the specification (ARB_pipeline_statistics_query) leaves it to
+// the implementation whether helper invocations, and fragments a late depth
+// test discards, are counted: so at least one invocation per fragment, and
+// at most a 2x2 quad's four.
+void expect_within_helper_quads(std::uint64_t invocations, std::uint64_t fragments, const std::string& scene) {
+    EXPECT_GE(invocations, fragments) << scene;
+    EXPECT_LE(invocations, 4 * fragments) << scene;
+}
+
 void expect_single_layer_counts(const Counted& c, const std::string& scene) {
     if (counts_per_block()) {
         EXPECT_EQ(c.fragment_invocations % 16, 0u) << scene;
         EXPECT_GE(c.fragment_invocations, c.covered) << scene;
     } else {
-        EXPECT_EQ(c.fragment_invocations, c.covered) << scene << ": a single-layer scene has no overdraw";
+        expect_within_helper_quads(c.fragment_invocations, c.covered, scene);
     }
 }
 
@@ -101,9 +110,7 @@ TEST(PipelineStatistics, OverlappingMeshesDrawnBackToFrontShadeEveryRasterisedFr
     ASSERT_GT(c.rasterised, c.covered + c.covered / 4) << "the test scene does not overlap enough";
     // Drawn back to front, no fragment fails the depth test: each is shaded.
     EXPECT_GE(c.fragment_invocations, c.rasterised);
-    if (!counts_per_block()) {
-        EXPECT_EQ(c.fragment_invocations, c.rasterised);
-    }
+    if (!counts_per_block()) expect_within_helper_quads(c.fragment_invocations, c.rasterised, "overlap.toml");
     EXPECT_GT(c.fragment_invocations, c.covered) << "overdraw must show";
 }
 
