@@ -51,17 +51,13 @@ TEST(TimerCalibration, ABrokenTimerIsNeverTrusted) {
 }
 
 // Under a GPU timer that counts the GPU's wait for commands, a case whose
-// submission is most of its frame would report the CPU's cost as shader
-// cost: it gets several draws per frame instead.
-TEST(TimerCalibration, ACpuBoundCaseIsMadeGpuBound) {
+// submission is most of its frame reports the CPU's cost as shader cost
+// (the work raised to escape it: simulated_device_test.cpp).
+TEST(TimerCalibration, ACaseWhoseSubmissionIsMostOfItsFrameIsCpuBound) {
     EXPECT_TRUE(is_cpu_bound(TimerMode::plain, 0.9e6, 1e6));
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.9e6, 1e6), 2);
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 3e6, 1e6), 6);
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 1e9, 1e6), 16);  // capped
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.1e6, 1e6), 1);
-    // The wall clock holds submission either way: nothing to correct.
+    EXPECT_FALSE(is_cpu_bound(TimerMode::plain, 0.1e6, 1e6));
+    // The wall clock holds submission either way: this test cannot tell.
     EXPECT_FALSE(is_cpu_bound(TimerMode::wall, 0.9e6, 1e6));
-    EXPECT_EQ(draws_per_frame_for(TimerMode::wall, 0.9e6, 1e6), 1);
 }
 
 // Several draws per frame repeat each mesh on the same depth: the GPU does

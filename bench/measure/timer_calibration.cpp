@@ -6,8 +6,7 @@
 
 #include <fmt/core.h>
 
-#include "draw/render_case.hpp"
-#include "measure/statistics.hpp"
+#include "gl/objects.hpp"
 #include "program/program.hpp"
 #include "target/render_target.hpp"
 
@@ -20,7 +19,6 @@ double seconds_since(steady::time_point start) { return std::chrono::duration<do
 
 constexpr int max_iterations = 1 << 20;
 constexpr double ramp_s = 1.0;
-constexpr int max_draws_per_frame = 16;
 
 // A full-screen triangle whose fragment shader loops `iterations` times.
 class CalibrationPass {
@@ -95,30 +93,6 @@ TimerDecision group_clock(const TimerDecision& device, const std::vector<std::ve
                                           to_string(device.mode), covered)};
     }
     return device;
-}
-
-int draws_per_frame_for(TimerMode mode, double submit_ns, double timed_ns_per_frame) {
-    if (!is_cpu_bound(mode, submit_ns, timed_ns_per_frame) || !(timed_ns_per_frame > 0)) return 1;
-    return std::min(max_draws_per_frame, static_cast<int>(std::ceil(2 * submit_ns / timed_ns_per_frame)));
-}
-
-double MemberTiming::timed_ns_per_frame() const {
-    std::vector<double> per_frame;
-    for (const TimerTrial& t : trials) per_frame.push_back(t.gpu_ns / frames);
-    return per_frame.empty() ? 0 : median(per_frame);
-}
-
-MemberTiming time_member(const CaseRenderer& renderer, TimerMode mode, double sample_target_s) {
-    MemberTiming out;
-    glFinish();
-    auto start = steady::now();
-    renderer.draw_batch(1);
-    out.submit_ns = seconds_since(start) * 1e9;
-    glFinish();
-    const double frame_ns = std::max(1.0, seconds_since(start) * 1e9);
-    out.frames = std::max(1, static_cast<int>(std::ceil(sample_target_s * 1e9 / frame_ns)));
-    out.trials = run_timer_trials([&](int f) { renderer.draw_batch(f); }, out.frames, 3, {mode});
-    return out;
 }
 
 }  // namespace litbench

@@ -6,8 +6,8 @@
 // group, on its first visit: the device's timer must also cover each
 // member's own frame (llvmpipe's covers only its rasteriser threads, not the
 // vertex work on the calling thread; docs/driver-behaviour.md), else the
-// group is timed on the wall clock; and a member whose submission is most of
-// its timed frame is made GPU-bound by drawing each mesh several times per frame.
+// group is timed on the wall clock (measure/case_work.hpp makes the trials
+// and raises the work of a member whose time does not scale with it).
 #include <string>
 #include <vector>
 
@@ -15,8 +15,6 @@
 #include "spec/catalogue.hpp"
 
 namespace litbench {
-
-class CaseRenderer;
 
 struct TimerCalibration {
     TimerDecision decision;
@@ -35,20 +33,5 @@ bool grew_with_cost(double wall_ns, double doubled_wall_ns);
 // The group's clock: the device's timer when it agrees with the wall clock on
 // every member's own trials (gpu/wall within [0.85, 1.10]), else the wall clock.
 TimerDecision group_clock(const TimerDecision& device, const std::vector<std::vector<TimerTrial>>& member_trials);
-
-// Draws per frame that make the GPU's work at least twice the submission's:
-// 1 when submission is under half the timed frame (or under the wall clock),
-// at most 16.
-int draws_per_frame_for(TimerMode mode, double submit_ns, double timed_ns_per_frame);
-
-// What group_clock and draws_per_frame_for read from a member: its trials
-// under `mode`, and the CPU cost of submitting one frame.
-struct MemberTiming {
-    std::vector<TimerTrial> trials;  // batches of `frames` frames
-    int frames = 1;
-    double submit_ns = 0;
-    double timed_ns_per_frame() const;  // the median timer reading over frames
-};
-MemberTiming time_member(const CaseRenderer& renderer, TimerMode mode, double sample_target_s);
 
 }  // namespace litbench

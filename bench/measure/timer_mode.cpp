@@ -62,8 +62,21 @@ void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode) {
     }
 }
 
-std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats, const std::vector<TimerMode>& modes) {
+TimerTrial run_timer_trial(GLuint query, const DrawFrames& draw, int frames, TimerMode mode) {
     using clock = std::chrono::steady_clock;
+    glFinish();
+    const auto start = clock::now();
+    if (mode != TimerMode::wall) glBeginQuery(GL_TIME_ELAPSED, query);
+    draw_timed_batch(draw, frames, mode);
+    if (mode != TimerMode::wall) glEndQuery(GL_TIME_ELAPSED);
+    glFinish();
+    const double wall = std::chrono::duration<double, std::nano>(clock::now() - start).count();
+    GLuint64 ns = 0;
+    if (mode != TimerMode::wall) glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+    return {mode, static_cast<double>(ns), wall};
+}
+
+std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats, const std::vector<TimerMode>& modes) {
     std::vector<TimerTrial> trials;
     const GlQuery query = generate<GlQuery>(glGenQueries);
     // llvmpipe's first query on a fresh context reports garbage: spend it untimed.
@@ -73,18 +86,7 @@ std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int
     GLuint64 discarded = 0;
     glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &discarded);
     for (int r = 0; r < repeats; ++r)
-        for (TimerMode mode : modes) {
-            glFinish();
-            const auto start = clock::now();
-            glBeginQuery(GL_TIME_ELAPSED, query.id());
-            draw_timed_batch(draw, frames, mode);
-            glEndQuery(GL_TIME_ELAPSED);
-            glFinish();
-            const double wall = std::chrono::duration<double, std::nano>(clock::now() - start).count();
-            GLuint64 ns = 0;
-            glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &ns);
-            trials.push_back({mode, static_cast<double>(ns), wall});
-        }
+        for (TimerMode mode : modes) trials.push_back(run_timer_trial(query.id(), draw, frames, mode));
     return trials;
 }
 

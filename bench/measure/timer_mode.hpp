@@ -65,6 +65,10 @@ bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame);
 // Draws a batch the way `mode` brackets it (the caller begins and ends the query).
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode);
 
+// One batch of `frames` frames fenced by glFinish before and after, bracketed
+// by `query` under a GPU timer (gpu_ns 0 under the wall clock).
+TimerTrial run_timer_trial(unsigned query, const DrawFrames& draw, int frames, TimerMode mode);
+
 // `repeats` batches of `frames` frames per mode, each fenced by glFinish.
 std::vector<TimerTrial> run_timer_trials(const DrawFrames& draw, int frames, int repeats,
                                          const std::vector<TimerMode>& modes = {TimerMode::plain, TimerMode::flush,

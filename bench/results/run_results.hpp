@@ -58,7 +58,7 @@ struct CaseResult {
     double anchor_ratio = 0, anchor_low = 0, anchor_high = 0;
     std::string source_hash;  // of the assembled GLSL: tells compare whether a baseline changed
     bool aa_copy = false;     // a byte-identical copy of the group's baseline (run --aa)
-    bool cpu_bound = false;   // submitting a frame costs most of what the GPU timer measured
+    bool cpu_bound = false;   // submitting a frame costs most of its timed frame, or its group never scaled with its work
     int draws_per_frame = 1;  // each mesh drawn this many times per frame to make the GPU's work dominate; times are per draw
 
     // Against the float64 reference.

@@ -21,6 +21,7 @@
 #include "core/parallel.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
+#include "measure/gl_case_probe.hpp"
 #include "measure/statistics.hpp"
 #include "measure/timer_calibration.hpp"
 #include "reference/reference_cache.hpp"
@@ -113,8 +114,7 @@ struct SweepRunner::Group {
     std::string id;
     std::vector<GroupMember> members;
     std::size_t baseline = 0;
-    TimerDecision clock;  // decided on its first visit
-    int draws_per_frame = 1;
+    GroupPlan plan;  // its clock and draws per frame, decided on its first visit
     CaseBuffers buffers;                   // this visit's, shared by every member
     std::vector<std::string> padding;      // this visit's, between its allocations
     std::unique_ptr<GroupSampler> sampler;
@@ -182,36 +182,78 @@ void SweepRunner::decide_timer(int width, int height) {
     // 0.03 on llvmpipe), and under heavy load a calibration could still pass
     // one, changing the clock, and with it the cache key, from run to run.
     const GlInfo& info = context_->info();
-    if (is_software_renderer(info.device_extensions, info.renderer))
+    if (is_software_renderer(info.device_extensions, info.renderer)) {
         timer_ = {.mode = TimerMode::wall, .agreement = 1,
                   .reason = fmt::format("a software renderer ({}): its GPU is this CPU, which the wall clock measures", info.renderer)};
-    else
-        timer_ = calibrate_timer(*paths_, width, height, settings_.sampling.sample_target_s).decision;
+        work_.warmup_s = 0;
+    } else {
+        facts_.device = calibrate_timer(*paths_, width, height, settings_.sampling.sample_target_s);
+        timer_ = facts_.device->decision;
+        // The anchor is a case like any: its work raised once for the run, so
+        // that every group's ratios to it share one anchor frame.
+        std::unique_ptr<CaseRenderer> anchor;
+        allocate(anchor, *anchor_, program_cache().get());
+        GlCaseProbe probe(*anchor);
+        facts_.anchor = raise_work_until_it_scales(probe, timer_.mode, work_);
+        sensor_ = open_gpu_sensor(info.vendor, info.renderer);
+        if (sensor_) facts_.sensor = sensor_->source();
+    }
     timer_decided_ = true;
     accounting_.timer_check_s += seconds_since(check_start);
 }
 
-// On a group's first visit under a GPU timer: every member's own frame must
-// agree with it, and a CPU-bound member makes the whole group draw each mesh
-// several times per frame (the same for all, so the ratios stay comparable).
-void SweepRunner::decide_group_clock(Group& group) const {
-    group.clock = timer_;
-    if (timer_.mode == TimerMode::wall) return;
-    std::vector<std::vector<TimerTrial>> trials;
-    std::vector<MemberTiming> timings;
-    for (const GroupMember& m : group.members) {
-        timings.push_back(time_member(*m.renderer, timer_.mode, settings_.sampling.sample_target_s));
-        trials.push_back(timings.back().trials);
-    }
-    group.clock = group_clock(timer_, trials);
-    for (const MemberTiming& t : timings)
-        group.draws_per_frame = std::max(group.draws_per_frame, draws_per_frame_for(group.clock.mode, t.submit_ns, t.timed_ns_per_frame()));
+namespace {
+
+// Probes of a group's members, then of the pass's anchor: one allocation, so the pointers stay.
+std::vector<GlCaseProbe> probes_of(std::vector<GroupMember>& members, CaseRenderer& anchor) {
+    std::vector<GlCaseProbe> probes;
+    probes.reserve(members.size() + 1);
+    for (GroupMember& m : members) probes.emplace_back(*m.renderer);
+    probes.emplace_back(anchor);
+    return probes;
 }
 
-// A renderer made, with its first-use costs paid. Returns its seconds. (On
-// llvmpipe, the first full frame after draw_first is no slower than the
-// next, as after a full first frame: over 108 cases, first/second frame
-// median 0.98 against 1.01, 90th percentile 1.24 against 1.41.)
+std::vector<CaseProbe*> pointers(std::vector<GlCaseProbe>& probes) {
+    std::vector<CaseProbe*> out;
+    for (GlCaseProbe& p : probes) out.push_back(&p);
+    return out;
+}
+
+}  // namespace
+
+// On a group's first visit on a hardware device: every member's own frame,
+// and the anchor's, must agree with the device's timer, and members whose
+// time does not scale with their work get more of it (the same for all, so
+// the ratios stay comparable). A software renderer's group stays on the wall
+// clock, as the device does, without checks.
+void SweepRunner::decide_group_clock(Group& group) {
+    group.plan = {.clock = timer_};
+    if (!facts_.device) return;
+    std::vector<GlCaseProbe> probes = probes_of(group.members, *pass_anchor_);
+    std::vector<CaseProbe*> all = pointers(probes);
+    CaseProbe* anchor = all.back();
+    all.pop_back();
+    group.plan = plan_group(timer_, all, *anchor, work_);
+    facts_.groups[group.id] = group.plan;
+}
+
+// Later visits: the GPU kept busy first, so that it samples at the clocks
+// the group was checked at (scoring and compiling let it idle between groups).
+void SweepRunner::keep_group_busy(Group& group) {
+    if (!facts_.device || !(work_.warmup_s > 0)) return;
+    std::vector<GlCaseProbe> probes = probes_of(group.members, *pass_anchor_);
+    accounting_.warmup_s += keep_busy(pointers(probes), work_.warmup_s);
+}
+
+// The GPU's readings around the visit just sampled, with the frames it drew.
+void SweepRunner::record_visit_clocks(const Group& group, const GpuReading& before) {
+    const int visit = group.sampler->visits_done() - 1;
+    double frames = 0;
+    for (const MemberSamples& m : group.sampler->samples().members)
+        frames += static_cast<double>(std::ranges::count(m.visit_of, visit)) * m.frames_per_sample;
+    facts_.visits.push_back(visit_clocks(group.id, visit, before, sensor_->read(), frames));
+}
+
 double SweepRunner::allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
                              CaseBuffers buffers) {
     const auto start = steady::now();
@@ -251,16 +293,21 @@ void SweepRunner::visit(Group& group) {
         const auto check_start = steady::now();
         decide_group_clock(group);
         accounting_.timer_check_s += seconds_since(check_start);
+    } else {
+        keep_group_busy(group);
     }
-    for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.draws_per_frame);
+    for (GroupMember& m : group.members) m.renderer->set_draws_per_frame(group.plan.draws_per_frame);
     std::vector<const CaseRenderer*> renderers;
     for (const GroupMember& m : group.members) renderers.push_back(m.renderer.get());
     renderers.push_back(pass_anchor_.get());
-    group.sampler->visit(renderers, group.clock.mode);
+    const GpuReading before = sensor_ ? sensor_->read() : GpuReading{};
+    group.sampler->visit(renderers, group.plan.clock.mode);
+    if (sensor_) record_visit_clocks(group, before);
     const MemberSamples& anchor = group.sampler->samples().members.back();
     std::vector<double> visit_samples;
     for (std::size_t i = 0; i < anchor.ns_per_frame.size(); ++i)
-        if (anchor.visit_of[i] == group.sampler->visits_done() - 1) visit_samples.push_back(anchor.ns_per_frame[i]);
+        if (anchor.visit_of[i] == group.sampler->visits_done() - 1)
+            visit_samples.push_back(anchor.ns_per_frame[i] / facts_.anchor.draws_per_frame);
     if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
 }
 
@@ -337,19 +384,19 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         r.axes = m.sweep_case.axes;
         r.width = m.prepared->request.width;
         r.height = m.prepared->request.height;
-        r.clock = group.clock.mode;
-        r.draws_per_frame = group.draws_per_frame;
+        r.clock = group.plan.clock.mode;
+        r.draws_per_frame = group.plan.draws_per_frame;
         r.compile_s = m.compile_s;
         r.measured_at = now_iso8601();
         r.visits = group.sampler->visits_done();
         r.source_hash = source_hash(m.prepared->sources);
         r.aa_copy = m.aa_copy;
         r.stop_reason = stop;
-        const MemberSamples member = per_scene_draw(samples.members[i], group.draws_per_frame);
+        const MemberSamples member = per_scene_draw(samples.members[i], group.plan.draws_per_frame);
         fill_statistics(r, member);
         const bool is_baseline = i == group.baseline;
-        const MemberSamples baseline_member = per_scene_draw(samples.members[group.baseline], group.draws_per_frame);
-        fill_ratios(r, member, is_baseline ? nullptr : &baseline_member, samples.members.back());
+        const MemberSamples baseline_member = per_scene_draw(samples.members[group.baseline], group.plan.draws_per_frame);
+        fill_ratios(r, member, is_baseline ? nullptr : &baseline_member, per_scene_draw(samples.members.back(), facts_.anchor.draws_per_frame));
         // The statistic that steered sampling is the one held to --max-noise.
         r.noisy = (is_baseline || group.members.size() == 1 ? r.noise : r.ratio_noise) > max_noise;
 
@@ -357,7 +404,9 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         accounting_.measured_s += cpu.elapsed_s;
         r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
         r.cpu_iterations = cpu.iterations;
-        r.cpu_bound = is_cpu_bound(group.clock.mode, r.submit_ns, r.median_ns);
+        // Submission is per frame; the median is per scene draw.
+        r.cpu_bound = group.plan.submission_bound ||
+                      is_cpu_bound(group.plan.clock.mode, r.submit_ns, r.median_ns * group.plan.draws_per_frame);
 
         out.push_back(std::move(r));
     }
@@ -437,7 +486,10 @@ void SweepRunner::measure_in_passes(std::vector<Group>& groups, RunResults& resu
         // One anchor per pass over the groups, made afresh like the members:
         // visits are passes, so its layout and code placement still vary
         // from visit to visit, as the clustered intervals assume.
-        if (!groups.empty()) allocate(pass_anchor_, *anchor_, program_cache().get());
+        if (!groups.empty()) {
+            allocate(pass_anchor_, *anchor_, program_cache().get());
+            pass_anchor_->set_draws_per_frame(facts_.anchor.draws_per_frame);
+        }
         for (const std::size_t gi : order) {
             Group& g = groups[gi];
             if (events.progress)

@@ -25,6 +25,7 @@
 #include "reference/reference_shading.hpp"
 #include "results/result_cache.hpp"
 #include "results/run_results.hpp"
+#include "run/calibration_facts.hpp"
 #include "run/cost_counters.hpp"
 #include "spec/catalogue.hpp"
 #include "sweep/sweep.hpp"
@@ -81,6 +82,7 @@ public:
 
     const TimerDecision& timer() const { return timer_; }
     const RunAccounting& accounting() const { return accounting_; }
+    const CalibrationFacts& calibration() const { return facts_; }
     AnchorSummary anchor() const;
 
 private:
@@ -96,7 +98,9 @@ private:
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
-    void decide_group_clock(Group& group) const;
+    void decide_group_clock(Group& group);
+    void keep_group_busy(Group& group);
+    void record_visit_clocks(const Group& group, const GpuReading& before);
     double allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
                     CaseBuffers buffers = {});
     void visit(Group& group);
@@ -116,6 +120,9 @@ private:
     RunSettings settings_;
     TimerDecision timer_;
     bool timer_decided_ = false;
+    WorkSettings work_;
+    CalibrationFacts facts_;
+    std::unique_ptr<GpuSensor> sensor_;  // a hardware device's clocks, where its driver reports them
     RunAccounting accounting_;
     std::optional<ResultCache> cache_;
     AnchorSpec anchor_spec_;
