@@ -1,6 +1,8 @@
 // The device walk's decisions, from what drivers report: no GPU is here, so
 // the choices are tested on the facts a driver would give, and the one real
 // device (llvmpipe) for what this machine shows.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "gl/context.hpp"
@@ -37,6 +39,35 @@ TEST(DeviceChoice, MeasuringOnSoftwareIsAWarningNamingTheRenderer) {
     const std::string warning = software_renderer_warning(cpu);
     EXPECT_EQ(warning.rfind("WARNING: measuring on a software renderer (llvmpipe (LLVM 15.0.6, 256 bits)", 0), 0u) << warning;
     EXPECT_NE(warning.find("EGL vendor library"), std::string::npos) << "says what a missing NVIDIA EGL library looks like";
+}
+
+// Issue 28, risk 5: an NVIDIA device that failed and llvmpipe that worked
+// used to leave no trace of the failure; --require-hardware refuses it,
+// naming what was taken and every device passed over with its reason.
+TEST(DeviceChoice, RequiringHardwareOnSoftwareNamesEveryDeviceAndItsReason) {
+    GlInfo cpu{.platform = "device", .device_name = "software", .device_extensions = "EGL_MESA_device_software",
+               .renderer = "llvmpipe (LLVM 15.0.6, 256 bits)"};
+    cpu.passed_over = {"device 0 (/dev/dri/renderD128): eglInitialize failed (EGL error 0x3001)",
+                       "device 2 (/dev/dri/renderD129): no OpenGL 4.3+ core context on this device; it offers OpenGL 3.3"};
+    const std::string refusal = hardware_refusal(cpu);
+    EXPECT_NE(refusal.find("took device 'software' (llvmpipe (LLVM 15.0.6, 256 bits)), a software renderer"), std::string::npos) << refusal;
+    for (const std::string& p : cpu.passed_over) EXPECT_NE(refusal.find("passed over " + p), std::string::npos) << refusal;
+    cpu.passed_over.clear();
+    EXPECT_NE(hardware_refusal(cpu).find("no other EGL device was tried"), std::string::npos) << hardware_refusal(cpu);
+    GlInfo gpu = cpu;
+    gpu.device_extensions = "EGL_EXT_device_drm", gpu.renderer = "NVIDIA H100 80GB HBM3/PCIe/SSE2";
+    EXPECT_EQ(hardware_refusal(gpu), "");
+}
+
+TEST(DeviceChoice, RunRequiringHardwareExitsOneOnASoftwareRenderer) {
+    const GlInfo& info = lt::context().info();
+    if (!is_software_renderer(info.device_extensions, info.renderer)) GTEST_SKIP() << "a hardware GPU: " << info.renderer;
+    const auto out = lt::temporary_folder("require-hardware");
+    const auto r = lt::run_litbench("run --require-hardware --filter blinn --no-chart --cache '' --out " + out.string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("--require-hardware: no hardware GPU"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(info.renderer), std::string::npos) << r.output;
+    EXPECT_FALSE(std::filesystem::exists(out / "results.json")) << "nothing measured";
 }
 
 TEST(DeviceChoice, ThisMachinesDeviceIsLlvmpipeAndSaysSo) {

@@ -27,6 +27,8 @@ struct CommonOptions {
 
 // The GL context the common options ask for: --device and --max-memory.
 ContextOptions context_options(const CommonOptions& common);
+// On stderr: each EGL device the walk tried before the one it took, and why.
+void print_passed_over(const GlInfo& info);
 
 struct Command {
     CLI::App* parsed;          // the subcommand, to see whether it was given

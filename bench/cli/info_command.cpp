@@ -32,7 +32,9 @@ nlohmann::json to_json(const std::vector<EglDevice>& devices, const GlInfo& info
                    {"arb_gl_spirv", info.has_extension_arb_gl_spirv},
                    {"arb_get_program_binary", info.has_extension_arb_get_program_binary},
                    {"arb_pipeline_statistics_query", info.has_extension_arb_pipeline_statistics_query},
-                   {"arb_shader_clock", info.has_extension_arb_shader_clock}};
+                   {"arb_shader_clock", info.has_extension_arb_shader_clock},
+                   {"software_renderer", is_software_renderer(info.device_extensions, info.renderer)},
+                   {"passed_over", info.passed_over}};
     return j;
 }
 
@@ -43,8 +45,9 @@ void print_text(const std::vector<EglDevice>& devices, const GlInfo& info) {
         fmt::print("  {}{}: {} ({})\n", d.index == info.device_index ? "* " : "  ", d.index, d.name,
                    d.renderer.empty() ? "no GL 4.3 context" : d.renderer);
     const GlLimits& l = info.limits;
-    fmt::print("chosen: {} platform{}\n", info.platform,
-               info.device_index >= 0 ? fmt::format(", device {} ({})", info.device_index, info.device_name) : "");
+    fmt::print("chosen: {} platform{}{}\n", info.platform,
+               info.device_index >= 0 ? fmt::format(", device {} ({})", info.device_index, info.device_name) : "",
+               is_software_renderer(info.device_extensions, info.renderer) ? ", a software renderer: its timings are the CPU's" : "");
     fmt::print("  vendor        {}\n  renderer      {}\n  version       {} (requested 4.5 core, got {}.{})\n", info.vendor,
                info.renderer, info.version, info.major, info.minor);
     fmt::print("  GLSL          {}\n", info.glsl_version);
@@ -68,6 +71,7 @@ Command add_info(CLI::App& app, const CommonOptions& common) {
     return {sub, [&common, json] {
                 const auto devices = GlContext::list_devices();
                 const GlContext context(context_options(common));
+                print_passed_over(context.info());
                 if (*json) fmt::print("{}\n", to_json(devices, context.info()).dump(2));
                 else print_text(devices, context.info());
                 return 0;

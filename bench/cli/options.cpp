@@ -24,6 +24,10 @@ ContextOptions context_options(const CommonOptions& common) {
     return options;
 }
 
+void print_passed_over(const GlInfo& info) {
+    for (const std::string& p : info.passed_over) fmt::print(stderr, "passed over {}\n", p);
+}
+
 std::optional<std::filesystem::path> ImagesOption::folder(const std::filesystem::path& results_folder) const {
     if (option->count() == 0) return std::nullopt;
     return dir.empty() ? results_folder / "images" : std::filesystem::path(dir);

@@ -20,6 +20,7 @@
 #include "core/hash.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
+#include "gl/driver_threads.hpp"
 #include "report/python_script.hpp"
 #include "run/sweep_runner.hpp"
 #include "sweep/shard.hpp"
@@ -37,7 +38,7 @@ struct RunOptions {
     std::uint32_t seed = 1;
     ImagesOption images;
     bool resume = false, no_reference = false, no_chart = false, force = false, list = false, wait = false;
-    bool verbose = false, quiet = false, shader_clock = false;
+    bool verbose = false, quiet = false, shader_clock = false, require_hardware = false;
     std::string cache = "results/.cache";
 };
 
@@ -143,6 +144,13 @@ nlohmann::json timer_json(const TimerDecision& timer) {
     return {{"mode", to_string(timer.mode)}, {"agreement", timer.agreement}, {"reason", timer.reason}};
 }
 
+// How the context measured: without the debug bit, with the drivers' threads off.
+nlohmann::json measuring_json(const GlInfo& info, const std::vector<DriverSetting>& driver_threads) {
+    nlohmann::json threads = nlohmann::json::object();
+    for (const DriverSetting& d : driver_threads) threads[d.name] = {{"value", d.value}, {"before", d.before}};
+    return {{"debug_context", info.debug_context}, {"driver_threads", threads}};
+}
+
 nlohmann::json anchor_json(const AnchorSummary& a) {
     return {{"hash", a.hash}, {"median_ns", a.median_ns}, {"ci_low_ns", a.ci.low}, {"ci_high_ns", a.ci.high}};
 }
@@ -170,7 +178,7 @@ constexpr const char* findings_legend =
 
 // What a reader must know before trusting the numbers: cases that ran out of
 // time, a machine that was busy or changed speed, and the clock that measured.
-void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer) {
+void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer, const CalibrationFacts& calibration) {
     std::size_t measured = 0, timed_out = 0;
     for (const CaseResult& c : results.cases)
         if (!c.reused) ++measured, timed_out += c.stop_reason == StopReason::timed_out;
@@ -189,6 +197,7 @@ void print_warnings(const RunResults& results, const RunOptions& o, const TimerD
         fmt::print("warning: the machine was busy: load average {:.2f} at the start, {:.2f} at the end, on {} CPUs; CPU clock {} at the start, {} at the end\n",
                    load("start"), load("end"), cpus, mhz("start"), mhz("end"));
     if (measured > 0 && !timer.reason.empty()) fmt::print("clock: {} ({})\n", to_string(timer.mode), timer.reason);
+    for (const std::string& line : calibration_warnings(calibration)) fmt::print("warning: {}\n", line);
 }
 
 void print_findings(const RunResults& results) {
@@ -206,7 +215,7 @@ void print_end(const RunResults& results, const RunOptions& o, const SweepRunner
     fmt::print("Findings, one line per family (the report has the details):\n");
     print_findings(results);
     fmt::print("{}\n", findings_legend);
-    print_warnings(results, o, runner.timer());
+    print_warnings(results, o, runner.timer(), runner.calibration());
     const auto reused = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.reused; });
     if (reused > 0)
         fmt::print("{} of {} reused (unchanged inputs, from the results cache or --resume; --force measures them again)\n", reused,
@@ -233,12 +242,17 @@ int run(const CommonOptions& common, RunOptions o) {
     const SweepOptions sweep_opts = sweep_options(o, shard.shard);
     ContextOptions context_opts = context_options(common);
     context_opts.synchronous_debug_output = false;
+    context_opts.debug_context = false;
     const DataPaths paths = data_paths(common.data_root);
     const Catalogue catalogue = load_catalogue(common);
     check_family(catalogue, o.family);
     const auto baselines = baseline_choices(catalogue, o.baselines);
     if (o.list) return list_cases(catalogue, sweep_opts, shard);
+    const std::vector<DriverSetting> driver_threads = turn_off_driver_threads();
     GlContext context(context_opts);
+    print_passed_over(context.info());
+    if (o.require_hardware)
+        if (const std::string refusal = hardware_refusal(context.info()); !refusal.empty()) throw DeviceError(refusal);
     if (const std::string warning = software_renderer_warning(context.info()); !warning.empty()) fmt::print(stderr, "{}\n", warning);
     const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
     for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
@@ -261,6 +275,7 @@ int run(const CommonOptions& common, RunOptions o) {
     for (const auto& s : sweep.skipped) skipped.push_back({{"id", s.id}, {"reason", s.reason}});
     results.context["skipped"] = skipped;
     results.context["scene_files"] = scene_file_hashes(catalogue, sweep);
+    results.context["measuring"] = measuring_json(context.info(), driver_threads);
 
     RunSettings settings;
     settings.sampling.stopping = {.max_noise = o.max_noise, .min_samples = o.min_samples, .timeout_s = o.timeout_s};
@@ -297,6 +312,7 @@ int run(const CommonOptions& common, RunOptions o) {
     const RunAccounting& a = runner.accounting();
     results.context["timer"] = timer_json(runner.timer());
     results.context["anchor"] = anchor_json(runner.anchor());
+    results.context["calibration"] = to_json(runner.calibration());
     const SelfTest aa = self_test(results.cases);
     results.context["self_test"] = self_test_json(aa);
     results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
@@ -357,6 +373,8 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
     sub->add_flag("--shader-clock", o->shader_clock,
                   "also clock the lighting code (GL_ARB_shader_clock) in an instrumented build of each program, and validate it");
+    sub->add_flag("--require-hardware", o->require_hardware,
+                  "exit 1 unless a hardware GPU gives the context, naming every EGL device tried and why it was not taken");
     sub->add_flag("--no-chart", o->no_chart, "do not draw the charts and report.html at the end");
     sub->add_flag("--list", o->list, "print the ids of the cases the sweep (or --shard) would measure, and exit; no GL context");
     add_images_option(sub, o->images, "each case's PNG, EXR and heatmap against the reference", "OUT");

@@ -240,6 +240,7 @@ std::uint64_t dedicated_gpu_bytes() {
 class WalkFailures {
 public:
     void add(const std::string& where, const std::exception& e) {
+        each_.push_back(fmt::format("{}: {}", where, e.what()));
         if (first_.empty()) {
             first_ = fmt::format("{}: {}", where, e.what());
             input_error_ = dynamic_cast<const InputError*>(&e) != nullptr;
@@ -252,8 +253,10 @@ public:
         if (input_error_) throw InputError(message);
         throw DeviceError(message);
     }
+    const std::vector<std::string>& each() const { return each_; }
 
 private:
+    std::vector<std::string> each_;
     std::string first_, others_;
     bool input_error_ = false;
 };
@@ -293,7 +296,7 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
         const auto device = devices[static_cast<std::size_t>(i)];
         try {
             impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr));
-            impl_->create_context(options.debug_output);
+            impl_->create_context(options.debug_context);
             info_.platform = "device";
             info_.device_index = i;
             info_.device_name = device_name(device);
@@ -308,7 +311,7 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     if (impl_->context == EGL_NO_CONTEXT) {
         try {
             impl_->open(eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr));
-            impl_->create_context(options.debug_output);
+            impl_->create_context(options.debug_context);
         } catch (const std::exception& e) {
             impl_->release();
             failures.add("the surfaceless platform", e);
@@ -319,6 +322,8 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     }
     if (options.debug_output) impl_->enable_debug_output(options.synchronous_debug_output);
     read_info();
+    info_.debug_context = options.debug_context;
+    info_.passed_over = failures.each();
     if (options.memory_budget_bytes) info_.limits.memory_budget_bytes = *options.memory_budget_bytes;
     throw_pending_errors("context creation");
 }
@@ -346,6 +351,15 @@ std::string software_renderer_warning(const GlInfo& info) {
         "If this machine has a GPU, its EGL driver was not found (is its EGL vendor library installed, "
         "e.g. /usr/share/glvnd/egl_vendor.d/10_nvidia.json?); `litbench info` lists the devices",
         info.renderer, info.platform, info.device_name);
+}
+
+std::string hardware_refusal(const GlInfo& info) {
+    if (!is_software_renderer(info.device_extensions, info.renderer)) return {};
+    std::string passed;
+    for (const std::string& p : info.passed_over) passed += "; passed over " + p;
+    return fmt::format("--require-hardware: no hardware GPU gave an OpenGL 4.3 context: took {} '{}' ({}), a software renderer{}",
+                       info.platform, info.device_name, info.renderer,
+                       passed.empty() ? "; no other EGL device was tried (`litbench info` lists them)" : passed);
 }
 
 std::uint64_t default_memory_budget(std::uint64_t dedicated_gpu_bytes) {

@@ -59,6 +59,10 @@ struct GlInfo {
     bool has_extension_arb_get_program_binary = false;
     bool has_extension_arb_pipeline_statistics_query = false;  // or GL 4.6, which has it in core
     bool has_extension_arb_shader_clock = false;
+    bool debug_context = false;  // made with EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR
+    // Each place the default walk tried before the one it took, and why it
+    // gave no context ("device 0 (/dev/dri/renderD128): eglInitialize failed ...").
+    std::vector<std::string> passed_over;
 };
 
 struct ContextOptions {
@@ -67,6 +71,10 @@ struct ContextOptions {
     // renderer.
     std::string device;
     bool debug_output = true;
+    // A debug context (EGL_CONTEXT_OPENGL_DEBUG_BIT_KHR) may take a driver's
+    // slower, validating path; run measures in a context without it, where
+    // debug output is whatever the driver still reports.
+    bool debug_context = true;
     bool synchronous_debug_output = true;  // run turns it off: see enable_debug_output
     // Listing devices: the display is terminated with the context where this
     // context initialised it, so that probing every card leaves nothing behind.
@@ -87,6 +95,9 @@ std::vector<int> device_try_order(const std::vector<bool>& software);
 bool is_software_renderer(std::string_view device_extensions, std::string_view renderer);
 // The loud warning for a run measuring on a software renderer; empty otherwise.
 std::string software_renderer_warning(const GlInfo& info);
+// For --require-hardware: why this context is not a hardware GPU's, naming
+// the device taken and every one passed over with its reason; empty on hardware.
+std::string hardware_refusal(const GlInfo& info);
 
 class GlContext {
 public:
