@@ -159,6 +159,8 @@ TEST(SimulatedDevice, TheWorkLadderIsKeptAsCalibrationFacts) {
     EXPECT_EQ(j["groups"]["g"]["submission_bound"], true);
     EXPECT_EQ(j["groups"]["g"]["members"][0]["steps"].size(), 7u);
     EXPECT_TRUE(j["device"].is_null()) << "no device calibration was given";
+    EXPECT_EQ(j["timing_target"], "RGBA32F");
+    EXPECT_EQ(j["scored_target"], "RGBA32F");
     EXPECT_EQ(groups_where(facts, [](const GroupPlan& g) { return g.submission_bound; }), std::vector<std::string>{"g"});
     const std::vector<std::string> warnings = calibration_warnings(facts);
     ASSERT_EQ(warnings.size(), 2u) << "submission-bound, and so not scaling with its pixels";

@@ -74,3 +74,20 @@ TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
     ASSERT_EQ(once.pixels.size(), thrice.pixels.size());
     EXPECT_EQ(once.pixels, thrice.pixels);
 }
+
+// Issue 28, risk 10: a GPU times into RGBA8, so that 128-bit pixels do not
+// set a cheap shader's time; the frame scored against the reference is
+// drawn into RGBA32F, the same as a renderer that never left it.
+TEST(TimerCalibration, AFrameTimedIntoRgba8IsScoredInRgba32f) {
+    const PreparedCase prepared = prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
+                                               {.scene = "perfragment", .width = 160, .height = 120});
+    CaseRenderer floats(litbench::testing::context(), prepared);
+    floats.draw_batch(1);
+    const Image reference = floats.read();
+    CaseRenderer timed(litbench::testing::context(), prepared, nullptr, allocate_buffers(prepared, ColourFormat::rgba8));
+    timed.draw_batch(2);
+    EXPECT_NE(timed.read().pixels, reference.pixels) << "RGBA8 holds 8 bits a channel";
+    timed.set_target(std::make_shared<const RenderTarget>(160, 120));
+    timed.draw_batch(1);
+    EXPECT_EQ(timed.read().pixels, reference.pixels);
+}

@@ -1,5 +1,7 @@
 #include "draw/render_case.hpp"
 
+#include <cassert>
+
 #include <fmt/core.h>
 
 #include "core/error.hpp"
@@ -53,8 +55,8 @@ PreparedCase prepare_case(const VariantSpec& variant, const SceneSpec& scene, co
     return p;
 }
 
-CaseBuffers allocate_buffers(const PreparedCase& prepared) {
-    return {.target = std::make_shared<const RenderTarget>(prepared.request.width, prepared.request.height),
+CaseBuffers allocate_buffers(const PreparedCase& prepared, ColourFormat format) {
+    return {.target = std::make_shared<const RenderTarget>(prepared.request.width, prepared.request.height, 1, format),
             .meshes = upload_meshes(prepared.scene)};
 }
 
@@ -64,6 +66,11 @@ CaseRenderer::CaseRenderer(GlContext& context, const PreparedCase& prepared, Pro
     auto program = programs ? programs->get(prepared.sources) : std::make_shared<const ShaderProgram>(prepared.sources);
     renderer_ = std::make_unique<SceneRenderer>(prepared.scene, *prepared.variant, std::move(program), context.info().limits,
                                                 buffers_.meshes);
+}
+
+void CaseRenderer::set_target(std::shared_ptr<const RenderTarget> target) {
+    assert(target->width() == prepared_->request.width && target->height() == prepared_->request.height);
+    buffers_.target = std::move(target);
 }
 
 void CaseRenderer::draw_batch(int frames) const {

@@ -53,7 +53,7 @@ struct CaseBuffers {
     std::shared_ptr<const SceneMeshes> meshes;
 };
 
-CaseBuffers allocate_buffers(const PreparedCase& prepared);
+CaseBuffers allocate_buffers(const PreparedCase& prepared, ColourFormat format = ColourFormat::rgba32f);
 
 class CaseRenderer {
 public:
@@ -73,6 +73,9 @@ public:
     void set_draws_per_frame(int draws) { renderer_->set_draws_per_frame(draws); }
     int draws_per_frame() const { return renderer_->draws_per_frame(); }
     const PreparedCase& prepared() const { return *prepared_; }
+    // Draws into `target` from now on (of the case's size): a run on a GPU
+    // times into RGBA8 and scores a frame drawn into RGBA32F.
+    void set_target(std::shared_ptr<const RenderTarget> target);
     std::size_t dropped_lights() const { return renderer_->dropped_lights(); }
     // The target's colour: this renderer's last frame unless another one
     // sharing the target drew since. Also turns pending GL errors into a DeviceError.

@@ -46,7 +46,8 @@ VisitClocks visit_clocks(std::string group, int visit, const GpuReading& before,
 
 nlohmann::json to_json(const CalibrationFacts& facts) {
     nlohmann::json out = {{"device", nullptr}, {"anchor", work_json(facts.anchor)}, {"groups", nlohmann::json::object()},
-                          {"sensor", facts.sensor}, {"visits", visits_json(facts.visits)}};
+                          {"sensor", facts.sensor}, {"visits", visits_json(facts.visits)},
+                          {"timing_target", to_string(facts.timing_target)}, {"scored_target", to_string(ColourFormat::rgba32f)}};
     if (facts.device)
         out["device"] = {{"iterations", facts.device->iterations},
                          {"frame_ns", facts.device->frame_ns},

@@ -13,6 +13,7 @@
 #include "measure/case_work.hpp"
 #include "measure/gpu_sensors.hpp"
 #include "measure/timer_calibration.hpp"
+#include "target/render_target.hpp"
 
 namespace litbench {
 
@@ -32,6 +33,9 @@ struct CalibrationFacts {
     CaseWork anchor;
     std::map<std::string, GroupPlan> groups;  // by group id, decided on each group's first visit
     std::string sensor;                       // where the GPU's clocks came from; empty: nowhere
+    // What the measured frames draw into (RGBA8 on a GPU: render_target.hpp);
+    // the scored frame is always RGBA32F.
+    ColourFormat timing_target = ColourFormat::rgba32f;
     std::vector<VisitClocks> visits;
 };
 

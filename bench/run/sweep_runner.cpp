@@ -195,6 +195,7 @@ void SweepRunner::decide_timer(int width, int height) {
         allocate(anchor, *anchor_, program_cache().get());
         GlCaseProbe probe(*anchor);
         facts_.anchor = raise_work_until_it_scales(probe, timer_.mode, work_);
+        facts_.timing_target = ColourFormat::rgba8;
         sensor_ = open_gpu_sensor(info.vendor, info.renderer);
         if (sensor_) facts_.sensor = sensor_->source();
     }
@@ -278,7 +279,7 @@ void SweepRunner::visit(Group& group) {
     // the same place relative to the others in every visit (the same sequence
     // of allocations would give the same layout each time).
     group.padding.assign(1, std::string(layout_random_() % max_padding_bytes, '\1'));
-    group.buffers = allocate_buffers(*group.members[group.baseline].prepared);
+    group.buffers = allocate_buffers(*group.members[group.baseline].prepared, facts_.timing_target);
     std::vector<std::size_t> order(group.members.size());
     std::iota(order.begin(), order.end(), 0);
     std::shuffle(order.begin(), order.end(), layout_random_);
@@ -411,7 +412,13 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
         out.push_back(std::move(r));
     }
     // Each member's counting frame, outside the measured batches, is also the
-    // frame its image is read from: the members share one target.
+    // frame its image is read from: the members share one target, RGBA32F
+    // whatever the measured frames drew into.
+    if (facts_.timing_target != ColourFormat::rgba32f) {
+        const RenderCase& size = group.members[group.baseline].prepared->request;
+        const auto scored_target = std::make_shared<const RenderTarget>(size.width, size.height);
+        for (GroupMember& m : group.members) m.renderer->set_target(scored_target);
+    }
     const bool scored = settings_.reference || !settings_.images.empty();
     std::vector<Image> frames;
     for (std::size_t i = 0; i < out.size(); ++i) {

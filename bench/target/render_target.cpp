@@ -8,7 +8,7 @@
 
 namespace litbench {
 
-RenderTarget::RenderTarget(int width, int height, int colour_attachments)
+RenderTarget::RenderTarget(int width, int height, int colour_attachments, ColourFormat format)
     : width_(width),
       height_(height),
       depth_(generate<GlRenderbuffer>(glGenRenderbuffers)),
@@ -22,7 +22,7 @@ RenderTarget::RenderTarget(int width, int height, int colour_attachments)
     for (int i = 0; i < colour_attachments; ++i) {
         colours_.push_back(generate<GlTexture>(glGenTextures));
         glBindTexture(GL_TEXTURE_2D, colours_.back().id());
-        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA32F, width, height);
+        glTexStorage2D(GL_TEXTURE_2D, 1, format == ColourFormat::rgba8 ? GL_RGBA8 : GL_RGBA32F, width, height);
         const GLenum attachment = GL_COLOR_ATTACHMENT0 + static_cast<GLenum>(i);
         glFramebufferTexture2D(GL_FRAMEBUFFER, attachment, GL_TEXTURE_2D, colours_.back().id(), 0);
         draw_buffers.push_back(attachment);
@@ -33,7 +33,7 @@ RenderTarget::RenderTarget(int width, int height, int colour_attachments)
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw DeviceError(fmt::format("RGBA32F framebuffer {}x{} incomplete (status 0x{:x})", width, height, status));
+        throw DeviceError(fmt::format("{} framebuffer {}x{} incomplete (status 0x{:x})", to_string(format), width, height, status));
 }
 
 void RenderTarget::bind() const {
