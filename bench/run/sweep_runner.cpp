@@ -3,28 +3,23 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <fstream>
-#include <future>
 #include <map>
 #include <memory>
 #include <numeric>
 #include <random>
 
-#include <fmt/chrono.h>
 #include <fmt/core.h>
 
-#include "compare/evidence.hpp"
 #include "core/build_info.hpp"
-#include "core/file_stem.hpp"
 #include "core/hash.hpp"
-#include "core/parallel.hpp"
 #include "draw/render_case.hpp"
 #include "measure/cpu_clock.hpp"
 #include "measure/gl_case_probe.hpp"
 #include "measure/statistics.hpp"
 #include "measure/timer_calibration.hpp"
 #include "reference/reference_cache.hpp"
+#include "run/sweep_group.hpp"
 
 namespace litbench {
 namespace {
@@ -35,90 +30,17 @@ double seconds_since(steady::time_point start) { return std::chrono::duration<do
 
 constexpr std::uint32_t max_padding_bytes = 1 << 20;
 
-// Converged only when every visit converged; otherwise why the first that did not stopped.
-StopReason combined(const std::vector<StopDecision>& visits) {
-    for (const StopDecision& d : visits)
-        if (d.reason != StopReason::converged) return d.reason;
-    return StopReason::converged;
-}
-
-std::string now_iso8601() {
-    const std::time_t t = std::time(nullptr);
-    return fmt::format("{:%Y-%m-%dT%H:%M:%SZ}", fmt::gmtime(t));
-}
-
-std::string source_hash(const ProgramSources& sources) {
-    return fmt::format("{:016x}", fnv1a_64(sources.vertex.text + '\x1f' + sources.fragment.text));
-}
-
 // "family/v@scene/axes" -> "family/v~aa@scene/axes": the copy is a case of its own.
 std::string copy_id(const std::string& id) {
     const auto at = id.find('@');
     return id.substr(0, at) + "~aa" + (at == std::string::npos ? "" : id.substr(at));
 }
 
-Estimate clustered(const std::vector<double>& values, const std::vector<int>& visits) {
-    return clustered_median(split_by_cluster(values, visits));
-}
-
-// Times per frame of `draws` scene draws, as times per scene draw.
-MemberSamples per_scene_draw(MemberSamples m, int draws) {
-    for (double& x : m.ns_per_frame) x /= draws;
-    return m;
-}
-
-void fill_statistics(CaseResult& r, const MemberSamples& m) {
-    const Summary s = summarize(m.ns_per_frame);
-    const Estimate median = clustered(m.ns_per_frame, m.visit_of);
-    r.samples_ns = m.ns_per_frame;
-    r.sample_visits = m.visit_of;
-    r.noise_history = m.noise_history;
-    r.median_ns = s.median, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = median.ci.low, r.ci_high_ns = median.ci.high;
-    r.noise = relative_half_width(median.ci, median.value);
-    r.outliers = mad_outliers(m.ns_per_frame).size();
-    r.drift = m.ns_per_frame.size() >= 2 ? drift(m.ns_per_frame) : 0;
-    r.frames_per_sample = m.frames_per_sample;
-    r.warmup_batches = m.warmup_batches;
-    r.measuring_s = m.measuring_s;
-    r.warmup_s = m.warmup_s;
-}
-
-void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* baseline, const MemberSamples& anchor) {
-    const BlockRatios to_anchor = block_ratios(m, anchor);
-    r.anchor_blocks = to_anchor.ratios;
-    r.block_visits = to_anchor.visit_of;
-    if (!to_anchor.ratios.empty()) {
-        const Estimate a = clustered(to_anchor.ratios, to_anchor.visit_of);
-        r.anchor_ratio = a.value, r.anchor_low = a.ci.low, r.anchor_high = a.ci.high;
-    }
-    if (!baseline) return;
-    r.ratio_blocks = block_ratios(m, *baseline).ratios;
-    if (r.ratio_blocks.empty()) return;
-    const Estimate e = clustered(r.ratio_blocks, r.block_visits);
-    r.ratio = e.value, r.ratio_low = e.ci.low, r.ratio_high = e.ci.high;
-    r.ratio_noise = relative_half_width(e.ci, e.value);
-}
-
 }  // namespace
 
-struct GroupMember {
-    SweepCase sweep_case;  // a copy: the A/A copy is in no sweep
-    std::unique_ptr<PreparedCase> prepared;
-    std::unique_ptr<CaseRenderer> renderer;  // this visit's
-    std::string key;
-    double compile_s = 0;
-    bool aa_copy = false;
-};
-
-struct SweepRunner::Group {
-    std::string id;
-    std::vector<GroupMember> members;
-    std::size_t baseline = 0;
-    GroupPlan plan;  // its clock and draws per frame, decided on its first visit
-    CaseBuffers buffers;                   // this visit's, shared by every member
-    std::vector<std::string> padding;      // this visit's, between its allocations
-    std::unique_ptr<GroupSampler> sampler;
-};
+std::string source_hash(const ProgramSources& sources) {
+    return fmt::format("{:016x}", fnv1a_64(sources.vertex.text + '\x1f' + sources.fragment.text));
+}
 
 SweepRunner::SweepRunner(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, RunSettings settings)
     : context_(&context),
@@ -227,7 +149,7 @@ std::vector<CaseProbe*> pointers(std::vector<GlCaseProbe>& probes) {
 // time does not scale with their work get more of it (the same for all, so
 // the ratios stay comparable). A software renderer's group stays on the wall
 // clock, as the device does, without checks.
-void SweepRunner::decide_group_clock(Group& group) {
+void SweepRunner::plan_group_measurement(Group& group) {
     group.plan = {.clock = timer_};
     if (!facts_.device) return;
     std::vector<GlCaseProbe> probes = probes_of(group.members, *pass_anchor_);
@@ -255,6 +177,10 @@ void SweepRunner::record_visit_clocks(const Group& group, const GpuReading& befo
     facts_.visits.push_back(visit_clocks(group.id, visit, before, sensor_->read(), frames));
 }
 
+// A renderer made, with its first-use costs paid. Returns its seconds. (On
+// llvmpipe, the first full frame after draw_first is no slower than the
+// next, as after a full first frame: over 108 cases, first/second frame
+// median 0.98 against 1.01, 90th percentile 1.24 against 1.41.)
 double SweepRunner::allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
                              CaseBuffers buffers) {
     const auto start = steady::now();
@@ -292,7 +218,7 @@ void SweepRunner::visit(Group& group) {
     wait_for_images();
     if (first) {
         const auto check_start = steady::now();
-        decide_group_clock(group);
+        plan_group_measurement(group);
         accounting_.timer_check_s += seconds_since(check_start);
     } else {
         keep_group_busy(group);
@@ -310,132 +236,6 @@ void SweepRunner::visit(Group& group) {
         if (anchor.visit_of[i] == group.sampler->visits_done() - 1)
             visit_samples.push_back(anchor.ns_per_frame[i] / facts_.anchor.draws_per_frame);
     if (!visit_samples.empty()) anchor_samples_.push_back(std::move(visit_samples));
-}
-
-// Each member's frame scored against the float64 reference on every core,
-// and kept when its images are to be written. An A/A copy's images would be
-// its baseline's, byte for byte: it writes none.
-std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& group, std::vector<CaseResult>& out,
-                                                               std::vector<Image> frames) {
-    const auto start = steady::now();
-    std::vector<CaseImages> images;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        const GroupMember& m = group.members[i];
-        images.push_back({.id = out[i].id, .image = std::move(frames[i])});
-        if (settings_.reference) images.back().reference = &references_->reference(*m.prepared);
-    }
-    run_in_parallel(images.size(), [&](std::size_t i) {
-        if (!images[i].reference) return;
-        const ReferenceError e = reference_error(images[i].image, *images[i].reference);
-        CaseResult& r = out[i];
-        r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
-    });
-    accounting_.reference_s += seconds_since(start);
-    std::vector<CaseImages> to_write;
-    if (!settings_.images.empty())
-        for (std::size_t i = 0; i < images.size(); ++i)
-            if (!group.members[i].aa_copy) to_write.push_back(std::move(images[i]));
-    return to_write;
-}
-
-// The next visit's allocations and compiles keep one core busy (llvmpipe
-// compiles on the calling thread), so the images are written meanwhile, and
-// waited for before anything is timed again.
-void SweepRunner::start_writing(std::vector<CaseImages> cases) {
-    wait_for_images();
-    if (cases.empty()) return;
-    images_in_flight_ = std::async(std::launch::async, [folder = settings_.images, cases = std::move(cases)] {
-        // The reference is double; the heatmap compares in float, which is
-        // far finer than the 8-bit colour map can show.
-        run_in_parallel(cases.size() * 2, [&](std::size_t i) {
-            const CaseImages& c = cases[i / 2];
-            const std::string stem = case_file_stem(c.id);
-            if (i % 2 == 0) write_case_images(folder, stem, c.image);
-            if (i % 2 == 1 && c.reference) write_difference_heatmap(folder, stem, "reference", c.image, to_image(*c.reference));
-        });
-    });
-}
-
-void SweepRunner::wait_for_images() {
-    if (!images_in_flight_.valid()) return;
-    const auto start = steady::now();
-    images_in_flight_.get();  // a failed write throws here
-    accounting_.images_s += seconds_since(start);
-}
-
-std::vector<CaseResult> SweepRunner::finish(Group& group) {
-    const GroupSamples& samples = group.sampler->samples();
-    for (const MemberSamples& s : samples.members) {
-        accounting_.warmup_s += s.warmup_s;
-        accounting_.measured_s += s.measuring_s;
-    }
-    const std::string& baseline = group.members[group.baseline].sweep_case.id;
-    const StopReason stop = combined(samples.visit_decisions);
-    const double max_noise = settings_.sampling.stopping.max_noise;
-    std::vector<CaseResult> out;
-    for (std::size_t i = 0; i < group.members.size(); ++i) {
-        const GroupMember& m = group.members[i];
-        CaseResult r;
-        r.id = m.sweep_case.id;
-        r.variant = m.sweep_case.variant->id + (m.aa_copy ? "~aa" : "");
-        r.family = m.sweep_case.variant->family;
-        r.scene = m.prepared->request.scene;
-        r.group = group.id;
-        r.baseline = baseline;
-        r.axes = m.sweep_case.axes;
-        r.width = m.prepared->request.width;
-        r.height = m.prepared->request.height;
-        r.clock = group.plan.clock.mode;
-        r.draws_per_frame = group.plan.draws_per_frame;
-        r.compile_s = m.compile_s;
-        r.measured_at = now_iso8601();
-        r.visits = group.sampler->visits_done();
-        r.source_hash = source_hash(m.prepared->sources);
-        r.aa_copy = m.aa_copy;
-        r.stop_reason = stop;
-        const MemberSamples member = per_scene_draw(samples.members[i], group.plan.draws_per_frame);
-        fill_statistics(r, member);
-        const bool is_baseline = i == group.baseline;
-        const MemberSamples baseline_member = per_scene_draw(samples.members[group.baseline], group.plan.draws_per_frame);
-        fill_ratios(r, member, is_baseline ? nullptr : &baseline_member, per_scene_draw(samples.members.back(), facts_.anchor.draws_per_frame));
-        // The statistic that steered sampling is the one held to --max-noise.
-        r.noisy = (is_baseline || group.members.size() == 1 ? r.noise : r.ratio_noise) > max_noise;
-
-        const CpuTiming cpu = cpu_clock_->measure(r.id, *m.renderer);
-        accounting_.measured_s += cpu.elapsed_s;
-        r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
-        r.cpu_iterations = cpu.iterations;
-        // Submission is per frame; the median is per scene draw.
-        r.cpu_bound = group.plan.submission_bound ||
-                      is_cpu_bound(group.plan.clock.mode, r.submit_ns, r.median_ns * group.plan.draws_per_frame);
-
-        out.push_back(std::move(r));
-    }
-    // Each member's counting frame, outside the measured batches, is also the
-    // frame its image is read from: the members share one target, RGBA32F
-    // whatever the measured frames drew into.
-    if (facts_.timing_target != ColourFormat::rgba32f) {
-        const RenderCase& size = group.members[group.baseline].prepared->request;
-        const auto scored_target = std::make_shared<const RenderTarget>(size.width, size.height);
-        for (GroupMember& m : group.members) m.renderer->set_target(scored_target);
-    }
-    const bool scored = settings_.reference || !settings_.images.empty();
-    std::vector<Image> frames;
-    for (std::size_t i = 0; i < out.size(); ++i) {
-        CaseRenderer& renderer = *group.members[i].renderer;
-        counters_->count(renderer, references_->gbuffer(*group.members[i].prepared), out[i], accounting_.counting);
-        if (!scored) continue;
-        const auto read_start = steady::now();
-        frames.push_back(renderer.read());
-        accounting_.reference_s += seconds_since(read_start);
-    }
-    std::vector<CaseImages> images;
-    if (scored) images = score_images(group, out, std::move(frames));
-    start_writing(std::move(images));
-    mark_pareto_front(out);
-    if (cache_)
-        for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);
-    return out;
 }
 
 // Phase 1: a group's members prepared (GLSL assembled, scene built), keyed
@@ -559,17 +359,6 @@ AnchorSummary SweepRunner::anchor() const {
     const Estimate e = clustered_median(anchor_samples_);
     a.median_ns = e.value, a.ci = e.ci;
     return a;
-}
-
-void mark_pareto_front(std::vector<CaseResult>& cases) {
-    for (CaseResult& a : cases) {
-        a.pareto = true;
-        for (const CaseResult& b : cases) {
-            const bool no_worse = b.median_ns <= a.median_ns && b.ref_max_abs <= a.ref_max_abs;
-            const bool better = b.median_ns < a.median_ns || b.ref_max_abs < a.ref_max_abs;
-            if (&a != &b && no_worse && better) a.pareto = false;
-        }
-    }
 }
 
 }  // namespace litbench

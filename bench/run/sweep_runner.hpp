@@ -98,7 +98,7 @@ private:
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
     void decide_timer(int width, int height);
-    void decide_group_clock(Group& group);
+    void plan_group_measurement(Group& group);
     void keep_group_busy(Group& group);
     void record_visit_clocks(const Group& group, const GpuReading& before);
     double allocate(std::unique_ptr<CaseRenderer>& renderer, const PreparedCase& prepared, ProgramCache* programs,
