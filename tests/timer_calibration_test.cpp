@@ -18,6 +18,11 @@ std::vector<TimerTrial> trials(TimerMode mode, double gpu_ns, double wall_ns) {
     return {{mode, gpu_ns, wall_ns}, {mode, gpu_ns * 1.01, wall_ns}, {mode, gpu_ns * 0.99, wall_ns}};
 }
 
+PreparedCase small_perfragment_case() {
+    return prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
+                        {.scene = "perfragment", .width = 160, .height = 120});
+}
+
 // A discrete GPU: the plain timer agrees on the calibration pass.
 TimerDecision validated_device() { return decide_timer_mode(trials(TimerMode::plain, 9.5e6, 10e6)); }
 
@@ -63,8 +68,7 @@ TEST(TimerCalibration, ACaseWhoseSubmissionIsMostOfItsFrameIsCpuBound) {
 // Several draws per frame repeat each mesh on the same depth: the GPU does
 // more work and the picture does not change by one bit.
 TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
-    const PreparedCase prepared = prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
-                                               {.scene = "perfragment", .width = 160, .height = 120});
+    const PreparedCase prepared = small_perfragment_case();
     CaseRenderer renderer(litbench::testing::context(), prepared);
     renderer.draw_batch(1);
     const Image once = renderer.read();
@@ -79,8 +83,7 @@ TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
 // set a cheap shader's time; the frame scored against the reference is
 // drawn into RGBA32F, the same as a renderer that never left it.
 TEST(TimerCalibration, AFrameTimedIntoRgba8IsScoredInRgba32f) {
-    const PreparedCase prepared = prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
-                                               {.scene = "perfragment", .width = 160, .height = 120});
+    const PreparedCase prepared = small_perfragment_case();
     CaseRenderer floats(litbench::testing::context(), prepared);
     floats.draw_batch(1);
     const Image reference = floats.read();
