@@ -18,6 +18,11 @@ std::vector<TimerTrial> trials(TimerMode mode, double gpu_ns, double wall_ns) {
     return {{mode, gpu_ns, wall_ns}, {mode, gpu_ns * 1.01, wall_ns}, {mode, gpu_ns * 0.99, wall_ns}};
 }
 
+PreparedCase small_perfragment_case() {
+    return prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
+                        {.scene = "perfragment", .width = 160, .height = 120});
+}
+
 // A discrete GPU: the plain timer agrees on the calibration pass.
 TimerDecision validated_device() { return decide_timer_mode(trials(TimerMode::plain, 9.5e6, 10e6)); }
 
@@ -51,24 +56,19 @@ TEST(TimerCalibration, ABrokenTimerIsNeverTrusted) {
 }
 
 // Under a GPU timer that counts the GPU's wait for commands, a case whose
-// submission is most of its frame would report the CPU's cost as shader
-// cost: it gets several draws per frame instead.
-TEST(TimerCalibration, ACpuBoundCaseIsMadeGpuBound) {
+// submission is most of its frame reports the CPU's cost as shader cost
+// (the work raised to escape it: simulated_device_test.cpp).
+TEST(TimerCalibration, ACaseWhoseSubmissionIsMostOfItsFrameIsCpuBound) {
     EXPECT_TRUE(is_cpu_bound(TimerMode::plain, 0.9e6, 1e6));
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.9e6, 1e6), 2);
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 3e6, 1e6), 6);
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 1e9, 1e6), 16);  // capped
-    EXPECT_EQ(draws_per_frame_for(TimerMode::plain, 0.1e6, 1e6), 1);
-    // The wall clock holds submission either way: nothing to correct.
+    EXPECT_FALSE(is_cpu_bound(TimerMode::plain, 0.1e6, 1e6));
+    // The wall clock holds submission either way: this test cannot tell.
     EXPECT_FALSE(is_cpu_bound(TimerMode::wall, 0.9e6, 1e6));
-    EXPECT_EQ(draws_per_frame_for(TimerMode::wall, 0.9e6, 1e6), 1);
 }
 
 // Several draws per frame repeat each mesh on the same depth: the GPU does
 // more work and the picture does not change by one bit.
 TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
-    const PreparedCase prepared = prepare_case(litbench::testing::catalogue(), litbench::testing::data(), litbench::testing::context().info().limits,
-                                               {.scene = "perfragment", .width = 160, .height = 120});
+    const PreparedCase prepared = small_perfragment_case();
     CaseRenderer renderer(litbench::testing::context(), prepared);
     renderer.draw_batch(1);
     const Image once = renderer.read();
@@ -77,4 +77,20 @@ TEST(TimerCalibration, SeveralDrawsPerFrameLeaveTheImageUnchanged) {
     const Image thrice = renderer.read();
     ASSERT_EQ(once.pixels.size(), thrice.pixels.size());
     EXPECT_EQ(once.pixels, thrice.pixels);
+}
+
+// Issue 28, risk 10: a GPU times into RGBA8, so that 128-bit pixels do not
+// set a cheap shader's time; the frame scored against the reference is
+// drawn into RGBA32F, the same as a renderer that never left it.
+TEST(TimerCalibration, AFrameTimedIntoRgba8IsScoredInRgba32f) {
+    const PreparedCase prepared = small_perfragment_case();
+    CaseRenderer floats(litbench::testing::context(), prepared);
+    floats.draw_batch(1);
+    const Image reference = floats.read();
+    CaseRenderer timed(litbench::testing::context(), prepared, nullptr, allocate_buffers(prepared, ColourFormat::rgba8));
+    timed.draw_batch(2);
+    EXPECT_NE(timed.read().pixels, reference.pixels) << "RGBA8 holds 8 bits a channel";
+    timed.set_target(std::make_shared<const RenderTarget>(160, 120));
+    timed.draw_batch(1);
+    EXPECT_EQ(timed.read().pixels, reference.pixels);
 }
