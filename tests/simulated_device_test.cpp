@@ -19,7 +19,7 @@ namespace {
 // A discrete GPU whose plain timer agreed on the calibration pass.
 TimerDecision validated_device() { return {.mode = TimerMode::plain, .agreement = 0.98, .reason = "validated"}; }
 
-GroupPlan plan(SimulatedDevice& device, std::vector<SimulatedCase>& members, SimulatedCase& anchor,
+GroupPlan plan(std::vector<SimulatedCase>& members, SimulatedCase& anchor,
                const TimerDecision& timer = validated_device()) {
     std::vector<CaseProbe*> probes;
     for (SimulatedCase& c : members) probes.push_back(&c);
@@ -69,7 +69,7 @@ TEST(SimulatedDevice, ClockCheckTrialsOutlastGlFinishLatency) {
     SimulatedDevice device{.finish_latency_ns = 300e3};
     std::vector<SimulatedCase> members{{device, 5e3, 30e3}, {device, 5e3, 40e3}};
     SimulatedCase anchor(device, 5e3, 50e3);
-    const GroupPlan p = plan(device, members, anchor);
+    const GroupPlan p = plan(members, anchor);
     EXPECT_EQ(p.clock.mode, TimerMode::plain) << p.clock.reason;
     EXPECT_EQ(p.draws_per_frame, 1);
 }
@@ -80,7 +80,7 @@ TEST(SimulatedDevice, AGroupOnTheWallClockStillEscapesSubmission) {
     SimulatedDevice device;
     std::vector<SimulatedCase> members{{device, 100e3, 5e3}, {device, 100e3, 6e3}};
     SimulatedCase anchor(device, 5e3, 500e3);
-    const GroupPlan p = plan(device, members, anchor, {.mode = TimerMode::wall, .agreement = 1, .reason = "no timer"});
+    const GroupPlan p = plan(members, anchor, {.mode = TimerMode::wall, .agreement = 1, .reason = "no timer"});
     EXPECT_EQ(p.clock.mode, TimerMode::wall);
     EXPECT_EQ(p.draws_per_frame, 32);
     for (const SimulatedCase& c : members) EXPECT_EQ(c.draws_per_frame(), 32) << "one draws per frame for the whole group";
@@ -93,7 +93,7 @@ TEST(SimulatedDevice, TheGroupIsCheckedOnAClockThatHasBoosted) {
     SimulatedDevice device{.idle_speed = 0.5, .boost_after_ns = 100e6};
     std::vector<SimulatedCase> members{{device, 5e3, 200e3}, {device, 5e3, 250e3}};
     SimulatedCase anchor(device, 5e3, 300e3);
-    plan(device, members, anchor);
+    plan(members, anchor);
     EXPECT_TRUE(device.boosted());
     EXPECT_EQ(device.timed_trials_unboosted, 0);
 }
@@ -115,7 +115,7 @@ TEST(SimulatedDevice, AnAnchorTheTimerDoesNotCoverPutsTheGroupOnTheWallClock) {
     std::vector<SimulatedCase> members{{device, 5e3, 200e3}};
     SimulatedCase anchor(device, 5e3, 200e3);
     anchor.timer_covers = 0.5;
-    const GroupPlan p = plan(device, members, anchor);
+    const GroupPlan p = plan(members, anchor);
     EXPECT_EQ(p.clock.mode, TimerMode::wall) << p.clock.reason;
 }
 
@@ -127,7 +127,7 @@ TEST(SimulatedDevice, ACheapAnchorIsRaisedLikeAnyCase) {
     const CaseWork work = raise_work_until_it_scales(anchor, TimerMode::plain, {});
     EXPECT_EQ(work.draws_per_frame, 16);
     std::vector<SimulatedCase> members{{device, 5e3, 200e3}};
-    plan(device, members, anchor);
+    plan(members, anchor);
     EXPECT_EQ(anchor.draws_per_frame(), 16);
     EXPECT_GE(anchor.gpu_share(), 0.9);
 }
@@ -149,7 +149,7 @@ TEST(SimulatedDevice, TheWorkLadderIsKeptAsCalibrationFacts) {
     std::vector<SimulatedCase> members{{device, 100e3, 5e3}, {device, 100e3, 0.1e3}};
     SimulatedCase anchor(device, 5e3, 500e3);
     CalibrationFacts facts;
-    facts.groups["g"] = plan(device, members, anchor);
+    facts.groups["g"] = plan(members, anchor);
     const GroupPlan& p = facts.groups["g"];
     ASSERT_EQ(p.members.size(), 2u);
     EXPECT_EQ(p.members[0].steps.size(), 7u);  // 1, 2, ..., 64: 64 doubled 32's time
@@ -175,10 +175,10 @@ TEST(SimulatedDevice, AGroupWhoseTimeIsNotItsPixelsIsNotShadingBound) {
     SimulatedDevice device;
     std::vector<SimulatedCase> pixels{{device, 5e3, 400e3}}, vertices{{device, 5e3, 20e3, 400e3}};
     SimulatedCase anchor(device, 5e3, 400e3);
-    const GroupPlan shaded = plan(device, pixels, anchor);
+    const GroupPlan shaded = plan(pixels, anchor);
     EXPECT_TRUE(shaded.shading_bound);
     EXPECT_NEAR(shaded.members[0].pixel_scaling, 4, 0.2);
-    const GroupPlan vertex_bound = plan(device, vertices, anchor);
+    const GroupPlan vertex_bound = plan(vertices, anchor);
     EXPECT_FALSE(vertex_bound.shading_bound);
     EXPECT_LT(vertex_bound.members[0].pixel_scaling, 1.1);
 }
