@@ -25,6 +25,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(SQLite3 REQUIRED)
 # The static instruction mix compiles GLSL offline in-process (program/offline_compile.hpp).
 # glslang's CMake files name SPIRV-Tools' targets and Threads::Threads, so those come first;
 # they also import glslangValidator and spirv-remap, so glslang-tools is a main-job package.

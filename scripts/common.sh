@@ -11,7 +11,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 # a brand-new root filesystem.
 MAIN_PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev \
 libglfw3-dev libglm-dev libopenimageio-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
-libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools"
+libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools libsqlite3-dev"
 # What the tests need besides. The one browser test (report_test.cpp) skips
 # without chromium, so it is not here; .ci/run installs it and makes it count.
 TEST_PACKAGES="$MAIN_PACKAGES libgtest-dev openimageio-tools libbenchmark-tools python3-scipy xvfb xauth"

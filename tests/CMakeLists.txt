@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 file(GLOB LITBENCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(litbench_tests ${LITBENCH_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp
+add_executable(litbench_tests ${LITBENCH_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_support.cpp ${CMAKE_CURRENT_SOURCE_DIR}/synthetic_run.cpp
                ${CMAKE_CURRENT_SOURCE_DIR}/shipped_data.cpp ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
 target_include_directories(litbench_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(litbench_tests PRIVATE litbench_lib GTest::gtest GTest::gtest_main)

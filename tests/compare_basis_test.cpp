@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "results/compare_runs.hpp"
+#include "synthetic_run.hpp"
 
 using namespace litbench;
+namespace lt = litbench::testing;
 
 namespace {
 
@@ -157,4 +159,48 @@ TEST(CompareGate, ARealSlowdownStillFailsTheFamilyGate) {
     const GateRate rate = gate_rate(20, 40, 1.12);
     EXPECT_GE(rate.first_slower, 19) << "of 20 compares";
     EXPECT_GE(rate.family, 18) << "of 20 compares; case by case " << rate.case_by_case;
+}
+
+namespace {
+
+// A family baseline made `slower` times slower, its member's time unchanged:
+// the member's ratio to the baseline moves by 1 / slower.
+RunResults baseline_slowed(double slower, int index) {
+    return lt::synthetic_run({.index = index, .member_ratio = 0.8 / slower, .base_anchor = 2 * slower, .base_hash = slower == 1 ? "b" : "b2",
+                              .seed = static_cast<unsigned>(index)});
+}
+
+HistorySpreads quiet_history() {
+    return {.anchor = {{"f/base@s", 0.01}, {"f/member@s", 0.01}}, .time = {}, .machine_threshold = 0.03, .machine_runs = 8};
+}
+
+}  // namespace
+
+TEST(CompareBasis, TheHistorysSpreadReplacesTheFixedFloorSoASevenPercentSlowerBaselineIsSlower) {
+    const RunResults before = baseline_slowed(1, 1), after = baseline_slowed(1.07, 2);
+    const RunComparison fixed = compare_runs(before, after, {});
+    EXPECT_NE(find(fixed, "f/base@s").verdict, Verdict::slower);  // under the 10% floor
+    const RunComparison cmp = compare_runs(before, after, {.history = quiet_history()});
+    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::anchor);
+    EXPECT_EQ(find(cmp, "f/base@s").verdict, Verdict::slower);
+    EXPECT_EQ(find(cmp, "f/member@s").basis, Basis::anchor);  // its baseline changed: not on the ratio to it
+    EXPECT_EQ(find(cmp, "f/member@s").verdict, Verdict::same);
+    EXPECT_TRUE(cmp.machine_event.empty());
+    EXPECT_TRUE(gate_fails(cmp, Gate::family));
+}
+
+TEST(CompareBasis, AMachineEventBeyondTheHistorysSpreadBecomesNoVerdict) {
+    // A CPU-bound process beside the after run: the anchor 1.5 times slower,
+    // the member's ratio moved 12% by the machine alone.
+    const RunResults before = lt::synthetic_run({.index = 1, .seed = 1});
+    const RunResults after = lt::synthetic_run({.index = 2, .anchor_ns = 7.5e6, .member_ratio = 0.9, .seed = 2});
+    EXPECT_EQ(find(compare_runs(before, after, {}), "f/member@s").verdict, Verdict::slower);  // what the fixed floor says
+    const RunComparison cmp = compare_runs(before, after, {.history = quiet_history()});
+    EXPECT_NE(cmp.machine_event.find("machine event: the anchor took x1.500"), std::string::npos) << cmp.machine_event;
+    for (const auto& c : cmp.common) {
+        EXPECT_NE(c.verdict, Verdict::slower) << c.id;
+        EXPECT_NE(c.verdict, Verdict::faster) << c.id;
+    }
+    EXPECT_EQ(find(cmp, "f/member@s").caveat, cmp.machine_event);
+    EXPECT_FALSE(gate_fails(cmp, Gate::case_by_case));
 }

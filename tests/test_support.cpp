@@ -18,7 +18,10 @@ GlContext& context() {
 }
 
 CommandResult run_litbench(const std::string& arguments, const std::string& environment) {
-    return run_shell(environment + " " + std::string(LITBENCH_EXE) + " " + arguments);
+    // Each test process keeps its own history: another test's runs must not
+    // become this one's earlier runs (a test's own --history or LITBENCH_HISTORY wins).
+    static const std::string history = (temporary_folder("history") / "history.sqlite").string();
+    return run_shell("LITBENCH_HISTORY=" + history + " " + environment + " " + std::string(LITBENCH_EXE) + " " + arguments);
 }
 
 CommandResult run_shell(const std::string& shell_command) {

@@ -2,6 +2,7 @@
 // Subcommands: each adds itself to the CLI11 app and returns the action to
 // run once parsing succeeded. The actions throw; main() catches once.
 #include <filesystem>
+#include <exception>
 #include <functional>
 #include <map>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gl/context.hpp"
+#include "history/history_store.hpp"
 #include "results/run_results.hpp"
 
 #include "spec/catalogue.hpp"
@@ -45,6 +47,19 @@ Command add_merge(CLI::App& app, const CommonOptions& common);
 Command add_chart(CLI::App& app, const CommonOptions& common);
 Command add_stress(CLI::App& app, const CommonOptions& common);
 Command add_export(CLI::App& app, const CommonOptions& common);
+Command add_history(CLI::App& app, const CommonOptions& common);
+
+// Where run, merge, compare and history find the history by default.
+inline constexpr const char* default_history_file = "results/history.sqlite";
+// --history PATH on a subcommand: empty turns the history off.
+void add_history_option(CLI::App* sub, std::string& file, const std::string& what);
+// The history at `file` for reading; InputError when there is none.
+HistoryStore existing_history(const std::string& file);
+
+// A run or merge writes its results whatever happens to the history: a
+// HistoryError from `step` is kept in `failure`, the later steps skipped, and
+// rethrown by the caller once the results are on disk.
+void unless_history_failed(std::exception_ptr& failure, const std::function<void()>& step);
 
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);

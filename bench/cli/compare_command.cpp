@@ -9,6 +9,7 @@
 #include "cli/table.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "history/run_history.hpp"
 #include "report/python_script.hpp"
 #include "results/compare_runs.hpp"
 
@@ -54,7 +55,11 @@ int chart_comparison(const CommonOptions& common, const std::string& before, con
 }
 
 // Judging on ratios cancels the machine; its movement is still worth knowing.
-void print_machine_movement(const RunComparison& cmp) {
+void print_machine_movement(const RunComparison& cmp, const HistorySpreads& history) {
+    if (!history.anchor.empty() || !history.time.empty())
+        fmt::print("floors: the history's between-run spread for {} cases on the anchor basis, {} on time (x3), else {:.0f}%\n",
+                   history.anchor.size(), history.time.size(), 100 * CompareSettings{}.machine_floor);
+    if (!cmp.machine_event.empty()) fmt::print("{}: no case gets a verdict\n", cmp.machine_event);
     if (cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) {
         fmt::print("basis: baseline = ratio to the group's baseline, anchor = relative to the anchor workload, time = absolute\n");
         return;
@@ -97,7 +102,8 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
                               {"benchmarks", benchmarks},
                               {"only_before", cmp.only_before},
                               {"only_after", cmp.only_after},
-                              {"anchor", {{"before_ns", cmp.anchor_before_ns}, {"after_ns", cmp.anchor_after_ns}, {"match", cmp.anchors_match}}}};
+                              {"anchor", {{"before_ns", cmp.anchor_before_ns}, {"after_ns", cmp.anchor_after_ns}, {"match", cmp.anchors_match}}},
+                              {"machine_event", cmp.machine_event}};
     if (path == "-") {
         fmt::print("{}\n", j.dump(1));
         return;
@@ -118,6 +124,7 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
         CompareSettings settings;
         bool chart = false, allow_different = false;
         std::string json;
+        std::string history = default_history_file;
     };
     auto o = std::make_shared<Options>();
     sub->add_option("BEFORE", o->before, "results folder or results.json")->required();
@@ -135,11 +142,17 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
     sub->add_option("--json", o->json, "also write the verdicts as JSON to this file ('-': standard output), for CI gates");
     sub->add_flag("--allow-different", o->allow_different,
                   "compare runs whose size, scene files, device, driver or settings differ (refused otherwise), listing the differences");
+    add_history_option(sub, o->history,
+                       "whose between-run spreads replace --machine-floor where it holds 3 runs of a case, and whose machine spread "
+                       "tells a machine event from a change (read only; absent: the fixed floor)");
     sub->add_flag("--chart", o->chart, "also draw the ratios with their CIs: AFTER/compare-vs-<BEFORE>.png and .svg");
     return {sub, [o, &common] {
                 const RunResults before = read_results(o->before), after = read_results(o->after);
                 check_comparable(run_differences(before, after), o->allow_different);
-                const RunComparison cmp = compare_runs(before, after, o->settings);
+                CompareSettings settings = o->settings;
+                if (!o->history.empty() && std::filesystem::exists(o->history))
+                    settings.history = history_spreads(existing_history(o->history), before, after);
+                const RunComparison cmp = compare_runs(before, after, settings);
                 if (cmp.common.empty()) throw InputError("the two runs share no benchmark");
                 Table table({"benchmark", "before ms", "after ms", "basis", "ratio", "95% CI", "U-test p", "verdict"});
                 for (const auto& c : cmp.common) {
@@ -148,9 +161,9 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                                fmt::format("{:.3g}", c.test.p_value), to_string(c.verdict)});
                 }
                 table.print();
-                print_machine_movement(cmp);
+                print_machine_movement(cmp, settings.history);
                 for (const auto& c : cmp.common)
-                    if (!c.caveat.empty()) fmt::print("{}: no verdict beyond {}: {}\n", c.id, to_string(c.verdict), c.caveat);
+                    if (!c.caveat.empty() && c.caveat != cmp.machine_event) fmt::print("{}: no verdict beyond {}: {}\n", c.id, to_string(c.verdict), c.caveat);
                 print_only_in(o->before, cmp.only_before);
                 print_only_in(o->after, cmp.only_after);
                 if (!o->json.empty()) write_comparison_json(o->json, cmp, o->before, o->after);

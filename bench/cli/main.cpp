@@ -67,7 +67,8 @@ int main(int argc, char** argv) {
                                                 cli::add_diff(app, common),  cli::add_view(app, common),
                                                 cli::add_run(app, common),   cli::add_compare(app, common),
                                                 cli::add_merge(app, common), cli::add_chart(app, common),
-                                                cli::add_stress(app, common), cli::add_export(app, common)};
+                                                cli::add_stress(app, common), cli::add_export(app, common),
+                                                cli::add_history(app, common)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -51,6 +51,29 @@ std::map<std::string, std::string> baseline_choices(const Catalogue& catalogue, 
     return chosen;
 }
 
+void add_history_option(CLI::App* sub, std::string& file, const std::string& what) {
+    sub->add_option("--history", file, fmt::format("the history database {} (empty: no history)", what))
+        ->envname("LITBENCH_HISTORY")
+        ->capture_default_str();
+}
+
+HistoryStore existing_history(const std::string& file) {
+    if (file.empty() || !std::filesystem::exists(file))
+        throw InputError(fmt::format("{}: no history there (`litbench run` writes one, `litbench history import DIR...` fills one from "
+                                     "results folders)",
+                                     file.empty() ? "''" : file));
+    return HistoryStore(file);
+}
+
+void unless_history_failed(std::exception_ptr& failure, const std::function<void()>& step) {
+    if (failure) return;
+    try {
+        step();
+    } catch (const HistoryError&) {
+        failure = std::current_exception();
+    }
+}
+
 void add_findings(const std::filesystem::path& folder, RunResults& results, const Catalogue& catalogue,
                   const std::map<std::string, std::string>& baselines) {
     results.findings = recommend_in_folder(folder, results, {.variants = &catalogue.variants(), .baselines = baselines});

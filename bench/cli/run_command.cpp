@@ -20,6 +20,7 @@
 #include "core/hash.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
+#include "history/run_history.hpp"
 #include "report/python_script.hpp"
 #include "run/sweep_runner.hpp"
 #include "sweep/shard.hpp"
@@ -39,6 +40,7 @@ struct RunOptions {
     bool resume = false, no_reference = false, no_chart = false, force = false, list = false, wait = false;
     bool verbose = false, quiet = false, shader_clock = false;
     std::string cache = "results/.cache";
+    std::string history = default_history_file;
 };
 
 std::string slug(std::string text) {
@@ -91,6 +93,7 @@ nlohmann::json run_context(const GlInfo& info, const RunOptions& o, const Schedu
     context.update({{"host_name", host},
                     {"executable", "litbench"},
                     {"num_cpus", ::sysconf(_SC_NPROCESSORS_ONLN)},
+                    {"cpu_model", cpu_model()},
                     {"library_build_type", "release"},
                     {"size", o.size},
                     {"settings",
@@ -168,6 +171,18 @@ constexpr const char* findings_legend =
     "excludes 1 and the change is over the floor; SAME: under the floor, the CI within twice it; UNSURE: neither; ref p99 and "
     "max = error against the float64 reference; stress = the worst `litbench stress` verdict; `--verbose` prints every group's table";
 
+// The run against the device's history: a state that differs is a warning,
+// with the ratios it moved outside their across-run intervals.
+void print_machine_state(const RunResults& results) {
+    const nlohmann::json state = results.context.value("history", nlohmann::json::object()).value("machine_state", nlohmann::json::object());
+    if (state.value("runs", 0) == 0) return;
+    const auto marked = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.across.in_machine_state; });
+    if (!state.value("differs", false)) return fmt::print("history: {}, within its spread\n", state.value("line", ""));
+    fmt::print("warning: {}: its state differs from its history; {} ratios outside their interval over earlier runs are "
+               "marked as measured in that machine state\n",
+               state.value("line", ""), marked);
+}
+
 // What a reader must know before trusting the numbers: cases that ran out of
 // time, a machine that was busy or changed speed, and the clock that measured.
 void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer) {
@@ -189,6 +204,7 @@ void print_warnings(const RunResults& results, const RunOptions& o, const TimerD
         fmt::print("warning: the machine was busy: load average {:.2f} at the start, {:.2f} at the end, on {} CPUs; CPU clock {} at the start, {} at the end\n",
                    load("start"), load("end"), cpus, mhz("start"), mhz("end"));
     if (measured > 0 && !timer.reason.empty()) fmt::print("clock: {} ({})\n", to_string(timer.mode), timer.reason);
+    print_machine_state(results);
 }
 
 void print_findings(const RunResults& results) {
@@ -215,6 +231,14 @@ void print_end(const RunResults& results, const RunOptions& o, const SweepRunner
         fmt::print("A/A self-test: {} of {} identical pairs called different (95% CI excludes 1), worst |ratio - 1| {:.1f}%\n",
                    aa.called_different, aa.pairs, 100 * aa.worst);
     fmt::print("results: {}\n", (out / "results.json").string());
+}
+
+int draw_report(const DataPaths& paths, const std::filesystem::path& out, const RunOptions& o) {
+    std::vector<std::string> chart_arguments = {out.string()};
+    if (!o.cache.empty()) chart_arguments.insert(chart_arguments.end(), {"--cache", o.cache});  // unchanged charts are copied, not drawn
+    const int charted = run_python_script(chart_script(paths), chart_arguments);
+    if (charted == 0 && !o.quiet) fmt::print("report: {}\n", (out / "report.html").string());
+    return charted;
 }
 
 // Every option before any work: a bad one must not wait for the catalogue or the GPU.
@@ -304,15 +328,23 @@ int run(const CommonOptions& common, RunOptions o) {
                                      {"timer_check_s", a.timer_check_s}, {"counting_s", a.counting.pipeline_s},
                                      {"static_mix_s", a.counting.static_mix_s}, {"shader_clock_s", a.counting.clock_s}};
     results.context["machine"]["end"] = load_json(machine_load());
+    std::exception_ptr history_failure;
+    std::optional<HistoryStore> history;
+    unless_history_failed(history_failure, [&] {
+        if (o.history.empty()) return;
+        history.emplace(o.history);
+        judge_against_history(*history, results);
+    });
     add_findings(out, results, catalogue, baselines);
+    unless_history_failed(history_failure, [&] {
+        if (history && history->append(results, out.string())) results.context["history"]["trends"] = history_trends(*history, results);
+    });
     write_results(out, results);
     print_end(results, o, runner, out);
-    if (o.no_chart) return 0;
-    std::vector<std::string> chart_arguments = {out.string()};
-    if (!o.cache.empty()) chart_arguments.insert(chart_arguments.end(), {"--cache", o.cache});  // unchanged charts are copied, not drawn
-    const int charted = run_python_script(chart_script(paths), chart_arguments);
-    if (charted == 0 && !o.quiet) fmt::print("report: {}\n", (out / "report.html").string());
-    return charted;
+    const int charted = o.no_chart ? 0 : draw_report(paths, out, o);
+    if (!history_failure) return charted;
+    fmt::print(stderr, "{} is written; this run is not in the history\n", (out / "results.json").string());
+    std::rethrow_exception(history_failure);
 }
 
 }  // namespace
@@ -354,6 +386,7 @@ Command add_run(CLI::App& app, const CommonOptions& common) {
     sub->add_flag("--resume", o->resume, "continue an interrupted run in --out, keeping what it finished");
     sub->add_flag("--no-reference", o->no_reference, "skip scoring against the float64 reference");
     sub->add_option("--cache", o->cache, "where measurements are kept for reuse (empty: no cache)")->capture_default_str();
+    add_history_option(sub, o->history, "to judge this run's machine state and ratios against, and to add the run to");
     sub->add_flag("--force", o->force, "measure every case again, even when its inputs are unchanged");
     sub->add_flag("--shader-clock", o->shader_clock,
                   "also clock the lighting code (GL_ARB_shader_clock) in an instrumented build of each program, and validate it");

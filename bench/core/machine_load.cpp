@@ -4,6 +4,21 @@
 #include <string>
 
 namespace litbench {
+namespace {
+
+// The value of the first /proc/cpuinfo line starting with `key`, trimmed; empty without one.
+std::string cpuinfo_value(const std::string& key) {
+    std::ifstream cpuinfo("/proc/cpuinfo");
+    for (std::string line; std::getline(cpuinfo, line);) {
+        if (!line.starts_with(key)) continue;
+        const auto colon = line.find(':');
+        const auto start = colon == std::string::npos ? std::string::npos : line.find_first_not_of(' ', colon + 1);
+        return start == std::string::npos ? "" : line.substr(start);
+    }
+    return "";
+}
+
+}  // namespace
 
 MachineLoad machine_load() {
     MachineLoad load;
@@ -13,13 +28,10 @@ MachineLoad machine_load() {
         load.cpu_mhz = khz / 1000;
         return load;
     }
-    std::ifstream cpuinfo("/proc/cpuinfo");
-    for (std::string line; std::getline(cpuinfo, line);)
-        if (line.starts_with("cpu MHz")) {
-            if (const auto colon = line.find(':'); colon != std::string::npos) load.cpu_mhz = std::stod(line.substr(colon + 1));
-            break;
-        }
+    if (const std::string mhz = cpuinfo_value("cpu MHz"); !mhz.empty()) load.cpu_mhz = std::stod(mhz);
     return load;
 }
+
+std::string cpu_model() { return cpuinfo_value("model name"); }
 
 }  // namespace litbench

@@ -2,6 +2,7 @@
 // How busy the machine is, as Linux reports it: a run records it at its start
 // and end, so a reader can tell a busy or throttled machine from a slow variant.
 #include <optional>
+#include <string>
 
 namespace litbench {
 
@@ -11,5 +12,9 @@ struct MachineLoad {
 };
 
 MachineLoad machine_load();
+
+// /proc/cpuinfo's first "model name"; empty where it has none. The history
+// tells machines apart by it: a renderer string alone names llvmpipe on any CPU.
+std::string cpu_model();
 
 }  // namespace litbench

@@ -65,6 +65,26 @@ Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, 
     return Basis::time;
 }
 
+// The floor of a verdict on the anchor or on time: the history's spread of
+// the case where it has one, else the fixed machine floor.
+CompareSettings on_basis(const CompareSettings& settings, const BenchmarkComparison& cmp) {
+    CompareSettings out = settings;
+    if (cmp.basis == Basis::baseline) return out;
+    const auto& spreads = cmp.basis == Basis::anchor ? settings.history.anchor : settings.history.time;
+    const auto spread = spreads.find(cmp.id);
+    out.effect_floor = std::max(settings.effect_floor, spread == spreads.end() ? settings.machine_floor : 3 * spread->second);
+    return out;
+}
+
+std::string machine_event(const RunComparison& cmp, const HistorySpreads& history) {
+    if (history.machine_threshold <= 0 || !cmp.anchors_match || cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) return "";
+    const double moved = cmp.anchor_after_ns / cmp.anchor_before_ns;
+    if (std::abs(std::log(moved)) <= history.machine_threshold) return "";
+    return fmt::format("machine event: the anchor took x{:.3f} the time in the after run, beyond the {:.1f}% its {} runs in the history "
+                       "move; each case moves with the machine by its own amount",
+                       moved, 100 * std::expm1(history.machine_threshold), history.machine_runs);
+}
+
 constexpr double family_alpha = 0.05;
 
 struct SeriesPair {
@@ -112,6 +132,20 @@ const char* to_string(Basis basis) {
     return "?";
 }
 
+namespace {
+const std::set<std::string> selecting_settings = {"filter", "family", "shard", "axes", "sets", "aa"};
+}  // namespace
+
+nlohmann::json judging_settings(const nlohmann::json& context) {
+    nlohmann::json out = nlohmann::json::object();
+    if (!context.is_object()) return out;
+    if (context.contains("size")) out["size"] = context.at("size");
+    if (const auto s = context.find("settings"); s != context.end() && s->is_object())
+        for (const auto& [key, value] : s->items())
+            if (!selecting_settings.contains(key)) out[key] = value;
+    return out;
+}
+
 std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after) {
     std::vector<RunDifference> out;
     const auto differ = [&](const std::string& what, const nlohmann::json& a, const nlohmann::json& b) {
@@ -126,10 +160,9 @@ std::vector<RunDifference> run_differences(const RunResults& before, const RunRe
     if (a_scenes.is_object() && b_scenes.is_object())
         for (const auto& [scene, hash] : a_scenes.items()) differ("scene file " + scene, hash, at(b_scenes, scene.c_str()));
     const nlohmann::json a_settings = at(before.context, "settings"), b_settings = at(after.context, "settings");
-    static const std::set<std::string> selecting = {"filter", "family", "shard", "axes", "sets", "aa"};
     if (a_settings.is_object() && b_settings.is_object())
         for (const auto& [key, value] : a_settings.items())
-            if (!selecting.contains(key)) differ("setting " + key, value, at(b_settings, key.c_str()));
+            if (!selecting_settings.contains(key)) differ("setting " + key, value, at(b_settings, key.c_str()));
     return out;
 }
 
@@ -140,6 +173,7 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
     out.anchor_before_ns = anchor_median_ns(before);
     out.anchor_after_ns = anchor_median_ns(after);
     out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
+    out.machine_event = machine_event(out, settings.history);
     for (const auto& c : after.cases) {
         const CaseResult* b = earlier.find(c.id);
         if (!b) {
@@ -151,9 +185,11 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
-        CompareSettings on_basis = settings;
-        if (cmp.basis != Basis::baseline) on_basis.effect_floor = std::max(settings.effect_floor, settings.machine_floor);
-        cmp.verdict = judge(cmp.ratio, on_basis);
+        cmp.verdict = judge(cmp.ratio, on_basis(settings, cmp));
+        if (!out.machine_event.empty() && (cmp.verdict == Verdict::faster || cmp.verdict == Verdict::slower)) {
+            cmp.caveat = out.machine_event;
+            cmp.verdict = Verdict::unsure;
+        }
         if (b->frames_per_sample != c.frames_per_sample) {
             cmp.caveat = fmt::format("batched {} vs {} frames per sample", b->frames_per_sample, c.frames_per_sample);
             cmp.verdict = Verdict::unsure;

@@ -15,6 +15,7 @@
 //             rounds, when both runs have byte-identical anchors;
 //   time      its absolute time (older results, or anchors that differ).
 // Each series is resampled over its visits, then its blocks (clustered_median_ratio).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,16 @@ const char* to_string(Basis basis);
 // identical builds, however many cases they hold.
 enum class Gate { family, case_by_case };
 
+// What earlier runs of the device say (history/run_history.hpp), where the
+// history holds at least 3: per case id, the between-run spread (a relative
+// standard deviation) of its anchor-normalised and its absolute time, and how
+// far apart two runs' anchor times may be before the machine itself changed.
+struct HistorySpreads {
+    std::map<std::string, double> anchor, time;
+    double machine_threshold = 0;  // 0: no history of the machine
+    std::size_t machine_runs = 0;
+};
+
 struct CompareSettings {
     Gate gate = Gate::family;
     double effect_floor = 0.02;  // changes under 2% are never FASTER or SLOWER
@@ -47,6 +58,10 @@ struct CompareSettings {
     // on the 2-core build machine, baselines' anchor-normalised times moved up
     // to 10% between back-to-back runs of one build.
     double machine_floor = 0.10;
+    // Where the history has a case's spread, its floor on the anchor and time
+    // bases is three of them instead (two runs' difference has sqrt(2) spreads:
+    // 2.8 of them cover 95% of it).
+    HistorySpreads history;
 };
 
 struct BenchmarkComparison {
@@ -74,6 +89,9 @@ struct RunComparison {
     // (0 where a run has none), and whether the anchors are the same workload.
     double anchor_before_ns = 0, anchor_after_ns = 0;
     bool anchors_match = false;
+    // Set where the two anchors are further apart than the history's machine
+    // threshold: the machine changed between the runs, so no case gets a verdict.
+    std::string machine_event;
 };
 
 // A case's series on `basis`, split by visit (one cluster for older results without visits).
@@ -87,6 +105,10 @@ struct RunDifference {
     std::string what, before, after;
 };
 std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after);
+// What of a run's context makes its numbers comparable with another's: the
+// size and every setting but those that only select cases; {} where the
+// context records no settings. The history keys a case's series by it.
+nlohmann::json judging_settings(const nlohmann::json& context);
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);
 // Whether the comparison fails its gate: a SLOWER case that holds (family)

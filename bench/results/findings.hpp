@@ -28,6 +28,11 @@ struct Finding {
     std::string stress;       // worst stress verdict, "" when the folder has no stress.json
     std::string stress_case;  // the case that gave it
     std::string passed_over;  // one line on the fastest faster variant not recommended, if any
+    // The shown ratio over earlier runs in the history (CaseResult::across),
+    // where it has 3 or more; the verdict used it where it is the wider interval.
+    int across_runs = 0;
+    double across_ratio = 1, across_low = 1, across_high = 1;
+    bool in_machine_state = false;  // this run's ratio is outside it, measured in a machine state the history does not share
 };
 
 // "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] FASTER ..." for the terminal.

@@ -119,6 +119,15 @@ std::string passed_over_line(const std::vector<Member>& members, const Member* c
     return line;
 }
 
+// The interval a verdict uses: this run's, or the case's over earlier runs
+// where that is wider (a run is one sample of the machine's state; its own
+// interval cannot know how far the state moves the ratio).
+Ratio judged_ratio(const CaseResult& c, const CaseResult& against, const Ratio& this_run) {
+    if (c.across.runs == 0 || against.id != c.baseline) return this_run;
+    const bool wider = std::log(c.across.high / c.across.low) > std::log(this_run.ci.high / this_run.ci.low);
+    return wider ? Ratio{c.across.ratio, {c.across.low, c.across.high}} : this_run;
+}
+
 GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const RecommendInputs& in, const std::vector<Edge>& edges) {
     const CaseResult& first = *group.front();
     const CaseResult* base = nullptr;
@@ -133,7 +142,7 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     std::vector<Member> members;
     for (const CaseResult* c : group) {
         Member m{.c = c, .ratio = c == against ? Ratio{1, {1, 1}} : member_ratio(*c, *against)};
-        if (c != against) m.verdict = judge(m.ratio, in.settings);
+        if (c != against) m.verdict = judge(judged_ratio(*c, *against, m.ratio), in.settings);
         m.refusal = accuracy_refusal(edges, *c, *against);
         if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against->variant);
         members.push_back(m);
@@ -250,6 +259,11 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
     f.verdict = m.verdict ? to_string(*m.verdict) : "-";
     f.ratio_min = f.ratio_max = f.ratio;
     f.scored = scored(*m.c);
+    if (m.c->across.runs > 0 && shown->against == m.c->baseline.substr(0, m.c->baseline.find('@'))) {
+        f.across_runs = m.c->across.runs;
+        f.across_ratio = m.c->across.ratio, f.across_low = m.c->across.low, f.across_high = m.c->across.high;
+        f.in_machine_state = m.c->across.in_machine_state;
+    }
     for (const GroupAnswer* g : run) {
         const Member& r = *g->recommended;
         f.ratio_min = std::min(f.ratio_min, r.ratio.value), f.ratio_max = std::max(f.ratio_max, r.ratio.value);

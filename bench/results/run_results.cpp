@@ -91,6 +91,9 @@ const FindingField<double> finding_numbers[] = {
     {"ratio_min", &Finding::ratio_min}, {"ratio_max", &Finding::ratio_max},     {"floor", &Finding::floor},
     {"ref_p99_abs", &Finding::ref_p99_abs}, {"ref_max_abs", &Finding::ref_max_abs},
 };
+// Written since the history; 1 in older files (with across_runs 0).
+const FindingField<double> finding_across_numbers[] = {
+    {"across_ratio", &Finding::across_ratio}, {"across_low", &Finding::across_low}, {"across_high", &Finding::across_high}};
 
 // JSON has no infinity: a perfect PSNR is written as null and read back as inf.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -126,8 +129,12 @@ json aggregate_entry(const CaseResult& c) {
         e["light_fragments"] = c.light_fragments;
     }
     if (c.instruction_mix) e["instruction_mix"] = to_json(*c.instruction_mix);
+    if (c.across.runs > 0)
+        e["across_runs"] = {{"runs", c.across.runs}, {"ratio", c.across.ratio}, {"low", c.across.low}, {"high", c.across.high},
+                            {"in_machine_state", c.across.in_machine_state}};
     return e;
 }
+
 
 const json& present(const json& e, const char* key, const std::string& where) {
     if (!e.contains(key)) throw InputError(fmt::format("{}: missing key '{}'", where, key));
@@ -202,6 +209,12 @@ ProgramMix mix_from(const json& j, const std::string& where) {
     return mix;
 }
 
+// Written where the history had at least 3 earlier runs of the case.
+AcrossRuns across_from(const json& e, const std::string& where) {
+    return {.runs = field<int>(e, "runs", where), .ratio = field<double>(e, "ratio", where), .low = field<double>(e, "low", where),
+            .high = field<double>(e, "high", where), .in_machine_state = field<bool>(e, "in_machine_state", where)};
+}
+
 CaseResult case_from(const json& e, const std::string& where) {
     CaseResult c;
     c.id = field<std::string>(e, "run_name", where);
@@ -238,13 +251,15 @@ CaseResult case_from(const json& e, const std::string& where) {
                                                           : c.fragment_invocations * c.lights;
     }
     if (e.contains("instruction_mix")) c.instruction_mix = mix_from(e.at("instruction_mix"), where + ": instruction_mix");
+    if (e.contains("across_runs")) c.across = across_from(e.at("across_runs"), where + ": across_runs");
     return c;
 }
 
 json finding_json(const Finding& f) {
-    json e = {{"groups", f.groups}, {"scored", f.scored}};
+    json e = {{"groups", f.groups}, {"scored", f.scored}, {"across_runs", f.across_runs}, {"in_machine_state", f.in_machine_state}};
     for (const auto& k : finding_strings) e[k.key] = f.*k.member;
     for (const auto& k : finding_numbers) e[k.key] = finite_or_null(f.*k.member);
+    for (const auto& k : finding_across_numbers) e[k.key] = finite_or_null(f.*k.member);
     return e;
 }
 
@@ -253,8 +268,14 @@ Finding finding_from(const json& e, const std::string& where) {
     Finding f;
     f.groups = field<std::vector<std::string>>(e, "groups", where);
     f.scored = field<bool>(e, "scored", where);
+    if (e.contains("across_runs")) {  // since the history
+        f.across_runs = field<int>(e, "across_runs", where);
+        f.in_machine_state = field<bool>(e, "in_machine_state", where);
+    }
     for (const auto& k : finding_strings) f.*k.member = field<std::string>(e, k.key, where);
     for (const auto& k : finding_numbers) f.*k.member = number_or_inf(e, k.key, where);
+    if (e.contains("across_runs"))
+        for (const auto& k : finding_across_numbers) f.*k.member = number_or_inf(e, k.key, where);
     return f;
 }
 

@@ -20,6 +20,18 @@
 
 namespace litbench {
 
+// A case's ratio over earlier runs of it in the history (same device, settings
+// and source hashes): their geometric mean and the 95% prediction interval of
+// one more run's ratio (history/run_spread.hpp); runs 0 where the history
+// holds fewer than 3 of them.
+struct AcrossRuns {
+    int runs = 0;
+    double ratio = 1, low = 1, high = 1;
+    // This run's ratio fell outside that interval while the machine's state
+    // differed from its history: measured in that machine state.
+    bool in_machine_state = false;
+};
+
 struct CaseResult {
     std::string id, variant, family, scene, group, baseline;
     std::map<std::string, std::string> axes;
@@ -93,6 +105,8 @@ struct CaseResult {
     // Of its variant's GLSL compiled offline, as `list --json` gives it;
     // absent where the tools are not installed.
     std::optional<ProgramMix> instruction_mix;
+
+    AcrossRuns across;
 
     bool reused = false;  // taken from an earlier run (--resume or the results cache)
     std::string measured_at;

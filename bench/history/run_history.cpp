@@ -1,0 +1,122 @@
+#include "history/run_history.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "history/case_series.hpp"
+#include "history/run_spread.hpp"
+
+namespace litbench {
+namespace {
+
+std::string anchor_hash_of(const RunResults& r) {
+    const nlohmann::json a = r.context.value("anchor", nlohmann::json::object());
+    return a.is_object() ? a.value("hash", "") : "";
+}
+
+// The device's earlier anchor times of this anchor workload, oldest first.
+std::vector<double> earlier_anchors(const std::vector<StoredRun>& runs, const std::string& hash) {
+    std::vector<double> out;
+    for (const StoredRun& r : runs)
+        if (r.anchor_ns > 0 && r.anchor_hash == hash) out.push_back(r.anchor_ns);
+    return out;
+}
+
+// This case's earlier ratios where it and its baseline ran the same code.
+std::vector<double> earlier_ratios(const CaseSeries& series, const CaseResult& c, const std::string& baseline_hash) {
+    std::vector<double> out;
+    for (const CasePoint& p : series.points)
+        if (p.source_hash == c.source_hash && p.baseline_hash == baseline_hash) out.push_back(p.ratio);
+    return out;
+}
+
+std::map<std::string, CaseSeries> series_by_case(const HistoryStore& store, const nlohmann::json& context) {
+    std::map<std::string, CaseSeries> out;
+    for (CaseSeries& s : case_series(store.points({.device_key = device_key(context), .settings_key = settings_key(context)})))
+        out.emplace(s.case_id, std::move(s));
+    return out;
+}
+
+std::string baseline_hash_of(const RunResults& r, const CaseResult& c) {
+    const auto baseline = std::ranges::find(r.cases, c.baseline, &CaseResult::id);
+    return baseline == r.cases.end() ? "" : baseline->source_hash;
+}
+
+}  // namespace
+
+void judge_against_history(const HistoryStore& store, RunResults& results) {
+    const std::vector<StoredRun> runs = store.runs(device_key(results.context));
+    const MachineState state = machine_state(anchor_median_ns(results), earlier_anchors(runs, anchor_hash_of(results)));
+    results.context["history"] = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
+    const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
+    for (CaseResult& c : results.cases) {
+        const auto s = series.find(c.id);
+        if (c.id == c.baseline || c.reused || s == series.end()) continue;
+        const std::optional<AcrossRuns> across = across_runs(earlier_ratios(s->second, c, baseline_hash_of(results, c)));
+        if (!across) continue;
+        c.across = *across;
+        c.across.in_machine_state = state.differs && (c.ratio < across->low || c.ratio > across->high);
+    }
+}
+
+namespace {
+
+// How many runs the report's trends show: the window the intervals use, and more.
+constexpr std::size_t trend_runs = 30;
+
+nlohmann::json case_trend(const CaseSeries& series, const CaseResult& c, const std::set<std::int64_t>& event_runs) {
+    nlohmann::json points = nlohmann::json::array(), changes = nlohmann::json::array();
+    const std::size_t from = series.points.size() > trend_runs ? series.points.size() - trend_runs : 0;
+    for (std::size_t i = from; i < series.points.size(); ++i)
+        points.push_back(to_json(series.points[i], event_runs.contains(series.points[i].run)));
+    for (const CaseChange& change : case_changes(series)) changes.push_back(to_json(change));
+    nlohmann::json out = {{"id", c.id}, {"variant", c.variant}, {"baseline", c.id == c.baseline}, {"points", points}, {"changes", changes}};
+    if (c.across.runs > 0)
+        out["across_runs"] = {{"runs", c.across.runs}, {"ratio", c.across.ratio}, {"low", c.across.low}, {"high", c.across.high}};
+    return out;
+}
+
+}  // namespace
+
+nlohmann::json history_trends(const HistoryStore& store, const RunResults& results) {
+    nlohmann::json events = nlohmann::json::array();
+    std::set<std::int64_t> event_runs;
+    for (const MachineEvent& e : machine_events(store.runs(device_key(results.context)))) {
+        events.push_back(to_json(e));
+        event_runs.insert(e.run);
+    }
+    const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
+    std::map<std::string, nlohmann::json> families;
+    for (const CaseResult& c : results.cases) {
+        const auto s = series.find(c.id);
+        if (s == series.end() || c.aa_copy) continue;
+        families[c.family].push_back(case_trend(s->second, c, event_runs));
+    }
+    nlohmann::json out = {{"machine_events", events}, {"families", nlohmann::json::array()}};
+    for (auto& [family, cases] : families) out["families"].push_back({{"family", family}, {"cases", std::move(cases)}});
+    return out;
+}
+
+HistorySpreads history_spreads(const HistoryStore& store, const RunResults& before, const RunResults& after) {
+    HistorySpreads out;
+    const std::vector<StoredRun> runs = store.runs(device_key(after.context));
+    const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash_of(after)));
+    if (machine.runs >= min_history_runs) out.machine_threshold = machine_event_threshold(machine.spread), out.machine_runs = machine.runs;
+    const std::map<std::string, CaseSeries> series = series_by_case(store, after.context);
+    for (const CaseResult& c : before.cases) {
+        const auto s = series.find(c.id);
+        if (s == series.end()) continue;
+        std::vector<double> anchor, time;
+        for (const CasePoint& p : s->second.points)
+            if (p.source_hash == c.source_hash) anchor.push_back(p.anchor_ratio), time.push_back(p.median_ns);
+        const std::size_t from = anchor.size() > history_window ? anchor.size() - history_window : 0;
+        const RunSpread a = run_spread(std::span(anchor).subspan(from)), t = run_spread(std::span(time).subspan(from));
+        if (a.runs >= min_history_runs) out.anchor[c.id] = a.spread;
+        if (t.runs >= min_history_runs) out.time[c.id] = t.spread;
+    }
+    return out;
+}
+
+}  // namespace litbench

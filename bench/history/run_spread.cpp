@@ -1,0 +1,68 @@
+#include "history/run_spread.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "history/student_t.hpp"
+#include "measure/statistics.hpp"
+
+namespace litbench {
+namespace {
+
+std::vector<double> logs_of(std::span<const double> values) {
+    std::vector<double> out;
+    for (const double v : values)
+        if (v > 0 && std::isfinite(v)) out.push_back(std::log(v));
+    return out;
+}
+
+}  // namespace
+
+RunSpread run_spread(std::span<const double> values) {
+    const std::vector<double> logs = logs_of(values);
+    if (logs.empty()) return {};
+    const double middle = median(logs);
+    std::vector<double> deviations;
+    for (const double x : logs) deviations.push_back(std::abs(x - middle));
+    return {.runs = logs.size(), .median = std::exp(middle), .spread = 1.4826 * median(deviations)};
+}
+
+double machine_event_threshold(double spread) { return std::max(3 * spread, 0.02); }
+
+bool is_machine_event(double log_deviation, double spread) { return std::abs(log_deviation) > machine_event_threshold(spread); }
+
+MachineState machine_state(double anchor_ns, std::span<const double> earlier_anchor_ns) {
+    const std::size_t from = earlier_anchor_ns.size() > history_window ? earlier_anchor_ns.size() - history_window : 0;
+    const RunSpread earlier = run_spread(earlier_anchor_ns.subspan(from));
+    if (anchor_ns <= 0 || earlier.runs < min_history_runs) return {.anchor_ns = anchor_ns};
+    return {.runs = earlier.runs, .anchor_ns = anchor_ns, .median_ns = earlier.median, .spread = earlier.spread,
+            .deviation = anchor_ns / earlier.median - 1, .differs = is_machine_event(std::log(anchor_ns / earlier.median), earlier.spread)};
+}
+
+std::string machine_state_line(const MachineState& s) {
+    if (s.runs == 0) return "";
+    return fmt::format("this machine ran the anchor {:.0f}% {} than its median over {} runs ({:.3f} ms against {:.3f} ms; spread {:.1f}%)",
+                       100 * std::abs(s.deviation), s.deviation >= 0 ? "slower" : "faster", s.runs, s.anchor_ns * 1e-6,
+                       s.median_ns * 1e-6, 100 * s.spread);
+}
+
+nlohmann::json to_json(const MachineState& s) {
+    return {{"runs", s.runs}, {"anchor_ns", s.anchor_ns}, {"median_ns", s.median_ns}, {"spread", s.spread},
+            {"deviation", s.deviation}, {"differs", s.differs}, {"line", machine_state_line(s)}};
+}
+
+std::optional<AcrossRuns> across_runs(std::span<const double> earlier_ratios) {
+    const std::size_t from = earlier_ratios.size() > history_window ? earlier_ratios.size() - history_window : 0;
+    const std::vector<double> logs = logs_of(earlier_ratios.subspan(from));
+    if (logs.size() < min_history_runs) return std::nullopt;
+    const Summary s = summarize(logs);
+    const double n = static_cast<double>(logs.size());
+    const double half = student_t_quantile(0.95, n - 1) * s.stddev * std::sqrt(1 + 1 / n);
+    return AcrossRuns{.runs = static_cast<int>(logs.size()), .ratio = std::exp(s.mean), .low = std::exp(s.mean - half),
+                      .high = std::exp(s.mean + half)};
+}
+
+}  // namespace litbench

@@ -1,0 +1,57 @@
+// A run against its machine's history: the machine state's wording and
+// threshold, and the across-run interval's coverage of a further run
+// (seeded simulation).
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "history/run_spread.hpp"
+#include "history/student_t.hpp"
+
+using namespace litbench;
+
+TEST(StudentT, QuantilesMatchTheTables) {
+    EXPECT_NEAR(student_t_quantile(0.95, 1), 12.706, 1e-3);
+    EXPECT_NEAR(student_t_quantile(0.95, 2), 4.303, 1e-3);
+    EXPECT_NEAR(student_t_quantile(0.95, 4), 2.776, 1e-3);
+    EXPECT_NEAR(student_t_quantile(0.99, 10), 3.169, 1e-3);
+    EXPECT_NEAR(student_t_two_sided_p(2.228, 10), 0.05, 1e-3);
+}
+
+TEST(MachineState, AnAnchorThirteenPercentSlowerThanItsHistoryDiffers) {
+    const std::vector<double> earlier = {6.12e6, 6.02e6, 6.05e6, 6.10e6, 6.08e6, 6.00e6, 6.15e6, 6.04e6};
+    const MachineState slow = machine_state(6.93e6, earlier);
+    EXPECT_TRUE(slow.differs);
+    EXPECT_EQ(slow.runs, 8u);
+    EXPECT_NE(machine_state_line(slow).find("this machine ran the anchor 14% slower than its median over 8 runs"), std::string::npos)
+        << machine_state_line(slow);
+    EXPECT_FALSE(machine_state(6.09e6, earlier).differs);
+    EXPECT_EQ(machine_state(6.93e6, std::vector<double>{6e6, 6e6}).runs, 0u);  // two runs have no spread to judge by
+}
+
+TEST(MachineState, APastMachineEventDoesNotWidenTheSpread) {
+    const RunSpread spread = run_spread(std::vector<double>{6.12e6, 6.02e6, 6.93e6});
+    EXPECT_LT(spread.spread, 0.03);
+    EXPECT_NEAR(spread.median, 6.12e6, 1);
+}
+
+TEST(AcrossRuns, ThreeRunsIntervalCoversAFourthRunsRatio) {
+    // Between-run spread 2% on the log ratio, each run's own interval far narrower (issue 27).
+    std::mt19937 random(4);
+    std::normal_distribution<double> between(0, 0.02);
+    int covered = 0;
+    const int trials = 2000;
+    for (int i = 0; i < trials; ++i) {
+        std::vector<double> earlier;
+        for (int run = 0; run < 3; ++run) earlier.push_back(0.7 * std::exp(between(random)));
+        const auto across = across_runs(earlier);
+        ASSERT_TRUE(across);
+        const double fourth = 0.7 * std::exp(between(random));
+        covered += fourth >= across->low && fourth <= across->high;
+    }
+    EXPECT_GE(covered, 0.93 * trials);  // a 95% prediction interval
+    EXPECT_LE(covered, 0.97 * trials);  // and not wider than it says
+    EXPECT_FALSE(across_runs(std::vector<double>{0.7, 0.71}));
+}
