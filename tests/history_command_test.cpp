@@ -112,3 +112,12 @@ TEST(HistoryCommand, ADamagedHistoryIsNamedAndTheRunsResultsAreStillWritten) {
     EXPECT_NE(r.output.find("this run is not in the history"), std::string::npos) << r.output;
     EXPECT_EQ(read_results(root / "a").cases.size(), 1u);
 }
+
+TEST(HistoryCommand, ImportingARunsFolderAfterTheRunStoredItAddsNothing) {
+    const fs::path root = lt::temporary_folder("history-reimport");
+    const std::string history = " --history " + (root / "h.sqlite").string();
+    ASSERT_EQ(lt::run_litbench(tiny_run + " --out " + (root / "a").string() + history).exit_code, 0);
+    const auto again = lt::run_litbench("history import " + (root / "a").string() + history);
+    ASSERT_EQ(again.exit_code, 0) << again.output;
+    EXPECT_NE(again.output.find("0 of 1 runs added"), std::string::npos) << again.output;
+}

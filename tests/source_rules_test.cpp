@@ -36,6 +36,8 @@ const std::set<std::pair<std::string, std::string>> foreign_keywords = {
     {"results/run_results.cpp", "median"},    {"results/dashboard_formats.cpp", "aggregate"},
     // --shard's keyword beside "i/n".
     {"sweep/shard.cpp", "auto"},
+    // SQLite's answer to PRAGMA quick_check on a sound database.
+    {"history/history_store.cpp", "ok"},
 };
 
 struct StringCompare {

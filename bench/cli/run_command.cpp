@@ -330,6 +330,7 @@ int run(const CommonOptions& common, RunOptions o) {
     results.context["machine"]["end"] = load_json(machine_load());
     std::exception_ptr history_failure;
     std::optional<HistoryStore> history;
+    const auto history_start = steady::now();
     unless_history_failed(history_failure, [&] {
         if (o.history.empty()) return;
         history.emplace(o.history);
@@ -339,6 +340,11 @@ int run(const CommonOptions& common, RunOptions o) {
     unless_history_failed(history_failure, [&] {
         if (history && history->append(results, out.string())) results.context["history"]["trends"] = history_trends(*history, results);
     });
+    // What the history costs a run, findings included (docs/history.md). Inside
+    // "history", which the run's key in the history leaves out, as it must:
+    // this is known only after the run was stored.
+    if (results.context.contains("history"))
+        results.context["history"]["seconds"] = std::chrono::duration<double>(steady::now() - history_start).count();
     write_results(out, results);
     print_end(results, o, runner, out);
     const int charted = o.no_chart ? 0 : draw_report(paths, out, o);

@@ -66,11 +66,10 @@ namespace {
 // How many runs the report's trends show: the window the intervals use, and more.
 constexpr std::size_t trend_runs = 30;
 
-nlohmann::json case_trend(const CaseSeries& series, const CaseResult& c, const std::set<std::int64_t>& event_runs) {
+nlohmann::json case_trend(CaseSeries series, const CaseResult& c, const std::set<std::int64_t>& event_runs) {
+    if (series.points.size() > trend_runs) series.points.erase(series.points.begin(), series.points.end() - trend_runs);
     nlohmann::json points = nlohmann::json::array(), changes = nlohmann::json::array();
-    const std::size_t from = series.points.size() > trend_runs ? series.points.size() - trend_runs : 0;
-    for (std::size_t i = from; i < series.points.size(); ++i)
-        points.push_back(to_json(series.points[i], event_runs.contains(series.points[i].run)));
+    for (const CasePoint& p : series.points) points.push_back(to_json(p, event_runs.contains(p.run)));
     for (const CaseChange& change : case_changes(series)) changes.push_back(to_json(change));
     nlohmann::json out = {{"id", c.id}, {"variant", c.variant}, {"baseline", c.id == c.baseline}, {"points", points}, {"changes", changes}};
     if (c.across.runs > 0)
@@ -92,7 +91,7 @@ nlohmann::json history_trends(const HistoryStore& store, const RunResults& resul
     for (const CaseResult& c : results.cases) {
         const auto s = series.find(c.id);
         if (s == series.end() || c.aa_copy) continue;
-        families[c.family].push_back(case_trend(s->second, c, event_runs));
+        families[c.family].push_back(case_trend(s->second, c, event_runs));  // a copy: the trend keeps the last runs
     }
     nlohmann::json out = {{"machine_events", events}, {"families", nlohmann::json::array()}};
     for (auto& [family, cases] : families) out["families"].push_back({{"family", family}, {"cases", std::move(cases)}});

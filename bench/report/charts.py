@@ -32,6 +32,7 @@ import drawing
 from drawing import ChartStore, forest, load_matplotlib, plt, save_figure, sizes_text, write_text
 from cost_charts import instruction_charts
 from error_charts import error_chart
+from history_charts import history_charts
 from precision_charts import precision_charts
 from ratio_charts import forest_charts
 from report_page import report_html
@@ -54,6 +55,7 @@ def report(folder, cache=None):
     charts += error_chart(run, charts_folder)
     charts += precision_charts(run, charts_folder)
     charts += instruction_charts(run, charts_folder)
+    charts += history_charts(run, charts_folder)
     for sweep in SWEEPS:
         charts += sweep_charts(run, charts_folder, sweep)
     stress = read_stress(folder)

@@ -16,6 +16,7 @@ DETAIL_SECTIONS = [  # report section -> heading; also the order of the charts
     ("tessellation", "Tessellation sweeps"),
     ("error", "Run time against error"),
     ("instructions", "Time against static instruction count"),
+    ("history", "History: ratios over this device's runs"),
 ]
 
 
@@ -151,6 +152,10 @@ def finding_cells(f):
         return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
     same = f["recommended"] == f["against"]
     ratio = "1 (baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
+    if not same and f["across_runs"]:
+        ratio += f"<br><small>over {f['across_runs']} runs {interval(f['across_ratio'], f['across_low'], f['across_high'])}</small>"
+        if f["in_machine_state"]:
+            ratio += "<br><small><strong>this run's measured in that machine state</strong></small>"
     if not same and len(f["groups"]) > 1 and f["ratio_min"] != f["ratio_max"]:
         ratio += f"<br><small>{num(f['ratio_min'])} to {num(f['ratio_max'])} over {len(f['groups'])} groups</small>"
     verdict = "–" if same else f"<strong>{e(f['verdict'])}</strong> <small>(floor {num(100 * f['floor'])}%)</small>"
@@ -326,6 +331,29 @@ def self_test_paragraph(context):
             "At 95% confidence about 1 in 20 would be by chance.</p>")
 
 
+def machine_state_paragraph(run):
+    """This run's anchor against the device's history, and the steps and machine events found there."""
+    history = run.history
+    if not history:
+        return "<p class=\"machine\">No history: run without <code>--history ''</code> to keep one.</p>"
+    state = history["machine_state"]
+    if not state["runs"]:
+        text = "Fewer than 3 earlier runs of this anchor on this device: its machine state cannot be judged yet."
+    elif state["differs"]:
+        marked = sum(1 for f in run.findings if f["in_machine_state"])
+        text = (f"<strong>Warning: {e(state['line'])}</strong>: its state differs from its history; {marked} findings' ratios "
+                "outside their interval over earlier runs are marked as measured in that machine state.")
+    else:
+        text = e(state["line"]) + ", within its spread."
+    steps = [f"{e(c['id'])}: {e(ch['series'])} {100 * ch['size']:+.1f}% from run {ch['run']} (commit {e(ch['commit'])}, "
+             f"confidence {ch['confidence']:.3f}; {e(ch['cause'])})"
+             for family in history["families"] for c in family["cases"] for ch in c["changes"]]
+    events = [f"run {ev['run']} ({e(ev['kind'])}, anchor {100 * ev['deviation']:+.1f}%)" for ev in history["machine_events"]]
+    listed = "".join(f"<li>{s}</li>" for s in steps) or "<li>no steps in these cases' series</li>"
+    return (f'<p class="machine">{text}</p><p>Steps found in this device\'s history:</p><ul>{listed}</ul>'
+            f"<p>Machine events (the anchor's own steps and outlying runs): {', '.join(events) or 'none'}.</p>")
+
+
 def report_html(folder, run, charts, stress):
     title = f"litbench: {run.device} · {sizes_text(run, run.cases)}"
     return f"""<!DOCTYPE html>
@@ -336,6 +364,7 @@ def report_html(folder, run, charts, stress):
 <h2>Findings</h2>
 {findings_table(run)}
 {self_test_paragraph(run.context)}
+{machine_state_paragraph(run)}
 <h2>Per group, fastest first</h2>
 {group_tables(run)}
 <h2>Why: the cost model</h2>

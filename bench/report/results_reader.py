@@ -67,6 +67,7 @@ class Run:
     findings: list = field(default_factory=list)  # litbench's recommendation per family (empty in older results)
     light_sweeps: list = field(default_factory=list)  # the cost model's line per variant on each light-count series
     cost_model: list = field(default_factory=list)  # per variant and scene: the fit's terms, held-out error, cases
+    history: dict = field(default_factory=dict)  # context.history, checked (read_history); {} without a history
 
     @property
     def device(self):
@@ -123,6 +124,20 @@ FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "again
                 "why": "string", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "ratio_min": "number",
                 "ratio_max": "number", "verdict": "string", "floor": "number", "scored": "boolean", "ref_p99_abs": "number",
                 "ref_max_abs": "number", "stress": "string", "stress_case": "string", "passed_over": "string"}
+
+# Written since the history: the shown ratio over earlier runs (across_runs 0: none).
+FINDING_OPTIONAL_KEYS = {"across_runs": ("integer", 0), "across_ratio": ("number", 1.0), "across_low": ("number", 1.0),
+                         "across_high": ("number", 1.0), "in_machine_state": ("boolean", False)}
+
+# What context.history holds (history/run_history.hpp writes it): this run's machine state, and the trends per family.
+MACHINE_STATE_KEYS = {"runs": "integer", "deviation": "number", "differs": "boolean", "line": "string"}
+TREND_FAMILY_KEYS = {"family": "string", "cases": "array"}
+TREND_CASE_KEYS = {"id": "string", "variant": "string", "baseline": "boolean", "points": "array", "changes": "array"}
+TREND_POINT_KEYS = {"run": "integer", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "anchor_ratio": "number",
+                    "machine_event": "boolean"}
+TREND_CHANGE_KEYS = {"series": "string", "run": "integer", "commit": "string", "size": "number", "confidence": "number",
+                     "cause": "string"}
+MACHINE_EVENT_KEYS = {"run": "integer", "kind": "string", "deviation": "number"}
 
 # What "light_sweeps" rows hold (results/light_sweeps.hpp writes them).
 LIGHT_SWEEP_KEYS = {"family": "string", "scene": "string", "axes": "object", "fewest_lights": "number",
@@ -224,11 +239,36 @@ def read_run(path):
         required(context, key, "string", f"{file}: context")
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
-    findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings")
+    findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings", FINDING_OPTIONAL_KEYS)
     light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
     cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file,
                              COST_FIT_OPTIONAL_KEYS)
-    return Run(file, context, cases, findings, light_sweeps, cost_model)
+    return Run(file, context, cases, findings, light_sweeps, cost_model, read_history(context, file))
+
+
+def read_history(context, file):
+    """context.history checked: {"machine_state": {...}, "families": [...], "machine_events": [...]}; {} where absent."""
+    if "history" not in context:
+        return {}
+    where = f"{file}: context.history"
+    history = required(context, "history", "object", str(file))
+    state = required(history, "machine_state", "object", where)
+    out = {"machine_state": {key: required(state, key, kind, f"{where}.machine_state") for key, kind in MACHINE_STATE_KEYS.items()},
+           "families": [], "machine_events": []}
+    if "trends" not in history:  # the run could not be stored
+        return out
+    trends = required(history, "trends", "object", where)
+    out["machine_events"] = checked_rows(required(trends, "machine_events", "array", f"{where}.trends"), MACHINE_EVENT_KEYS,
+                                         f"{where}.trends.machine_events")
+    families = checked_rows(required(trends, "families", "array", f"{where}.trends"), TREND_FAMILY_KEYS, f"{where}.trends.families")
+    for i, family in enumerate(families):
+        family["cases"] = checked_rows(family["cases"], TREND_CASE_KEYS, f"{where}.trends.families[{i}].cases")
+        for j, case in enumerate(family["cases"]):
+            at = f"{where}.trends.families[{i}].cases[{j}]"
+            case["points"] = checked_rows(case["points"], TREND_POINT_KEYS, f"{at}.points")
+            case["changes"] = checked_rows(case["changes"], TREND_CHANGE_KEYS, f"{at}.changes")
+    out["families"] = families
+    return out
 
 
 def checked_rows(rows, keys, where, optional_keys=None):
