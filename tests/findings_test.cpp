@@ -184,3 +184,31 @@ TEST(Findings, TheSameAnswerOverScenesWithTheSameAxisValuesIsOneShortPlace) {
     EXPECT_EQ(rows.front().where, "gouraud and perfragment, tessellation=8, 16");
     EXPECT_EQ(rows.front().groups.size(), 4u);
 }
+
+namespace {
+
+// The findings run, stress results and all, with directional/branch's ratio
+// over earlier runs (0.95 [0.94, 0.96] in the run) set as the history would.
+Finding directional_with_branch_across(const AcrossRuns& across) {
+    const std::vector<StressScore> stress = read_stress_scores(findings_run / "stress.json");
+    RunResults run = read_results(findings_run);
+    for (CaseResult& c : run.cases)
+        if (c.variant == "directional/branch") c.across = across;
+    return rows_of(recommend(run, {.variants = &lt::catalogue().variants(), .stress = &stress}), "directional").front();
+}
+
+}  // namespace
+
+TEST(Findings, TheIntervalOverRunsIsShownAndTheVerdictUsesItWhereItIsWider) {
+    const Finding shown = directional_with_branch_across({.runs = 4, .ratio = 0.95, .low = 0.92, .high = 0.975, .in_machine_state = true});
+    EXPECT_EQ(shown.recommended, "directional/branch");
+    EXPECT_EQ(shown.verdict, "FASTER");
+    EXPECT_EQ(shown.across_runs, 4);
+    EXPECT_TRUE(says(finding_line(shown), "over 4 runs 0.95 [0.92, 0.975] (this run's measured in that machine state)")) << finding_line(shown);
+    // Its run alone says FASTER; its runs do not: no longer the answer.
+    EXPECT_NE(directional_with_branch_across({.runs = 4, .ratio = 0.97, .low = 0.90, .high = 1.04}).recommended, "directional/branch");
+    // A narrower interval over runs does not replace the run's own.
+    const Finding tight = directional_with_branch_across({.runs = 4, .ratio = 0.95, .low = 0.949, .high = 0.951});
+    EXPECT_EQ(tight.recommended, "directional/branch");
+    EXPECT_EQ(tight.verdict, "FASTER");
+}

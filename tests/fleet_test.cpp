@@ -193,6 +193,22 @@ TEST(Merge, CommandExitsTwoOnAMissingShardAndStatesThePartialMerge) {
     EXPECT_EQ(read_results(folder / "all").context["shards"]["missing"], nlohmann::json::array({"2/3"}));
 }
 
+TEST(Merge, StoresEachShardsRunInTheHistoryOnce) {
+    const fs::path folder = lt::temporary_folder("merge-history");
+    const std::string history = " --history " + (folder / "h.sqlite").string();
+    std::string inputs;
+    for (const ShardRun& s : shards_of_small_run(3)) {
+        write_results(folder / s.source, s.results);
+        inputs += " " + (folder / s.source).string();
+    }
+    const auto merged = lt::run_litbench("merge" + inputs + " -o " + (folder / "all").string() + history);
+    ASSERT_EQ(merged.exit_code, 0) << merged.output;
+    EXPECT_NE(merged.output.find("history: 3 of 3 shards' runs added"), std::string::npos) << merged.output;
+    const auto again = lt::run_litbench("merge" + inputs + " -o " + (folder / "again").string() + history);
+    EXPECT_NE(again.output.find("history: 0 of 3 shards' runs added"), std::string::npos) << again.output;
+    EXPECT_EQ(nlohmann::json::parse(lt::run_litbench("history list --json" + history).output).size(), 3u);
+}
+
 // run --list: no context is made, and the shards of a sweep split it exactly.
 TEST(RunList, ShardsPartitionTheListedSweep) {
     // The case ids, without the count line that follows them (it has spaces, ids have none).

@@ -18,16 +18,16 @@ namespace fs = std::filesystem;
 namespace {
 
 // Eight runs of one build but the member, which carries 5% more work from the
-// fifth run on; the third run had a CPU-bound process beside it (the anchor
+// fourth run on; the sixth run had a CPU-bound process beside it (the anchor
 // 1.5 times slower, the member's ratio and the baseline's anchor-normalised
 // time moved by the machine).
 std::vector<fs::path> stepped_runs(const fs::path& root) {
     std::vector<fs::path> folders;
     for (int i = 0; i < 8; ++i) {
-        const double jitter = 1 + 0.003 * std::sin(3.0 * i), loaded = i == 2 ? 1.5 : 1.0;
-        lt::SyntheticRun s{.index = i, .anchor_ns = 5e6 * loaded * jitter, .member_ratio = 0.8 * jitter * (i >= 4 ? 1.05 : 1.0),
-                           .base_anchor = 2 / jitter, .member_hash = i >= 4 ? "m2" : "m"};
-        if (i == 2) s.member_ratio *= 0.8, s.base_anchor *= 0.75;
+        const double jitter = 1 + 0.003 * std::sin(3.0 * i), loaded = i == 5 ? 1.5 : 1.0;
+        lt::SyntheticRun s{.index = i, .anchor_ns = 5e6 * loaded * jitter, .member_ratio = 0.8 * jitter * (i >= 3 ? 1.05 : 1.0),
+                           .base_anchor = 2 / jitter, .member_hash = i >= 3 ? "m2" : "m"};
+        if (i == 5) s.member_ratio *= 0.8, s.base_anchor *= 0.75;
         folders.push_back(root / fmt::format("run{}", i));
         write_results(folders.back(), lt::synthetic_run(s));
     }
@@ -63,14 +63,15 @@ TEST(HistoryCommand, ImportListShowAndChangesFindTheStepAndTheMachineEvent) {
     const nlohmann::json j = nlohmann::json::parse(changes.output);
     ASSERT_FALSE(j["changes"].empty()) << j.dump(1);
     for (const auto& c : j["changes"]) {
+        EXPECT_FALSE(c["machine_event"]) << c.dump();
         EXPECT_EQ(c["case"], "f/member@s") << c.dump();
-        EXPECT_EQ(c["run"], 5) << c.dump();  // the fifth stored run
+        EXPECT_EQ(c["run"], 4) << c.dump();  // the fourth stored run
         EXPECT_EQ(c["cause"], "its source changed");
         EXPECT_NEAR(c["size"].get<double>(), 0.05, 0.01);
     }
     const nlohmann::json events = j["machine_events"].begin().value();
     ASSERT_EQ(events.size(), 1u) << events.dump(1);
-    EXPECT_EQ(events[0]["run"], 3);
+    EXPECT_EQ(events[0]["run"], 6);
     EXPECT_NEAR(events[0]["deviation"].get<double>(), 0.5, 0.02);
 }
 

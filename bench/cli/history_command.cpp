@@ -1,6 +1,9 @@
 // `litbench history import|list|show|changes`: the runs the history holds, a
 // case's series, and the steps found in them (history/case_series.hpp).
+#include <algorithm>
+#include <map>
 #include <regex>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -49,19 +52,13 @@ int list_runs(const HistoryOptions& o) {
     return 0;
 }
 
-std::set<std::int64_t> machine_event_runs(const HistoryStore& store, const std::string& device) {
-    std::set<std::int64_t> out;
-    for (const MachineEvent& e : machine_events(store.runs(device))) out.insert(e.run);
-    return out;
-}
-
 int show_case(const HistoryOptions& o) {
     const HistoryStore store = existing_history(o.file);
     const std::vector<CaseSeries> all = case_series(store.points({.case_id = o.case_id}));
     if (all.empty()) throw InputError(fmt::format("{}: no case '{}' in the history (`litbench history list` shows its runs)", o.file, o.case_id));
     nlohmann::json out = nlohmann::json::array();
     for (const CaseSeries& s : all) {
-        const std::set<std::int64_t> events = machine_event_runs(store, s.device_key);
+        const std::set<std::int64_t> events = event_runs(machine_events(store.runs(s.device_key)));
         nlohmann::json points = nlohmann::json::array();
         Table table({"run", "date", "commit", "ratio", "95% CI", "vs anchor", "anchor ms", "machine"});
         for (const CasePoint& p : s.points) {
@@ -78,38 +75,51 @@ int show_case(const HistoryOptions& o) {
     return 0;
 }
 
-nlohmann::json device_events(const HistoryStore& store, const std::string& device, bool print) {
-    nlohmann::json out = nlohmann::json::array();
-    for (const MachineEvent& e : machine_events(store.runs(device))) {
-        out.push_back(to_json(e));
-        if (print)
-            fmt::print("machine event at run {} ({}, {}): the anchor {} {:+.1f}%{}\n", e.run, e.date, e.commit,
-                       e.kind == MachineEventKind::step ? "stepped" : "ran", 100 * e.deviation,
-                       e.kind == MachineEventKind::step ? fmt::format(" (confidence {:.3f})", e.confidence) : "");
-    }
-    return out;
+void print_machine_event(const MachineEvent& e) {
+    fmt::print("machine event at run {} ({}, {}): the anchor {} {:+.1f}%{}\n", e.run, e.date, e.commit,
+               e.kind == MachineEventKind::step ? "stepped" : "ran", 100 * e.deviation,
+               e.kind == MachineEventKind::step ? fmt::format(" (confidence {:.3f})", e.confidence) : " against its earlier runs");
 }
 
+void print_change(const CaseSeries& s, const CaseChange& c) {
+    fmt::print("{}: {} stepped {:+.1f}% at run {} ({}, commit {}), confidence {:.3f}; {}\n", s.case_id, to_string(c.kind), 100 * c.size,
+               c.run, c.date, c.commit, c.confidence, to_string(c.cause));
+}
+
+// Per device: its machine events, then each case's steps; those that start at
+// a machine event with no source change are counted there, not listed as changes.
 int list_changes(const HistoryOptions& o) {
     const HistoryStore store = existing_history(o.file);
     const std::optional<std::regex> filter = o.filter.empty() ? std::nullopt : std::optional(filter_pattern("--filter", o.filter));
     nlohmann::json changes = nlohmann::json::array(), events = nlohmann::json::object();
+    std::map<std::string, std::set<std::int64_t>> event_runs_of;
+    std::map<std::int64_t, std::size_t> moved_with_machine;
     std::size_t found = 0;
     for (const CaseSeries& s : case_series(store.points({}))) {
-        if (!events.contains(s.device_key)) events[s.device_key] = device_events(store, s.device_key, !o.json);
+        if (!events.contains(s.device_key)) {
+            const std::vector<MachineEvent> machine = machine_events(store.runs(s.device_key));
+            events[s.device_key] = nlohmann::json::array();
+            for (const MachineEvent& e : machine) events[s.device_key].push_back(to_json(e));
+            if (!o.json) std::ranges::for_each(machine, print_machine_event);
+            event_runs_of[s.device_key] = event_runs(machine);
+        }
         if (filter && !std::regex_search(s.case_id, *filter)) continue;
-        for (const CaseChange& c : case_changes(s)) {
-            ++found;
+        for (const CaseChange& c : case_changes(s, event_runs_of[s.device_key])) {
             nlohmann::json j = to_json(c);
             j["case"] = s.case_id, j["device"] = s.device_key;
             changes.push_back(j);
-            if (!o.json)
-                fmt::print("{}: {} stepped {:+.1f}% at run {} ({}, commit {}), confidence {:.3f}; {}\n", s.case_id, to_string(c.kind),
-                           100 * c.size, c.run, c.date, c.commit, c.confidence, c.cause);
+            if (c.machine_event) {
+                ++moved_with_machine[c.run];
+                continue;
+            }
+            ++found;
+            if (!o.json) print_change(s, c);
         }
     }
-    if (o.json) fmt::print("{}\n", nlohmann::json{{"machine_events", events}, {"changes", changes}}.dump(1));
-    else fmt::print("{} steps in the cases' series\n", found);
+    if (o.json) return fmt::print("{}\n", nlohmann::json{{"machine_events", events}, {"changes", changes}}.dump(1)), 0;
+    for (const auto& [run, count] : moved_with_machine)
+        fmt::print("{} series moved at run {} with the machine's event there, with no source change: not counted as changes\n", count, run);
+    fmt::print("{} steps in the cases' series\n", found);
     return 0;
 }
 

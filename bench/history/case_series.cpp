@@ -11,6 +11,15 @@
 namespace litbench {
 
 const char* to_string(SeriesKind kind) { return kind == SeriesKind::ratio ? "ratio" : "anchor-normalised time"; }
+const char* to_string(StepCause cause) {
+    switch (cause) {
+        case StepCause::own_source: return "its source changed";
+        case StepCause::baseline_source: return "its baseline's source changed";
+        case StepCause::none: return "no source change";
+    }
+    return "?";
+}
+
 const char* to_string(MachineEventKind kind) { return kind == MachineEventKind::step ? "step" : "run"; }
 
 std::vector<CaseSeries> case_series(const std::vector<CasePoint>& points) {
@@ -37,16 +46,15 @@ std::vector<double> machine_deviations(const std::vector<CasePoint>& points) {
     return out;
 }
 
-std::string cause_at(const std::vector<CasePoint>& points, std::size_t i) {
-    if (i == 0) return "";
-    if (points[i].source_hash != points[i - 1].source_hash) return "its source changed";
-    if (points[i].baseline_hash != points[i - 1].baseline_hash) return "its baseline's source changed";
-    return "no source change";
+StepCause cause_at(const std::vector<CasePoint>& points, std::size_t i) {
+    if (i > 0 && points[i].source_hash != points[i - 1].source_hash) return StepCause::own_source;
+    if (i > 0 && points[i].baseline_hash != points[i - 1].baseline_hash) return StepCause::baseline_source;
+    return StepCause::none;
 }
 
 }  // namespace
 
-std::vector<CaseChange> case_changes(const CaseSeries& series) {
+std::vector<CaseChange> case_changes(const CaseSeries& series, const std::set<std::int64_t>& machine_event_runs) {
     const std::vector<double> machine = machine_deviations(series.points);
     std::vector<CaseChange> out;
     for (const SeriesKind kind : {SeriesKind::anchor_normalised, SeriesKind::ratio}) {
@@ -59,7 +67,9 @@ std::vector<CaseChange> case_changes(const CaseSeries& series) {
         if (logs.size() != series.points.size()) continue;
         for (const ChangePoint& c : find_change_points(logs, machine)) {
             const CasePoint& at = series.points[c.index];
-            out.push_back({kind, at.run, at.date, at.commit, c.size, c.confidence, cause_at(series.points, c.index)});
+            const StepCause cause = cause_at(series.points, c.index);
+            const bool with_machine = cause == StepCause::none && machine_event_runs.contains(at.run);
+            out.push_back({kind, at.run, at.date, at.commit, c.size, c.confidence, cause, with_machine});
         }
     }
     return out;
@@ -71,13 +81,13 @@ std::vector<MachineEvent> machine_events(const std::vector<StoredRun>& runs) {
         if (r.anchor_ns > 0) by_anchor[r.anchor_hash].push_back(&r);
     std::vector<MachineEvent> out;
     for (const auto& [hash, series] : by_anchor) {
+        // Each run as it judged itself when it ended: against the runs before it.
         std::vector<double> anchors, logs;
-        for (const StoredRun* r : series) anchors.push_back(r->anchor_ns), logs.push_back(std::log(r->anchor_ns));
-        const RunSpread spread = run_spread(anchors);
-        if (spread.runs < min_history_runs) continue;
-        for (const StoredRun* r : series)
-            if (is_machine_event(std::log(r->anchor_ns / spread.median), spread.spread))
-                out.push_back({r->id, r->date, r->commit, MachineEventKind::run, r->anchor_ns / spread.median - 1, 1.0});
+        for (const StoredRun* r : series) {
+            const MachineState state = machine_state(r->anchor_ns, anchors);
+            if (state.differs) out.push_back({r->id, r->date, r->commit, MachineEventKind::run, state.deviation, 1.0});
+            anchors.push_back(r->anchor_ns), logs.push_back(std::log(r->anchor_ns));
+        }
         for (const ChangePoint& c : find_change_points(logs, {}))
             out.push_back({series[c.index]->id, series[c.index]->date, series[c.index]->commit, MachineEventKind::step, c.size, c.confidence});
     }
@@ -85,9 +95,15 @@ std::vector<MachineEvent> machine_events(const std::vector<StoredRun>& runs) {
     return out;
 }
 
+std::set<std::int64_t> event_runs(const std::vector<MachineEvent>& events) {
+    std::set<std::int64_t> out;
+    for (const MachineEvent& e : events) out.insert(e.run);
+    return out;
+}
+
 nlohmann::json to_json(const CaseChange& c) {
     return {{"series", to_string(c.kind)}, {"run", c.run}, {"date", c.date}, {"commit", c.commit},
-            {"size", c.size}, {"confidence", c.confidence}, {"cause", c.cause}};
+            {"size", c.size}, {"confidence", c.confidence}, {"cause", to_string(c.cause)}, {"machine_event", c.machine_event}};
 }
 
 nlohmann::json to_json(const MachineEvent& e) {

@@ -4,6 +4,7 @@
 // found in them (history/change_points.hpp). What `history show`, `history
 // changes` and the report's trends print.
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -24,15 +25,23 @@ std::vector<CaseSeries> case_series(const std::vector<CasePoint>& points);
 enum class SeriesKind { anchor_normalised, ratio };
 const char* to_string(SeriesKind kind);
 
+// What changed at the run a step starts.
+enum class StepCause { own_source, baseline_source, none };
+const char* to_string(StepCause cause);  // "its source changed", ...
+
 struct CaseChange {
     SeriesKind kind = SeriesKind::ratio;
     std::int64_t run = 0;  // the first run of the new level
     std::string date, commit;
     double size = 0, confidence = 0;
-    std::string cause;  // what changed at that run: its source, its baseline's, or neither
+    StepCause cause = StepCause::none;
+    // Neither changed, and the step starts at a machine event: the case moved
+    // with the machine (a state that lasted more than one run), not a code change.
+    bool machine_event = false;
 };
-// Steps in both series, the machine's deviation at each run fitted out.
-std::vector<CaseChange> case_changes(const CaseSeries& series);
+// Steps in both series, the machine's deviation at each run fitted out;
+// `machine_event_runs` from machine_events().
+std::vector<CaseChange> case_changes(const CaseSeries& series, const std::set<std::int64_t>& machine_event_runs);
 
 // A run whose anchor time is a machine event: off the device's median by more
 // than machine_event_threshold (run), or the first run of a step in the
@@ -47,8 +56,10 @@ struct MachineEvent {
     double deviation = 0;            // anchor over the median (or the new level over the old), minus 1
     double confidence = 0;           // of a step; 1 for a run beyond the threshold
 };
-// `runs` of one device, oldest first.
+// `runs` of one device, oldest first. Each run is judged against the runs
+// before it, as its own machine state was at its end (run_spread.hpp).
 std::vector<MachineEvent> machine_events(const std::vector<StoredRun>& runs);
+std::set<std::int64_t> event_runs(const std::vector<MachineEvent>& events);
 
 nlohmann::json to_json(const CaseChange& change);
 nlohmann::json to_json(const MachineEvent& event);

@@ -70,7 +70,7 @@ nlohmann::json case_trend(CaseSeries series, const CaseResult& c, const std::set
     if (series.points.size() > trend_runs) series.points.erase(series.points.begin(), series.points.end() - trend_runs);
     nlohmann::json points = nlohmann::json::array(), changes = nlohmann::json::array();
     for (const CasePoint& p : series.points) points.push_back(to_json(p, event_runs.contains(p.run)));
-    for (const CaseChange& change : case_changes(series)) changes.push_back(to_json(change));
+    for (const CaseChange& change : case_changes(series, event_runs)) changes.push_back(to_json(change));
     nlohmann::json out = {{"id", c.id}, {"variant", c.variant}, {"baseline", c.id == c.baseline}, {"points", points}, {"changes", changes}};
     if (c.across.runs > 0)
         out["across_runs"] = {{"runs", c.across.runs}, {"ratio", c.across.ratio}, {"low", c.across.low}, {"high", c.across.high}};
@@ -81,17 +81,15 @@ nlohmann::json case_trend(CaseSeries series, const CaseResult& c, const std::set
 
 nlohmann::json history_trends(const HistoryStore& store, const RunResults& results) {
     nlohmann::json events = nlohmann::json::array();
-    std::set<std::int64_t> event_runs;
-    for (const MachineEvent& e : machine_events(store.runs(device_key(results.context)))) {
-        events.push_back(to_json(e));
-        event_runs.insert(e.run);
-    }
+    const std::vector<MachineEvent> machine = machine_events(store.runs(device_key(results.context)));
+    for (const MachineEvent& e : machine) events.push_back(to_json(e));
+    const std::set<std::int64_t> machine_runs = event_runs(machine);
     const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
     std::map<std::string, nlohmann::json> families;
     for (const CaseResult& c : results.cases) {
         const auto s = series.find(c.id);
         if (s == series.end() || c.aa_copy) continue;
-        families[c.family].push_back(case_trend(s->second, c, event_runs));  // a copy: the trend keeps the last runs
+        families[c.family].push_back(case_trend(s->second, c, machine_runs));  // a copy: the trend keeps the last runs
     }
     nlohmann::json out = {{"machine_events", events}, {"families", nlohmann::json::array()}};
     for (auto& [family, cases] : families) out["families"].push_back({{"family", family}, {"cases", std::move(cases)}});

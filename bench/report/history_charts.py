@@ -14,7 +14,7 @@ class FamilyTrend:
 
 
 def ratio_changes(case):
-    return [c for c in case["changes"] if c["series"] == "ratio"]
+    return [c for c in case["changes"] if c["series"] == "ratio" and not c["machine_event"]]
 
 
 @drawn_once()

@@ -347,11 +347,13 @@ def machine_state_paragraph(run):
         text = e(state["line"]) + ", within its spread."
     steps = [f"{e(c['id'])}: {e(ch['series'])} {100 * ch['size']:+.1f}% from run {ch['run']} (commit {e(ch['commit'])}, "
              f"confidence {ch['confidence']:.3f}; {e(ch['cause'])})"
-             for family in history["families"] for c in family["cases"] for ch in c["changes"]]
+             for family in history["families"] for c in family["cases"] for ch in c["changes"] if not ch["machine_event"]]
+    moved = sum(ch["machine_event"] for family in history["families"] for c in family["cases"] for ch in c["changes"])
     events = [f"run {ev['run']} ({e(ev['kind'])}, anchor {100 * ev['deviation']:+.1f}%)" for ev in history["machine_events"]]
     listed = "".join(f"<li>{s}</li>" for s in steps) or "<li>no steps in these cases' series</li>"
     return (f'<p class="machine">{text}</p><p>Steps found in this device\'s history:</p><ul>{listed}</ul>'
-            f"<p>Machine events (the anchor's own steps and outlying runs): {', '.join(events) or 'none'}.</p>")
+            f"<p>Machine events (the anchor's own steps and outlying runs): {', '.join(events) or 'none'}; "
+            f"{moved} series stepped at one with no source change, which are not counted as changes.</p>")
 
 
 def report_html(folder, run, charts, stress):

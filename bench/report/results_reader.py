@@ -136,7 +136,7 @@ TREND_CASE_KEYS = {"id": "string", "variant": "string", "baseline": "boolean", "
 TREND_POINT_KEYS = {"run": "integer", "ratio": "number", "ratio_low": "number", "ratio_high": "number", "anchor_ratio": "number",
                     "machine_event": "boolean"}
 TREND_CHANGE_KEYS = {"series": "string", "run": "integer", "commit": "string", "size": "number", "confidence": "number",
-                     "cause": "string"}
+                     "cause": "string", "machine_event": "boolean"}
 MACHINE_EVENT_KEYS = {"run": "integer", "kind": "string", "deviation": "number"}
 
 # What "light_sweeps" rows hold (results/light_sweeps.hpp writes them).

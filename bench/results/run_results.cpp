@@ -408,6 +408,11 @@ std::string summary_markdown(const RunResults& results) {
         md += "\n### Findings\n\n";
         for (const Finding& f : results.findings) md += "- " + finding_line(f) + "\n";
     }
+    // The history's verdict on the machine (history/run_spread.hpp writes the line).
+    const json state = results.context.is_object() ? results.context.value("history", json::object()).value("machine_state", json::object()) : json::object();
+    if (state.value("runs", 0) > 0)
+        md += fmt::format("\nMachine state: {}{}.\n", state.value("line", ""),
+                          state.value("differs", false) ? ": it differs from its history" : ", within its spread");
     return md + group_tables_markdown(results);
 }
 
