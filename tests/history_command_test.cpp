@@ -75,6 +75,20 @@ TEST(HistoryCommand, ImportListShowAndChangesFindTheStepAndTheMachineEvent) {
     EXPECT_NEAR(events[0]["deviation"].get<double>(), 0.5, 0.02);
 }
 
+TEST(HistoryCommand, CompareNamesTheMachineEventTheHistoryShowsAndCallsNothing) {
+    const fs::path root = lt::temporary_folder("history-compare");
+    const std::string history = " --history " + (root / "h.sqlite").string();
+    const std::vector<fs::path> runs = stepped_runs(root);
+    ASSERT_EQ(lt::run_litbench("history import" + joined(runs) + history).exit_code, 0);
+    const auto loaded = lt::run_litbench("compare " + runs[4].string() + " " + runs[5].string() + history);
+    EXPECT_EQ(loaded.exit_code, 0) << loaded.output;
+    EXPECT_NE(loaded.output.find("machine event: the anchor took x1.5"), std::string::npos) << loaded.output;
+    EXPECT_NE(loaded.output.find("gate: no case called faster or slower"), std::string::npos) << loaded.output;
+    const auto quiet = lt::run_litbench("compare " + runs[3].string() + " " + runs[4].string() + history);
+    EXPECT_EQ(quiet.output.find("machine event"), std::string::npos) << quiet.output;
+    EXPECT_NE(quiet.output.find("floors: the history's between-run spread for 2 cases"), std::string::npos) << quiet.output;
+}
+
 TEST(HistoryCommand, ReadingAHistoryThatIsNotThereIsAnInputError) {
     const auto r = lt::run_litbench("history list --history " + (lt::temporary_folder("history-none") / "none.sqlite").string());
     EXPECT_EQ(r.exit_code, 2);

@@ -96,9 +96,14 @@ nlohmann::json history_trends(const HistoryStore& store, const RunResults& resul
     return out;
 }
 
+// The spreads of the machine's usual state: runs that were machine events
+// (each judged against the runs before it) are left out, or a busy stretch of
+// the history would widen every floor until nothing is ever called.
 HistorySpreads history_spreads(const HistoryStore& store, const RunResults& before, const RunResults& after) {
     HistorySpreads out;
-    const std::vector<StoredRun> runs = store.runs(device_key(after.context));
+    std::vector<StoredRun> runs = store.runs(device_key(after.context));
+    const std::set<std::int64_t> events = event_runs(machine_events(runs));
+    std::erase_if(runs, [&](const StoredRun& r) { return events.contains(r.id); });
     const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash_of(after)));
     if (machine.runs >= min_history_runs) out.machine_threshold = machine_event_threshold(machine.spread), out.machine_runs = machine.runs;
     const std::map<std::string, CaseSeries> series = series_by_case(store, after.context);
@@ -107,7 +112,7 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
         if (s == series.end()) continue;
         std::vector<double> anchor, time;
         for (const CasePoint& p : s->second.points)
-            if (p.source_hash == c.source_hash) anchor.push_back(p.anchor_ratio), time.push_back(p.median_ns);
+            if (p.source_hash == c.source_hash && !events.contains(p.run)) anchor.push_back(p.anchor_ratio), time.push_back(p.median_ns);
         const std::size_t from = anchor.size() > history_window ? anchor.size() - history_window : 0;
         const RunSpread a = run_spread(std::span(anchor).subspan(from)), t = run_spread(std::span(time).subspan(from));
         if (a.runs >= min_history_runs) out.anchor[c.id] = a.spread;

@@ -22,7 +22,8 @@ nlohmann::json history_trends(const HistoryStore& store, const RunResults& resul
 
 // compare's floors from the history of the after run's device: the spread of
 // each case's anchor-normalised and absolute time over runs of the before
-// run's code, and the machine event threshold of its anchor.
+// run's code, and the machine event threshold of its anchor; runs that were
+// machine events left out.
 HistorySpreads history_spreads(const HistoryStore& store, const RunResults& before, const RunResults& after);
 
 }  // namespace litbench
