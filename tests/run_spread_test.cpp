@@ -55,3 +55,16 @@ TEST(AcrossRuns, ThreeRunsIntervalCoversAFourthRunsRatio) {
     EXPECT_LE(covered, 0.97 * trials);  // and not wider than it says
     EXPECT_FALSE(across_runs(std::vector<double>{0.7, 0.71}));
 }
+
+TEST(MachineState, ABusyStretchIsJudgedAgainstTheUsualStateAndALastingOneBecomesIt) {
+    // Two quiet runs, a busy pair 54% slower, a quiet one; then the machine
+    // moves for good: 20% slower from the seventh run on.
+    const std::vector<double> anchors = {7.8, 7.6, 7.8, 12.0, 12.0, 7.7, 9.4, 9.3, 9.4, 9.4};
+    const MachineHistory h = machine_history(anchors);
+    ASSERT_EQ(h.states.size(), anchors.size());
+    std::vector<bool> events;
+    for (const MachineState& s : h.states) events.push_back(s.differs);
+    EXPECT_EQ(events, (std::vector<bool>{false, false, false, true, true, false, true, true, true, false}));
+    EXPECT_NEAR(h.states[4].deviation, 12.0 / 7.8 - 1, 1e-9);  // not against a median dragged up by the first busy run
+    EXPECT_EQ(h.usual, (std::vector<double>{9.4, 9.3, 9.4, 9.4}));
+}

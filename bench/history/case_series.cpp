@@ -81,13 +81,13 @@ std::vector<MachineEvent> machine_events(const std::vector<StoredRun>& runs) {
         if (r.anchor_ns > 0) by_anchor[r.anchor_hash].push_back(&r);
     std::vector<MachineEvent> out;
     for (const auto& [hash, series] : by_anchor) {
-        // Each run as it judged itself when it ended: against the runs before it.
+        // Each run as it judged itself when it ended: against the usual state before it.
         std::vector<double> anchors, logs;
-        for (const StoredRun* r : series) {
-            const MachineState state = machine_state(r->anchor_ns, anchors);
-            if (state.differs) out.push_back({r->id, r->date, r->commit, MachineEventKind::run, state.deviation, 1.0});
-            anchors.push_back(r->anchor_ns), logs.push_back(std::log(r->anchor_ns));
-        }
+        for (const StoredRun* r : series) anchors.push_back(r->anchor_ns), logs.push_back(std::log(r->anchor_ns));
+        const MachineHistory history = machine_history(anchors);
+        for (std::size_t i = 0; i < series.size(); ++i)
+            if (history.states[i].differs)
+                out.push_back({series[i]->id, series[i]->date, series[i]->commit, MachineEventKind::run, history.states[i].deviation, 1.0});
         for (const ChangePoint& c : find_change_points(logs, {}))
             out.push_back({series[c.index]->id, series[c.index]->date, series[c.index]->commit, MachineEventKind::step, c.size, c.confidence});
     }

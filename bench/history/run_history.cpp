@@ -48,7 +48,7 @@ std::string baseline_hash_of(const RunResults& r, const CaseResult& c) {
 
 void judge_against_history(const HistoryStore& store, RunResults& results) {
     const std::vector<StoredRun> runs = store.runs(device_key(results.context));
-    const MachineState state = machine_state(anchor_median_ns(results), earlier_anchors(runs, anchor_hash_of(results)));
+    const MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash_of(results))).usual);
     results.context["history"] = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
     const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
     for (CaseResult& c : results.cases) {

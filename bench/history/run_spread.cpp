@@ -42,6 +42,18 @@ MachineState machine_state(double anchor_ns, std::span<const double> earlier_anc
             .deviation = anchor_ns / earlier.median - 1, .differs = is_machine_event(std::log(anchor_ns / earlier.median), earlier.spread)};
 }
 
+MachineHistory machine_history(std::span<const double> anchors) {
+    MachineHistory out;
+    std::size_t in_a_row = 0;
+    for (std::size_t i = 0; i < anchors.size(); ++i) {
+        out.states.push_back(machine_state(anchors[i], out.usual));
+        in_a_row = out.states.back().differs ? in_a_row + 1 : 0;
+        if (in_a_row == 0) out.usual.push_back(anchors[i]);
+        else if (in_a_row == min_history_runs) out.usual.assign(anchors.begin() + static_cast<std::ptrdiff_t>(i + 1 - in_a_row), anchors.begin() + static_cast<std::ptrdiff_t>(i + 1));
+    }
+    return out;
+}
+
 std::string machine_state_line(const MachineState& s) {
     if (s.runs == 0) return "";
     return fmt::format("this machine ran the anchor {:.0f}% {} than its median over {} runs ({:.3f} ms against {:.3f} ms; spread {:.1f}%)",

@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "results/run_results.hpp"
 
@@ -41,6 +42,16 @@ struct MachineState {
     bool differs = false;
 };
 MachineState machine_state(double anchor_ns, std::span<const double> earlier_anchor_ns);
+// A device's anchor times in run order, each run judged against the usual
+// state before it: the earlier runs that were not machine events themselves,
+// so a busy stretch does not become the yardstick (two of six runs 54% slower
+// had put the median between the two states). Three events in a row are a
+// new state, not an event: the usual state restarts from them.
+struct MachineHistory {
+    std::vector<MachineState> states;  // one per run
+    std::vector<double> usual;         // the anchors the next run is judged against
+};
+MachineHistory machine_history(std::span<const double> anchors_in_order);
 // "this machine ran the anchor 13% slower than its median over 8 runs (spread 1.6%)"
 std::string machine_state_line(const MachineState& state);
 nlohmann::json to_json(const MachineState& state);
