@@ -118,7 +118,8 @@ int list_changes(const HistoryOptions& o) {
     }
     if (o.json) return fmt::print("{}\n", nlohmann::json{{"machine_events", events}, {"changes", changes}}.dump(1)), 0;
     for (const auto& [run, count] : moved_with_machine)
-        fmt::print("{} series moved at run {} with the machine's event there, with no source change: not counted as changes\n", count, run);
+        fmt::print("{} series stepped at run {} where the machine moved (an event, or the anchor's own level), with no source change: "
+                   "not counted as changes\n", count, run);
     fmt::print("{} steps in the cases' series\n", found);
     return 0;
 }

@@ -52,6 +52,20 @@ StepCause cause_at(const std::vector<CasePoint>& points, std::size_t i) {
     return StepCause::none;
 }
 
+// Whether the machine itself moved where a case's step starts: the anchor's
+// median after `i` against before, beyond the machine threshold of the
+// spread on either side. A run judged against a busy start (the first runs
+// of a history) is no machine event by the machine state's rule, but the
+// anchor's own level says what changed.
+bool anchor_moved_at(const std::vector<CasePoint>& points, std::size_t i) {
+    std::vector<double> before, after;
+    for (std::size_t k = 0; k < points.size(); ++k)
+        if (points[k].run_anchor_ns > 0) (k < i ? before : after).push_back(points[k].run_anchor_ns);
+    if (before.empty() || after.empty()) return false;
+    const RunSpread b = run_spread(before), a = run_spread(after);
+    return is_machine_event(std::log(a.median / b.median), std::max(a.spread, b.spread));
+}
+
 }  // namespace
 
 std::vector<CaseChange> case_changes(const CaseSeries& series, const std::set<std::int64_t>& machine_event_runs) {
@@ -68,7 +82,8 @@ std::vector<CaseChange> case_changes(const CaseSeries& series, const std::set<st
         for (const ChangePoint& c : find_change_points(logs, machine)) {
             const CasePoint& at = series.points[c.index];
             const StepCause cause = cause_at(series.points, c.index);
-            const bool with_machine = cause == StepCause::none && machine_event_runs.contains(at.run);
+            const bool with_machine =
+                cause == StepCause::none && (machine_event_runs.contains(at.run) || anchor_moved_at(series.points, c.index));
             out.push_back({kind, at.run, at.date, at.commit, c.size, c.confidence, cause, with_machine});
         }
     }

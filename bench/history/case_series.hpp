@@ -35,8 +35,9 @@ struct CaseChange {
     std::string date, commit;
     double size = 0, confidence = 0;
     StepCause cause = StepCause::none;
-    // Neither changed, and the step starts at a machine event: the case moved
-    // with the machine (a state that lasted more than one run), not a code change.
+    // Neither changed, and the step starts at a machine event or where the
+    // anchor's own level moved: the case moved with the machine (a state
+    // that lasted more than one run), not a code change.
     bool machine_event = false;
 };
 // Steps in both series, the machine's deviation at each run fitted out;
