@@ -171,7 +171,7 @@ RunResults baseline_slowed(double slower, int index) {
 }
 
 HistorySpreads quiet_history() {
-    return {.anchor = {{"f/base@s", 0.01}, {"f/member@s", 0.01}}, .time = {}, .machine_threshold = 0.03, .machine_runs = 8};
+    return {.anchor_floor = {{"f/base@s", 0.04}, {"f/member@s", 0.04}}, .time_floor = {}, .machine_threshold = 0.03, .machine_runs = 8};
 }
 
 }  // namespace

@@ -86,7 +86,7 @@ TEST(HistoryCommand, CompareNamesTheMachineEventTheHistoryShowsAndCallsNothing) 
     EXPECT_NE(loaded.output.find("gate: no case called faster or slower"), std::string::npos) << loaded.output;
     const auto quiet = lt::run_litbench("compare " + runs[3].string() + " " + runs[4].string() + history);
     EXPECT_EQ(quiet.output.find("machine event"), std::string::npos) << quiet.output;
-    EXPECT_NE(quiet.output.find("floors: the history's between-run spread for 2 cases"), std::string::npos) << quiet.output;
+    EXPECT_NE(quiet.output.find("floors: from the history's between-run spread for 2 cases"), std::string::npos) << quiet.output;
 }
 
 TEST(HistoryCommand, ReadingAHistoryThatIsNotThereIsAnInputError) {

@@ -12,7 +12,7 @@ struct SyntheticRun {
     double anchor_ns = 5e6;       // the machine's state
     double member_ratio = 0.8;    // f/member@s over f/base@s
     double base_anchor = 2;       // f/base@s's time over the anchor's
-    std::string member_hash = "m", base_hash = "b";
+    std::string member_hash = "m", base_hash = "b", anchor_hash = "anchor";
     unsigned seed = 1;            // of the blocks' noise
 };
 

@@ -56,9 +56,9 @@ int chart_comparison(const CommonOptions& common, const std::string& before, con
 
 // Judging on ratios cancels the machine; its movement is still worth knowing.
 void print_machine_movement(const RunComparison& cmp, const HistorySpreads& history) {
-    if (!history.anchor.empty() || !history.time.empty())
-        fmt::print("floors: the history's between-run spread for {} cases on the anchor basis, {} on time (x3), else {:.0f}%\n",
-                   history.anchor.size(), history.time.size(), 100 * CompareSettings{}.machine_floor);
+    if (!history.anchor_floor.empty() || !history.time_floor.empty())
+        fmt::print("floors: from the history's between-run spread for {} cases on the anchor basis, {} on time, else {:.0f}%\n",
+                   history.anchor_floor.size(), history.time_floor.size(), 100 * CompareSettings{}.machine_floor);
     if (!cmp.machine_event.empty()) fmt::print("{}: no case gets a verdict\n", cmp.machine_event);
     if (cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) {
         fmt::print("basis: baseline = ratio to the group's baseline, anchor = relative to the anchor workload, time = absolute\n");

@@ -15,6 +15,7 @@ const char* to_string(StepCause cause) {
     switch (cause) {
         case StepCause::own_source: return "its source changed";
         case StepCause::baseline_source: return "its baseline's source changed";
+        case StepCause::anchor_source: return "the anchor's source changed";
         case StepCause::none: return "no source change";
     }
     return "?";
@@ -49,6 +50,7 @@ std::vector<double> machine_deviations(const std::vector<CasePoint>& points) {
 StepCause cause_at(const std::vector<CasePoint>& points, std::size_t i) {
     if (i > 0 && points[i].source_hash != points[i - 1].source_hash) return StepCause::own_source;
     if (i > 0 && points[i].baseline_hash != points[i - 1].baseline_hash) return StepCause::baseline_source;
+    if (i > 0 && points[i].anchor_hash != points[i - 1].anchor_hash) return StepCause::anchor_source;
     return StepCause::none;
 }
 

@@ -26,7 +26,7 @@ enum class SeriesKind { anchor_normalised, ratio };
 const char* to_string(SeriesKind kind);
 
 // What changed at the run a step starts.
-enum class StepCause { own_source, baseline_source, none };
+enum class StepCause { own_source, baseline_source, anchor_source, none };
 const char* to_string(StepCause cause);  // "its source changed", ...
 
 struct CaseChange {

@@ -7,6 +7,7 @@
 
 #include "history/case_series.hpp"
 #include "history/run_spread.hpp"
+#include "history/student_t.hpp"
 
 namespace litbench {
 namespace {
@@ -96,6 +97,13 @@ nlohmann::json history_trends(const HistoryStore& store, const RunResults& resul
     return out;
 }
 
+// Two runs of one build differ by sqrt(2) spreads (a standard deviation);
+// with the spread estimated from n runs, t(n - 1) of those bound 95% of the
+// differences: 4.5 spreads from 4 runs, 3.0 from 20 (2.8 with a known spread).
+double between_run_floor(const RunSpread& s) {
+    return std::expm1(student_t_quantile(0.95, static_cast<double>(s.runs - 1)) * std::sqrt(2.0) * s.spread);
+}
+
 // The spreads of the machine's usual state: runs that were machine events
 // (each judged against the runs before it) are left out, or a busy stretch of
 // the history would widen every floor until nothing is ever called.
@@ -110,13 +118,16 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
     for (const CaseResult& c : before.cases) {
         const auto s = series.find(c.id);
         if (s == series.end()) continue;
-        std::vector<double> anchor, time;
-        for (const CasePoint& p : s->second.points)
-            if (p.source_hash == c.source_hash && !events.contains(p.run)) anchor.push_back(p.anchor_ratio), time.push_back(p.median_ns);
-        const std::size_t from = anchor.size() > history_window ? anchor.size() - history_window : 0;
-        const RunSpread a = run_spread(std::span(anchor).subspan(from)), t = run_spread(std::span(time).subspan(from));
-        if (a.runs >= min_history_runs) out.anchor[c.id] = a.spread;
-        if (t.runs >= min_history_runs) out.time[c.id] = t.spread;
+        std::vector<double> anchor, time;  // anchor ratios only where the anchor was the after run's
+        for (const CasePoint& p : s->second.points) {
+            if (p.source_hash != c.source_hash || events.contains(p.run)) continue;
+            time.push_back(p.median_ns);
+            if (p.anchor_hash == anchor_hash_of(after)) anchor.push_back(p.anchor_ratio);
+        }
+        const auto last = [](const std::vector<double>& v) { return std::span(v).subspan(v.size() > history_window ? v.size() - history_window : 0); };
+        const RunSpread a = run_spread(last(anchor)), t = run_spread(last(time));
+        if (a.runs >= min_history_runs) out.anchor_floor[c.id] = between_run_floor(a);
+        if (t.runs >= min_history_runs) out.time_floor[c.id] = between_run_floor(t);
     }
     return out;
 }

@@ -70,9 +70,9 @@ Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, 
 CompareSettings on_basis(const CompareSettings& settings, const BenchmarkComparison& cmp) {
     CompareSettings out = settings;
     if (cmp.basis == Basis::baseline) return out;
-    const auto& spreads = cmp.basis == Basis::anchor ? settings.history.anchor : settings.history.time;
-    const auto spread = spreads.find(cmp.id);
-    out.effect_floor = std::max(settings.effect_floor, spread == spreads.end() ? settings.machine_floor : 3 * spread->second);
+    const auto& floors = cmp.basis == Basis::anchor ? settings.history.anchor_floor : settings.history.time_floor;
+    const auto floor = floors.find(cmp.id);
+    out.effect_floor = std::max(settings.effect_floor, floor == floors.end() ? settings.machine_floor : floor->second);
     return out;
 }
 

@@ -41,11 +41,12 @@ const char* to_string(Basis basis);
 enum class Gate { family, case_by_case };
 
 // What earlier runs of the device say (history/run_history.hpp), where the
-// history holds at least 3: per case id, the between-run spread (a relative
-// standard deviation) of its anchor-normalised and its absolute time, and how
-// far apart two runs' anchor times may be before the machine itself changed.
+// history holds at least 3: per case id, the smallest relative change of its
+// anchor-normalised and of its absolute time that two runs of one build do
+// not reach 95% of the time, and how far apart two runs' anchor times may be
+// before the machine itself changed.
 struct HistorySpreads {
-    std::map<std::string, double> anchor, time;
+    std::map<std::string, double> anchor_floor, time_floor;
     double machine_threshold = 0;  // 0: no history of the machine
     std::size_t machine_runs = 0;
 };
@@ -58,9 +59,8 @@ struct CompareSettings {
     // on the 2-core build machine, baselines' anchor-normalised times moved up
     // to 10% between back-to-back runs of one build.
     double machine_floor = 0.10;
-    // Where the history has a case's spread, its floor on the anchor and time
-    // bases is three of them instead (two runs' difference has sqrt(2) spreads:
-    // 2.8 of them cover 95% of it).
+    // Where the history has a case's floor on the anchor or time basis, it
+    // replaces machine_floor there.
     HistorySpreads history;
 };
 
