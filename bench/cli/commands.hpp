@@ -61,6 +61,13 @@ HistoryStore existing_history(const std::string& file);
 // rethrown by the caller once the results are on disk.
 void unless_history_failed(std::exception_ptr& failure, const std::function<void()>& step);
 
+// run's history: the run judged against it, its findings (which use the
+// across-run intervals) computed by `findings`, and the run stored into `file`
+// (none when empty). A HistoryError is returned, not thrown: the results are
+// written first.
+std::exception_ptr with_history(const std::string& file, const std::filesystem::path& out, RunResults& results,
+                                const std::function<void()>& findings);
+
 // The catalogue as the common options ask for it: the data root plus --variants folders.
 Catalogue load_catalogue(const CommonOptions& common);
 

@@ -1,4 +1,6 @@
+#include <chrono>
 #include <ctime>
+#include <optional>
 
 #include <fmt/chrono.h>
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 #include "core/nearest.hpp"
 #include "core/parse.hpp"
 #include "draw/light_upload.hpp"
+#include "history/run_history.hpp"
 #include "results/recommend.hpp"
 
 namespace litbench::cli {
@@ -72,6 +75,28 @@ void unless_history_failed(std::exception_ptr& failure, const std::function<void
     } catch (const HistoryError&) {
         failure = std::current_exception();
     }
+}
+
+std::exception_ptr with_history(const std::string& file, const std::filesystem::path& out, RunResults& results,
+                                const std::function<void()>& findings) {
+    std::exception_ptr failure;
+    std::optional<HistoryStore> history;
+    const auto start = std::chrono::steady_clock::now();
+    unless_history_failed(failure, [&] {
+        if (file.empty()) return;
+        history.emplace(file);
+        judge_against_history(*history, results);
+    });
+    findings();
+    unless_history_failed(failure, [&] {
+        if (history && history->append(results, out.string())) results.context["history"]["trends"] = history_trends(*history, results);
+    });
+    // What the history costs a run, findings included (docs/history.md). Inside
+    // "history", which the run's key in the history leaves out, as it must:
+    // this is known only after the run was stored.
+    if (results.context.contains("history"))
+        results.context["history"]["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return failure;
 }
 
 void add_findings(const std::filesystem::path& folder, RunResults& results, const Catalogue& catalogue,

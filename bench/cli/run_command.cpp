@@ -20,7 +20,6 @@
 #include "core/hash.hpp"
 #include "core/machine_load.hpp"
 #include "core/parse.hpp"
-#include "history/run_history.hpp"
 #include "report/python_script.hpp"
 #include "run/sweep_runner.hpp"
 #include "sweep/shard.hpp"
@@ -328,23 +327,8 @@ int run(const CommonOptions& common, RunOptions o) {
                                      {"timer_check_s", a.timer_check_s}, {"counting_s", a.counting.pipeline_s},
                                      {"static_mix_s", a.counting.static_mix_s}, {"shader_clock_s", a.counting.clock_s}};
     results.context["machine"]["end"] = load_json(machine_load());
-    std::exception_ptr history_failure;
-    std::optional<HistoryStore> history;
-    const auto history_start = steady::now();
-    unless_history_failed(history_failure, [&] {
-        if (o.history.empty()) return;
-        history.emplace(o.history);
-        judge_against_history(*history, results);
-    });
-    add_findings(out, results, catalogue, baselines);
-    unless_history_failed(history_failure, [&] {
-        if (history && history->append(results, out.string())) results.context["history"]["trends"] = history_trends(*history, results);
-    });
-    // What the history costs a run, findings included (docs/history.md). Inside
-    // "history", which the run's key in the history leaves out, as it must:
-    // this is known only after the run was stored.
-    if (results.context.contains("history"))
-        results.context["history"]["seconds"] = std::chrono::duration<double>(steady::now() - history_start).count();
+    const std::exception_ptr history_failure =
+        with_history(o.history, out, results, [&] { add_findings(out, results, catalogue, baselines); });
     write_results(out, results);
     print_end(results, o, runner, out);
     const int charted = o.no_chart ? 0 : draw_report(paths, out, o);
