@@ -136,3 +136,17 @@ TEST(HistoryCommand, ImportingARunsFolderAfterTheRunStoredItAddsNothing) {
     ASSERT_EQ(again.exit_code, 0) << again.output;
     EXPECT_NE(again.output.find("0 of 1 runs added"), std::string::npos) << again.output;
 }
+
+TEST(HistoryCommand, TheReportDrawsEachFamilysRatioOverRunsFromTheTrendsInResults) {
+    const fs::path root = lt::temporary_folder("history-report");
+    const std::string history = " --history " + (root / "h.sqlite").string();
+    const std::string two_members = "run --filter '^spot/(cos|acos)@' --size 32x24 --cpu-min-time 0.01 --timeout 0.2 --min-samples 6 "
+                                    "--no-chart --no-reference --cache '' --quiet";
+    for (const char* name : {"a", "b"}) ASSERT_EQ(lt::run_litbench(two_members + " --out " + (root / name).string() + history).exit_code, 0);
+    const auto charted = lt::run_litbench("chart " + (root / "b").string());
+    ASSERT_EQ(charted.exit_code, 0) << charted.output;
+    EXPECT_TRUE(fs::exists(root / "b" / "charts" / "history-spot.png"));
+    const std::string report = lt::read_text(root / "b" / "report.html");
+    EXPECT_NE(report.find("History: ratios over this device"), std::string::npos);
+    EXPECT_NE(report.find("Steps found in this device"), std::string::npos);
+}
