@@ -13,7 +13,7 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 MAIN_PACKAGES="cmake g++ make pkg-config libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libepoxy-dev \
 libglfw3-dev libglm-dev libopenimageio-dev libbenchmark-dev libtomlplusplus-dev nlohmann-json3-dev \
 libcli11-dev libfmt-dev libtinyobjloader-dev python3 python3-matplotlib glslang-dev glslang-tools spirv-tools \
-fonts-dejavu-core"
+fonts-dejavu-core libsqlite3-dev"
 # What the tests need besides. The one browser test (report_test.cpp) skips
 # without chromium, so it is not here; CI (scripts/fresh-debian-check) installs
 # it and makes it count.
