@@ -211,7 +211,9 @@ TEST(Report, AMeasuredLightSweepGetsItsCostModelAndTheInstructionChart) {
     EXPECT_GT(fs::file_size(out / "charts" / "lights-multilight@multilight.svg"), 1000u);
     const std::string report = read_text(out / "report.html");
     EXPECT_NE(report.find("Why: the cost model"), std::string::npos);
-    EXPECT_NE(report.find("ns/fragment/light</td>"), std::string::npos) << "each fit's per-light term with its interval";
+    // At 64x48 and 20% noise a term's interval may hold 0: the report then says so after its unit.
+    EXPECT_TRUE(std::regex_search(report, std::regex("ns/fragment/light( \\(undetermined: its interval holds 0\\))?</td>")))
+        << "each fit's per-light term with its interval";
     EXPECT_NE(report.find("charts/instructions-multilight.png"), std::string::npos);
     EXPECT_NE(report.find("(a code per light count)"), std::string::npos) << "the compile-time array's caveat";
 }
