@@ -205,3 +205,16 @@ TEST(Findings, TheIntervalOverRunsIsShownAndTheVerdictUsesItWhereItIsWider) {
     EXPECT_EQ(tight.recommended, "directional/branch");
     EXPECT_EQ(tight.verdict, "FASTER");
 }
+
+// A group whose time never scaled with its work (a cheap case on a fast GPU)
+// measured submission: its finding says the variants look alike by construction.
+TEST(Findings, ASubmissionBoundGroupSaysItsVariantsLookAlikeByConstruction) {
+    RunResults results = read_results(findings_run);
+    const auto why_of = [](const std::vector<Finding>& findings, const std::string& family) { return rows_of(findings, family).front().why; };
+    const std::string family = results.cases.front().family;
+    EXPECT_FALSE(says(why_of(recommend(results, {.variants = &lt::catalogue().variants()}), family), "submission-bound"));
+    for (CaseResult& c : results.cases)
+        if (c.family == family) c.cpu_bound = true;
+    const std::string why = why_of(recommend(results, {.variants = &lt::catalogue().variants()}), family);
+    EXPECT_TRUE(says(why, "fixed costs dominate (submission-bound): variants look alike by construction")) << why;
+}

@@ -170,6 +170,9 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
         g.why = fmt::format("the fastest allowed member; {} itself is not allowed", against->variant);
     }
     if (chosen) g.recommended = *chosen;
+    // A group that never scaled with its work measured submission, not shading (run/group_results.cpp).
+    if (std::ranges::any_of(group, [](const CaseResult* c) { return c->cpu_bound; }))
+        g.why += "; fixed costs dominate (submission-bound): variants look alike by construction";
     g.passed_over = passed_over_line(members, chosen);
     return g;
 }
