@@ -218,3 +218,23 @@ TEST(Findings, ASubmissionBoundGroupSaysItsVariantsLookAlikeByConstruction) {
     const std::string why = why_of(recommend(results, {.variants = &lt::catalogue().variants()}), family);
     EXPECT_TRUE(says(why, "fixed costs dominate (submission-bound): variants look alike by construction")) << why;
 }
+
+// Groups that are every combination of two scenes and two axes read as one
+// short place, the axes' values in numeric order.
+TEST(Findings, EveryCombinationOfScenesAndTwoAxesIsOneShortPlace) {
+    RunResults results;
+    for (const char* scene : {"perfragment", "gouraud"})
+        for (const char* size : {"1600x1200", "400x300"})
+            for (const char* tessellation : {"32", "8"})
+                for (const char* variant : {"interpolation/perfragment", "interpolation/gouraud"}) {
+                    const std::string place = fmt::format("{}/size={}/tessellation={}", scene, size, tessellation);
+                    CaseResult c{.id = std::string(variant) + "@" + place, .variant = variant, .family = "interpolation", .scene = scene,
+                                 .group = "interpolation@" + place, .baseline = "interpolation/perfragment@" + place,
+                                 .axes = {{"size", size}, {"tessellation", tessellation}}};
+                    results.cases.push_back(c);
+                }
+    const auto rows = rows_of(recommend(results, {.variants = &lt::catalogue().variants()}), "interpolation");
+    ASSERT_EQ(rows.size(), 1u);
+    EXPECT_EQ(rows.front().where, "gouraud and perfragment, size=400x300, 1600x1200, tessellation=8, 32");
+    EXPECT_EQ(rows.front().groups.size(), 8u);
+}

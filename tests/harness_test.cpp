@@ -249,8 +249,8 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
 // per-fragment shading is not, and their images differ.
 TEST(Run, MembersSharingATargetAreEachScoredOnTheirOwnFrame) {
     const auto out = lt::temporary_folder("run-shared-target");
-    const auto result = lt::run_litbench("run --filter '^interpolation/(gouraud|perfragment)@gouraud' --set tessellation=8 "
-                                         "--max-noise 0.05 --size 160x120 --timeout 0.3 --cpu-min-time 0.01 --no-chart "
+    const auto result = lt::run_litbench("run --filter '^interpolation/(gouraud|perfragment)@gouraud' --set tessellation=8 --set size=160x120 "
+                                         "--max-noise 0.05 --timeout 0.3 --cpu-min-time 0.01 --no-chart "
                                          "--images --cache '' --out " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const RunResults r = read_results(out);

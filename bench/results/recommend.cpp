@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <ranges>
 #include <set>
 
 #include <fmt/format.h>
@@ -185,43 +186,38 @@ std::string group_place(const GroupAnswer& g) {
     return text;
 }
 
-// The one axis whose value differs between the groups (scenes aside), when
-// they all have the same axes and only one differs; empty otherwise.
-std::string varying_axis(const std::vector<const GroupAnswer*>& groups) {
-    const GroupAnswer& first = *groups.front();
-    std::set<std::string> varying;
-    for (const GroupAnswer* g : groups) {
-        if (g->axes.size() != first.axes.size()) return "";
-        for (const auto& [axis, value] : g->axes)
-            if (!first.axes.contains(axis)) return "";
-            else if (first.axes.at(axis) != value) varying.insert(axis);
-    }
-    return varying.size() == 1 ? *varying.begin() : "";
-}
-
-// "lightfield, lights=8, 32, 64" when the groups differ in one axis, and
-// "gouraud and perfragment, tessellation=8, 16, 32" when each scene has the
-// same values of it; else each group's place. (One line of the findings
-// table, which must fit the report's first screen.)
+// "lightfield, lights=8, 32, 64", "gouraud and perfragment, size=400x300,
+// 800x600, tessellation=8, 16, 32": the scenes and each axis's values, when
+// the groups are every combination of them (axes with one value first);
+// else, and for scenes without axes, each group's place. (One line of the findings table, which must fit
+// the report's first screen.)
 std::string place_of(const std::vector<const GroupAnswer*>& groups) {
-    const std::string axis = groups.size() > 1 ? varying_axis(groups) : "";
     std::vector<std::string> scenes;
-    std::map<std::string, std::vector<std::string>> values;  // by scene
-    if (!axis.empty())
-        for (const GroupAnswer* g : groups) {
-            if (!values.contains(g->scene)) scenes.push_back(g->scene);
-            values[g->scene].push_back(g->axes.at(axis));
-        }
-    const bool same_values = !axis.empty() && std::ranges::all_of(values, [&](const auto& v) { return v.second == values.begin()->second; });
-    if (!same_values) {
-        std::vector<std::string> places;
-        for (const GroupAnswer* g : groups) places.push_back(group_place(*g));
-        return fmt::format("{}", fmt::join(places, "; "));
+    std::map<std::string, std::vector<std::string>> values;  // by axis, in sweep order
+    std::set<std::pair<std::string, std::map<std::string, std::string>>> places;
+    bool same_axes = true;
+    for (const GroupAnswer* g : groups) {
+        if (std::ranges::find(scenes, g->scene) == scenes.end()) scenes.push_back(g->scene);
+        same_axes = same_axes && std::ranges::equal(g->axes | std::views::keys, groups.front()->axes | std::views::keys);
+        for (const auto& [axis, value] : g->axes)
+            if (std::ranges::find(values[axis], value) == values[axis].end()) values[axis].push_back(value);
+        places.insert({g->scene, g->axes});
+    }
+    std::size_t combinations = scenes.size();
+    for (auto& [axis, axis_values] : values) {
+        std::ranges::sort(axis_values, axis_value_less);
+        combinations *= axis_values.size();
+    }
+    if (!same_axes || combinations != places.size() || (values.empty() && scenes.size() > 1)) {
+        std::vector<std::string> each;
+        for (const GroupAnswer* g : groups) each.push_back(group_place(*g));
+        return fmt::format("{}", fmt::join(each, "; "));
     }
     std::string text = fmt::format("{}", fmt::join(scenes, " and "));
-    for (const auto& [name, value] : groups.front()->axes)
-        if (name != axis) text += fmt::format(", {}={}", name, value);
-    return text + fmt::format(", {}={}", axis, fmt::join(values.begin()->second, ", "));
+    for (const bool varying : {false, true})
+        for (const auto& [axis, axis_values] : values)
+            if ((axis_values.size() > 1) == varying) text += fmt::format(", {}={}", axis, fmt::join(axis_values, ", "));
+    return text;
 }
 
 std::string recommended_of(const GroupAnswer& g) { return g.recommended ? g.recommended->c->variant : ""; }
