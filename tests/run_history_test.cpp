@@ -6,7 +6,7 @@
 
 #include "history/run_history.hpp"
 #include "history/run_spread.hpp"
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 #include "synthetic_run.hpp"
 #include "test_support.hpp"
 

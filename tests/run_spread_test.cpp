@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "history/run_spread.hpp"
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 
 using namespace litbench;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <optional>
 
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 
 namespace litbench {
 namespace {

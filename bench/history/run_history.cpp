@@ -7,7 +7,7 @@
 
 #include "history/case_series.hpp"
 #include "history/run_spread.hpp"
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 
 namespace litbench {
 namespace {

@@ -6,7 +6,7 @@
 
 #include <fmt/core.h>
 
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 #include "measure/statistics.hpp"
 
 namespace litbench {

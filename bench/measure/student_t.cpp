@@ -1,4 +1,4 @@
-#include "history/student_t.hpp"
+#include "measure/student_t.hpp"
 
 #include <cmath>
 #include <initializer_list>

@@ -1,8 +1,9 @@
 #pragma once
-// Student's t distribution, for the few runs a history holds: the across-run
-// interval of a ratio and the step test of the change-point scan both have
-// runs - 1 or fewer degrees of freedom, where the normal is far too narrow
-// (t at 95% with 2 d.f. is 4.30, not 1.96).
+// Student's t distribution, for the few visits of a run and the few runs a
+// history holds: a ratio's interval over visits, the across-run interval and
+// the step test of the change-point scan have visits - 1 or runs - 1 degrees
+// of freedom, where the normal is far too narrow (t at 95% with 2 d.f. is
+// 4.30, not 1.96).
 namespace litbench {
 
 // P(|T| >= |t|) for T ~ t(df), df > 0: the regularized incomplete beta
