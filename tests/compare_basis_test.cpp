@@ -51,7 +51,8 @@ TEST(CompareBasis, AMachineThatMovedIsNotACodeChange) {
     EXPECT_TRUE(cmp.anchors_match);
     EXPECT_DOUBLE_EQ(cmp.anchor_after_ns / cmp.anchor_before_ns, 1.3);
     EXPECT_EQ(find(cmp, "f/member@s").basis, Basis::baseline);
-    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::anchor);  // a baseline has no ratio to itself
+    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::sibling);  // a baseline has no ratio to itself: it is judged against its member
+    EXPECT_EQ(find(cmp, "f/base@s").reference, "f/member@s");
     for (const auto& c : cmp.common) EXPECT_NE(c.verdict, Verdict::slower) << c.id;
 }
 
@@ -63,13 +64,19 @@ TEST(CompareBasis, ARealSlowdownIsSeenOnTheRatioToTheBaseline) {
     EXPECT_NEAR(member.ratio.value, 1.08, 0.03);
 }
 
+// The member's only sibling is the baseline, whose GLSL changed: the anchor;
+// the baseline still has its unchanged member to be judged against.
 TEST(CompareBasis, AChangedBaselineFallsBackToTheAnchorAndDifferentAnchorsToTime) {
     const RunComparison changed = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.0, 1.0, "b2", "a", 2), {});
     EXPECT_EQ(find(changed, "f/member@s").basis, Basis::anchor);
+    EXPECT_EQ(find(changed, "f/base@s").basis, Basis::sibling);
     const RunComparison other_anchor = compare_runs(run(1.0, 1.0, "b", "a", 1), run(1.0, 1.0, "b2", "a2", 2), {});
     EXPECT_FALSE(other_anchor.anchors_match);
     EXPECT_EQ(find(other_anchor, "f/member@s").basis, Basis::time);
-    EXPECT_EQ(find(other_anchor, "f/base@s").basis, Basis::time);
+    RunResults before = run(1.0, 1.0, "b", "a", 1), after = run(1.0, 1.0, "b2", "a2", 2);
+    for (RunResults* r : {&before, &after}) r->cases.back().source_hash += "'";  // no unchanged member left
+    before.cases.back().source_hash = "m0";
+    EXPECT_EQ(find(compare_runs(before, after, {}), "f/base@s").basis, Basis::time);
 }
 
 // Results written before visits and anchors: one cluster, on absolute time.
@@ -191,10 +198,8 @@ HistorySpreads quiet_history() {
 
 TEST(CompareBasis, TheHistorysSpreadReplacesTheFixedFloorSoASevenPercentSlowerBaselineIsSlower) {
     const RunResults before = baseline_slowed(1, 1), after = baseline_slowed(1.07, 2);
-    const RunComparison fixed = compare_runs(before, after, {});
-    EXPECT_NE(find(fixed, "f/base@s").verdict, Verdict::slower);  // under the 10% floor
     const RunComparison cmp = compare_runs(before, after, {.history = quiet_history()});
-    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::anchor);
+    EXPECT_EQ(find(cmp, "f/base@s").basis, Basis::sibling);
     EXPECT_EQ(find(cmp, "f/base@s").verdict, Verdict::slower);
     EXPECT_EQ(find(cmp, "f/member@s").basis, Basis::anchor);  // its baseline changed: not on the ratio to it
     EXPECT_EQ(find(cmp, "f/member@s").verdict, Verdict::same);
@@ -216,4 +221,54 @@ TEST(CompareBasis, AMachineEventBeyondTheHistorysSpreadBecomesNoVerdict) {
     }
     EXPECT_EQ(find(cmp, "f/member@s").caveat, cmp.machine_event);
     EXPECT_FALSE(gate_fails(cmp, Gate::case_by_case));
+}
+
+namespace {
+
+// A group of a baseline and `members` members on scene s, 3 visits of 8
+// paired blocks. The baseline takes `baseline_cost` (1 before), members 0.8
+// to 1.2 of the old baseline; `machine` moves the group's times to the
+// anchor (a fixed workload unlike them), not their times to each other.
+RunResults sibling_run(double baseline_cost, const std::string& baseline_hash, double machine, unsigned seed) {
+    std::mt19937 random(seed);
+    std::lognormal_distribution<double> noise(0.0, 0.01);
+    RunResults r;
+    r.context = {{"anchor", {{"hash", "a"}, {"median_ns", 5e6}}}};
+    for (int k = -1; k < 3; ++k) {
+        CaseResult c;
+        c.id = k < 0 ? "f/base@s" : "f/m" + std::to_string(k) + "@s";
+        c.baseline = "f/base@s", c.group = "f@s", c.source_hash = k < 0 ? baseline_hash : "m" + std::to_string(k);
+        const double cost = k < 0 ? baseline_cost : 0.8 + 0.2 * k;
+        c.ratio = cost / baseline_cost;
+        for (int i = 0; i < 24; ++i) {
+            if (k >= 0) c.ratio_blocks.push_back(c.ratio * noise(random));
+            c.anchor_blocks.push_back(cost * machine * noise(random));
+            c.block_visits.push_back(i / 8);
+        }
+        r.cases.push_back(c);
+    }
+    return r;
+}
+
+}  // namespace
+
+// Issue 27: a family's baseline made 7% slower while the machine moved the
+// group's times to the anchor 5%. On the anchor (history floor 4%), its
+// members were called FASTER and the baseline missed; each is judged against
+// an unchanged member of like cost instead.
+TEST(CompareBasis, AChangedBaselineIsJudgedAgainstAnUnchangedMemberAndOnlyItIsCalled) {
+    const RunResults before = sibling_run(1.0, "b", 1.0, 1), after = sibling_run(1.07, "b2", 0.95, 2);
+    const HistorySpreads history = {.anchor_floor = {{"f/base@s", 0.04}, {"f/m0@s", 0.04}, {"f/m1@s", 0.04}, {"f/m2@s", 0.04}}};
+    const RunComparison cmp = compare_runs(before, after, {.history = history});
+    const BenchmarkComparison& base = find(cmp, "f/base@s");
+    EXPECT_EQ(base.basis, Basis::sibling);
+    EXPECT_EQ(base.reference, "f/m1@s");  // ratio 1.0: the member of like cost
+    EXPECT_EQ(base.verdict, Verdict::slower);
+    EXPECT_NEAR(base.ratio.value, 1.07, 0.01);
+    for (const char* id : {"f/m0@s", "f/m1@s", "f/m2@s"}) {
+        EXPECT_EQ(find(cmp, id).basis, Basis::sibling) << id;
+        EXPECT_EQ(find(cmp, id).verdict, Verdict::same) << id;
+        EXPECT_NEAR(find(cmp, id).ratio.value, 1.0, 0.01) << id;
+    }
+    EXPECT_TRUE(gate_fails(cmp, Gate::family));
 }

@@ -60,6 +60,9 @@ void print_machine_movement(const RunComparison& cmp, const HistorySpreads& hist
         fmt::print("floors: from the history's between-run spread for {} cases on the anchor basis, {} on time, else {:.0f}%\n",
                    history.anchor_floor.size(), history.time_floor.size(), 100 * CompareSettings{}.machine_floor);
     if (!cmp.machine_event.empty()) fmt::print("{}: no case gets a verdict\n", cmp.machine_event);
+    if (const auto n = std::ranges::count(cmp.common, Basis::sibling, &BenchmarkComparison::basis); n > 0)
+        fmt::print("sibling = ratio to a member of its group whose GLSL both runs share, where the baseline's changed "
+                   "({} cases; --json names each one's member)\n", n);
     if (cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) {
         fmt::print("basis: baseline = ratio to the group's baseline, anchor = relative to the anchor workload, time = absolute\n");
         return;
@@ -94,6 +97,7 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
     nlohmann::json benchmarks = nlohmann::json::array();
     for (const auto& c : cmp.common)
         benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
+                              {"reference", c.reference},
                               {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
                               {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"family_p", c.family_p},
                               {"holds", c.holds}, {"caveat", c.caveat}});

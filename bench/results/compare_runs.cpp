@@ -1,6 +1,7 @@
 #include "results/compare_runs.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <map>
 #include <set>
@@ -37,8 +38,9 @@ namespace {
 struct RunView {
     const RunResults* run;
     std::map<std::string, const CaseResult*> by_id;
+    std::map<std::string, std::vector<const CaseResult*>> by_group;
     explicit RunView(const RunResults& r) : run(&r) {
-        for (const auto& c : r.cases) by_id[c.id] = &c;
+        for (const auto& c : r.cases) by_id[c.id] = &c, by_group[c.group].push_back(&c);
     }
     const CaseResult* find(const std::string& id) const {
         const auto it = by_id.find(id);
@@ -70,17 +72,56 @@ std::string measured_differently(const CaseResult& b, const CaseResult& a) {
     return {};
 }
 
-Basis basis_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after, bool anchors_match) {
-    if (baseline_unchanged(b, a, before, after)) return Basis::baseline;
-    if (anchors_match && !a.anchor_blocks.empty() && !b.anchor_blocks.empty()) return Basis::anchor;
-    return Basis::time;
+// Where a member's block ratios to the baseline can be divided by c's: the
+// same rounds (block_ratio takes each block's faster frame, so the baseline
+// cancels exactly).
+bool paired_with(const CaseResult& c, const CaseResult& member) {
+    return !member.ratio_blocks.empty() && member.block_visits == c.block_visits &&
+           (c.id == c.baseline || c.ratio_blocks.size() == member.ratio_blocks.size());
+}
+
+// A member of c's group other than c and the baseline whose GLSL both runs
+// share, paired with c in both: of those, the one whose ratio to the baseline
+// is nearest c's, since shaders of like cost move most alike with the machine.
+const CaseResult* sibling_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
+    const CaseResult* best = nullptr;
+    const auto group = before.by_group.find(b.group);
+    if (group == before.by_group.end()) return nullptr;
+    const double own = b.id == b.baseline ? 1.0 : b.ratio;
+    for (const CaseResult* m : group->second) {
+        const CaseResult* later = after.find(m->id);
+        if (m->id == b.id || m->id == m->baseline || !later || m->source_hash.empty() || later->source_hash != m->source_hash) continue;
+        if (!paired_with(b, *m) || !paired_with(a, *later) || m->ratio <= 0 || own <= 0) continue;
+        if (!best || std::abs(std::log(m->ratio / own)) < std::abs(std::log(best->ratio / own))) best = m;
+    }
+    return best;
+}
+
+struct Footing {
+    Basis basis;
+    const CaseResult* sibling = nullptr;  // in the before run, on the sibling basis
+};
+
+Footing footing_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after, bool anchors_match) {
+    if (baseline_unchanged(b, a, before, after)) return {Basis::baseline};
+    if (const CaseResult* sibling = sibling_of(b, a, before, after)) return {Basis::sibling, sibling};
+    if (anchors_match && !a.anchor_blocks.empty() && !b.anchor_blocks.empty()) return {Basis::anchor};
+    return {Basis::time};
+}
+
+// c's block ratios to `member` of its group (the baseline's ratio to itself is 1), split by visit.
+Clusters sibling_series(const CaseResult& c, const CaseResult& member) {
+    std::vector<double> values;
+    for (std::size_t i = 0; i < member.ratio_blocks.size(); ++i)
+        values.push_back((c.id == c.baseline ? 1.0 : c.ratio_blocks[i]) / member.ratio_blocks[i]);
+    return split_by_cluster(values, c.block_visits);
 }
 
 // The floor of a verdict on the anchor or on time: the history's spread of
 // the case where it has one, else the fixed machine floor.
 CompareSettings on_basis(const CompareSettings& settings, const BenchmarkComparison& cmp) {
     CompareSettings out = settings;
-    if (cmp.basis == Basis::baseline) return out;
+    if (cmp.basis == Basis::baseline || cmp.basis == Basis::sibling) return out;
     const auto& floors = cmp.basis == Basis::anchor ? settings.history.anchor_floor : settings.history.time_floor;
     const auto floor = floors.find(cmp.id);
     out.effect_floor = std::max(settings.effect_floor, floor == floors.end() ? settings.machine_floor : floor->second);
@@ -128,6 +169,7 @@ void hold_family_wise(std::vector<BenchmarkComparison>& cases, const std::vector
 }  // namespace
 
 Clusters series(const CaseResult& c, Basis basis) {
+    assert(basis != Basis::sibling);
     const auto& values = basis == Basis::baseline ? c.ratio_blocks : basis == Basis::anchor ? c.anchor_blocks : c.samples_ns;
     const auto& visits = basis == Basis::time ? c.sample_visits : c.block_visits;
     if (visits.size() != values.size()) return {values};
@@ -137,6 +179,7 @@ Clusters series(const CaseResult& c, Basis basis) {
 const char* to_string(Basis basis) {
     switch (basis) {
         case Basis::baseline: return "baseline";
+        case Basis::sibling: return "sibling";
         case Basis::anchor: return "anchor";
         case Basis::time: return "time";
     }
@@ -192,8 +235,11 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
             continue;
         }
         BenchmarkComparison cmp{.id = c.id, .before_ns = b->median_ns, .after_ns = c.median_ns};
-        cmp.basis = basis_of(*b, c, earlier, later, out.anchors_match);
-        Clusters a_series = series(c, cmp.basis), b_series = series(*b, cmp.basis);
+        const auto [basis, sibling] = footing_of(*b, c, earlier, later, out.anchors_match);
+        cmp.basis = basis;
+        if (sibling) cmp.reference = sibling->id;
+        Clusters a_series = sibling ? sibling_series(c, *later.find(sibling->id)) : series(c, cmp.basis);
+        Clusters b_series = sibling ? sibling_series(*b, *sibling) : series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         cmp.verdict = judge(cmp.ratio, on_basis(settings, cmp));

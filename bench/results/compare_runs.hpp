@@ -11,6 +11,11 @@
 // basis both runs support, in this order:
 //   baseline  its ratio to its group's baseline, when the baseline's GLSL is
 //             unchanged between the runs: paired rounds cancel the machine;
+//   sibling   where the baseline's GLSL changed (or the case is the baseline):
+//             its ratio to another member of its group whose GLSL both runs
+//             share, paired the same way. Judged on the anchor instead, a
+//             changed baseline's 5% slowdown was missed and an unchanged
+//             sibling called FASTER, its anchor ratio moved 5% by the machine;
 //   anchor    its time relative to the anchor workload measured in the same
 //             rounds, when both runs have byte-identical anchors;
 //   time      its absolute time (older results, or anchors that differ).
@@ -27,7 +32,7 @@ namespace litbench {
 enum class Verdict { same, faster, slower, unsure };
 const char* to_string(Verdict verdict);
 
-enum class Basis { baseline, anchor, time };
+enum class Basis { baseline, sibling, anchor, time };
 const char* to_string(Basis basis);
 
 // What compare's exit status answers. Each verdict is a 95% call about its
@@ -70,6 +75,7 @@ struct BenchmarkComparison {
     Ratio ratio;  // after / before, on `basis`
     RankTest test;
     Basis basis = Basis::time;
+    std::string reference;  // on the sibling basis: the member judged against
     Verdict verdict = Verdict::unsure;
     // For a FASTER or SLOWER verdict: its bootstrap p-value, resolved finely
     // enough for the correction, and whether it holds for the comparison as
@@ -94,7 +100,8 @@ struct RunComparison {
     std::string machine_event;
 };
 
-// A case's series on `basis`, split by visit (one cluster for older results without visits).
+// A case's series on `basis`, split by visit (one cluster for older results
+// without visits); not the sibling basis, which needs the member (compare_runs).
 Clusters series(const CaseResult& c, Basis basis);
 
 // What makes two runs' numbers incomparable: a different size, scene file,
