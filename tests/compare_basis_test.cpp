@@ -1,7 +1,9 @@
 // compare's choice of basis and its verdicts on it, from synthetic results:
 // what two runs would hold, with the truth known.
+#include <algorithm>
 #include <random>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include "results/compare_runs.hpp"
@@ -119,24 +121,29 @@ TEST(CompareBasis, RunsThatTimedACaseOnAnotherClockOrWorkGiveNoVerdict) {
 namespace {
 
 // One run of `cases` members of one group, each ratio to the baseline
-// measured in 3 visits of 8 blocks: every visit off by its own few per cent
-// (code placement, layout), every block noisy on top. `slow` is the true
-// ratio of the first member; the others are 1.
-RunResults clustered_run(std::size_t cases, double slow, std::mt19937& random) {
-    std::normal_distribution<double> visit_effect(0.0, 0.02), block_noise(0.0, 0.03);
+// measured in `visits` visits of `blocks` blocks: every visit off by its own few per
+// cent (tau: code placement, layout), every block noisy on top (sigma).
+// `slow` is the true ratio of the first member; the others are 1.
+struct VisitNoise {
+    double tau = 0.02, sigma = 0.03;
+    int blocks = 8, visits = 3;
+};
+
+RunResults clustered_run(std::size_t cases, double slow, const VisitNoise& noise, std::mt19937& random) {
+    std::normal_distribution<double> visit_effect(0.0, noise.tau), block_noise(0.0, noise.sigma);
     RunResults r;
     r.context = {{"anchor", {{"hash", "a"}, {"median_ns", 5e6}}}};
     CaseResult base;
     base.id = base.baseline = "f/base@s", base.source_hash = "b";
-    for (int v = 0; v < 3; ++v)
-        for (int i = 0; i < 8; ++i) base.anchor_blocks.push_back(2 * std::exp(block_noise(random))), base.block_visits.push_back(v);
+    for (int v = 0; v < noise.visits; ++v)
+        for (int i = 0; i < noise.blocks; ++i) base.anchor_blocks.push_back(2 * std::exp(block_noise(random))), base.block_visits.push_back(v);
     r.cases.push_back(base);
     for (std::size_t k = 0; k < cases; ++k) {
         CaseResult c;
         c.id = "f/m" + std::to_string(k) + "@s", c.baseline = base.id, c.source_hash = "m";
-        for (int v = 0; v < 3; ++v) {
+        for (int v = 0; v < noise.visits; ++v) {
             const double visit = visit_effect(random);
-            for (int i = 0; i < 8; ++i) {
+            for (int i = 0; i < noise.blocks; ++i) {
                 c.ratio_blocks.push_back((k == 0 ? slow : 1.0) * std::exp(visit + block_noise(random)));
                 c.block_visits.push_back(v);
             }
@@ -148,35 +155,47 @@ RunResults clustered_run(std::size_t cases, double slow, std::mt19937& random) {
 }
 
 struct GateRate {
-    int family = 0, case_by_case = 0, first_slower = 0;
+    int family = 0, case_by_case = 0, first_slower = 0, any_holds = 0;
 };
 
-GateRate gate_rate(int compares, std::size_t cases, double slow) {
+GateRate gate_rate(int compares, std::size_t cases, double slow, const VisitNoise& noise = {}) {
     std::mt19937 random(7);
     GateRate rate;
     for (int i = 0; i < compares; ++i) {
-        const RunResults before = clustered_run(cases, 1.0, random), after = clustered_run(cases, slow, random);
+        const RunResults before = clustered_run(cases, 1.0, noise, random), after = clustered_run(cases, slow, noise, random);
         const RunComparison cmp = compare_runs(before, after, {});
         rate.family += gate_fails(cmp, Gate::family);
         rate.case_by_case += gate_fails(cmp, Gate::case_by_case);
         rate.first_slower += find(cmp, "f/m0@s").verdict == Verdict::slower;
+        rate.any_holds += std::ranges::any_of(cmp.common, &BenchmarkComparison::holds);
     }
     return rate;
 }
 
 }  // namespace
 
-// Identical builds, 40 cases a compare: a gate at 95% per case fails many
-// compares on chance alone (a third and more); the family gate about 5% of them.
-TEST(CompareGate, IdenticalBuildsFailTheFamilyGateAtMostAboutFivePercentOfTheTime) {
-    const GateRate rate = gate_rate(30, 40, 1.0);
-    EXPECT_LE(rate.family, 3) << "of 30 compares; case by case: " << rate.case_by_case;
-    EXPECT_GE(rate.case_by_case, 7) << "of 30 compares: the simulated noise is too small to test the correction; family " << rate.family;
+// Identical builds, 40 cases a compare, visits that disagree (the cells where
+// the bootstrap's gate held in about 22% and 50% of compares): a gate at 95%
+// per case fails many compares on chance alone; the family gate, whose
+// p-values come from the t model over visits, calls a FASTER or SLOWER that
+// holds in at most 5% of them (600 compares: its standard error is 0.9%).
+TEST(CompareGate, TheFamilyWiseErrorHoldsWhenVisitsDisagree) {
+    for (const VisitNoise noise : {VisitNoise{0.02, 0.03, 20}, VisitNoise{0.03, 0.01, 20}}) {
+        const GateRate rate = gate_rate(600, 40, 1.0, noise);
+        const auto where = ::testing::Message() << "tau " << noise.tau << ", sigma " << noise.sigma << ": " << rate.any_holds
+                                                << " of 600 compares held a call; case by case " << rate.case_by_case << " failed";
+        ::testing::Test::RecordProperty(fmt::format("held_tau{}_sigma{}", noise.tau, noise.sigma), rate.any_holds);
+        EXPECT_LE(rate.any_holds, 30) << where;
+        EXPECT_GE(rate.case_by_case, 60) << where << ": the simulated noise is too small to test the correction";
+    }
 }
 
-// The correction costs some power, not much: a real 12% slowdown in one case of 40 (visits 2% apart) still fails the gate.
+// The correction costs power, and visits buy it back: a real 12% slowdown in
+// one case of 40, visits 2% apart, fails the gate in 3 of 20 compares at 3
+// visits (t with 2 degrees of freedom a run cannot reach alpha / 41) and in
+// nearly all at 6.
 TEST(CompareGate, ARealSlowdownStillFailsTheFamilyGate) {
-    const GateRate rate = gate_rate(20, 40, 1.12);
+    const GateRate rate = gate_rate(20, 40, 1.12, {.visits = 6});
     EXPECT_GE(rate.first_slower, 19) << "of 20 compares";
     EXPECT_GE(rate.family, 18) << "of 20 compares; case by case " << rate.case_by_case;
 }

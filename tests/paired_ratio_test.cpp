@@ -81,7 +81,7 @@ TEST(PairedRatio, CoversTheTrueRatioUnderA10PercentDrift) {
 // alone to 88, its tail measured on a slower machine; the ratio came from two
 // independently resampled sets. Its interval misses the truth far too often.
 TEST(PairedRatio, TheUnpairedMethodFailsTheSameTest) {
-    constexpr int runs = simulated_runs / 5;  // each interval is a 2000-fold bootstrap
+    constexpr int runs = simulated_runs;
     int covered = 0;
     for (int run = 0; run < runs; ++run) {
         DriftingClock clock(1000 + run, drift_over_run, 10 * 2 + 78, batch_sigma);
@@ -90,7 +90,7 @@ TEST(PairedRatio, TheUnpairedMethodFailsTheSameTest) {
             if (i < 10) baseline.push_back(clock.batch(1e6));
             member.push_back(clock.batch(true_ratio * 1e6));
         }
-        covered += covers(median_ratio(member, baseline).ci, true_ratio);
+        covered += covers(clustered_median_ratio({member}, {baseline}).ci, true_ratio);
     }
     EXPECT_LT(covered, 0.80 * runs) << covered << " of " << runs;
 }
@@ -170,25 +170,35 @@ TEST(PairedRatio, BatchesArePowersOfTwoNearestTheTarget) {
     }
 }
 
+// One visit of three values has no interval; three visits of one value each
+// have one, with 2 degrees of freedom: the visits' spread is what it needs.
 TEST(ClusteredStatistics, TooFewValuesGiveNoInterval) {
-    const Estimate e = clustered_median(Clusters{{1.1}, {1.2}, {1.3}});
-    EXPECT_DOUBLE_EQ(e.value, 1.2);
-    EXPECT_EQ(e.ci.low, 0.0);
-    EXPECT_TRUE(std::isinf(e.ci.high));
+    const Estimate one = clustered_median(Clusters{{1.1, 1.2, 1.3}});
+    EXPECT_DOUBLE_EQ(one.value, 1.2);
+    EXPECT_EQ(one.ci.low, 0.0);
+    EXPECT_TRUE(std::isinf(one.ci.high));
+    EXPECT_TRUE(std::isinf(one.log_se));
+    const Estimate three = clustered_median(Clusters{{1.1}, {1.2}, {1.3}});
+    EXPECT_NEAR(three.value, std::cbrt(1.1 * 1.2 * 1.3), 1e-12);
+    EXPECT_EQ(three.df, 2.0);
+    EXPECT_GT(three.ci.low, 0.9);
+    EXPECT_LT(three.ci.high, 1.6);
 }
 
 // Seen in an A/A run: one visit of an identical copy came out 22% fast for
 // all its 27 blocks (the others held 12 and 6 blocks near 1). Every visit
-// weighs the same, so that visit does not outvote the two others.
+// weighs the same, so that visit does not outvote the two others, and the
+// interval is as wide as their disagreement: it covers 1.
 TEST(ClusteredMedian, AVisitWithManySamplesWeighsAsMuchAsAnyOther) {
     const Clusters visits = {std::vector<double>(27, 0.78), {0.99, 1.0, 1.01, 1.0, 0.98, 1.02, 1.0, 1.0, 0.99, 1.01, 1.0, 1.0},
                              {1.0, 0.99, 1.01, 1.0, 1.0, 1.0}};
-    EXPECT_NEAR(cluster_weighted_median(visits), 1.0, 0.011);
-    EXPECT_NEAR(median(pooled(visits)), 0.78, 1e-12) << "the pooled median the estimate no longer is";
-    EXPECT_NEAR(clustered_median(visits).value, cluster_weighted_median(visits), 1e-12);
-    const Clusters equal = {{1, 2, 3}, {4, 5, 6}};
-    EXPECT_EQ(cluster_weighted_median(equal), median(pooled(equal))) << "equal clusters: the plain median";
-    EXPECT_EQ(cluster_weighted_median({{1, 2, 3}}), 2.0);
+    EXPECT_NEAR(clustered_center(visits), std::cbrt(0.78), 1e-12) << "the geometric mean of the visits' medians";
+    EXPECT_NEAR(median(pooled(visits)), 0.78, 1e-12) << "the pooled median the estimate is not";
+    const Estimate e = clustered_median(visits);
+    EXPECT_EQ(e.value, clustered_center(visits));
+    EXPECT_LT(e.ci.low, 0.78);
+    EXPECT_GT(e.ci.high, 1.0);
+    EXPECT_EQ(clustered_center({{1, 2, 3}}), 2.0) << "one cluster: its median";
 }
 
 // An interruption in one batch of a pair leaves the block's ratio alone.

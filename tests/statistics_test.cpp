@@ -59,7 +59,7 @@ TEST(Statistics, EmptyOrNonFiniteSamplesAreInputErrors) {
     EXPECT_THROW(median_confidence_interval(none), InputError);
     EXPECT_THROW(mad_outliers(none), InputError);
     EXPECT_THROW(drift(std::vector<double>{1.0}), InputError);
-    EXPECT_THROW(median_ratio(planted, none), InputError);
+    EXPECT_THROW(clustered_median_ratio({planted}, {none}), InputError);
     EXPECT_THROW(mann_whitney_u(none, planted), InputError);
     EXPECT_THROW(median_confidence_interval(planted, 1.0), InputError);
     EXPECT_THROW(median_confidence_interval(planted, 0.0), InputError);
@@ -174,8 +174,8 @@ TEST(Statistics, MedianRatioIsDeterministicAndBracketsTheTruth) {
     std::generate(fast.begin(), fast.end(), [&] { return 1000.0 * jitter(random); });
     std::generate(slow.begin(), slow.end(), [&] { return 1500.0 * jitter(random); });
 
-    const Ratio r = median_ratio(slow, fast);
-    EXPECT_DOUBLE_EQ(r.value, median(slow) / median(fast));
+    const Ratio r = clustered_median_ratio({slow}, {fast});
+    EXPECT_NEAR(r.value, median(slow) / median(fast), 1e-12);
     EXPECT_LT(r.ci.low, r.value);
     EXPECT_GT(r.ci.high, r.value);
     EXPECT_LT(r.ci.low, 1.5);
@@ -183,39 +183,43 @@ TEST(Statistics, MedianRatioIsDeterministicAndBracketsTheTruth) {
     EXPECT_GT(r.ci.low, 1.4);  // 5% jitter over 60+ samples pins the ratio far tighter than this
     EXPECT_LT(r.ci.high, 1.6);
 
-    const Ratio again = median_ratio(slow, fast);
-    EXPECT_EQ(again.ci.low, r.ci.low);
-    EXPECT_EQ(again.ci.high, r.ci.high);
-
-    const Ratio narrower = median_ratio(slow, fast, 0.5);
+    const Ratio narrower = clustered_median_ratio({slow}, {fast}, 0.5);
     EXPECT_GT(narrower.ci.low, r.ci.low);
     EXPECT_LT(narrower.ci.high, r.ci.high);
+    EXPECT_NEAR(interval_at(r, 0.5).low, narrower.ci.low, 1e-9);
 
-    const Ratio same = median_ratio(fast, fast);
+    const Ratio same = clustered_median_ratio({fast}, {fast});
     EXPECT_EQ(same.value, 1.0);
     EXPECT_LE(same.ci.low, 1.0);
     EXPECT_GE(same.ci.high, 1.0);
 }
 
-// scipy 1.10.1: scipy.stats.bootstrap((a, b), median(a) / median(b), paired=False, method="percentile",
-// n_resamples=100000) gives [1.35659, 1.92821], the same for seeds 1, 2 and 3. Ours draws 2000 resamples,
-// so it agrees only to within their Monte Carlo error.
-TEST(Statistics, MedianRatioAgreesWithScipyBootstrap) {
-    const std::vector<double> a = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30, 2.2, 1.9, 1.7, 2.05, 1.6, 1.75};
-    const std::vector<double> b = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29, 1.1, 0.95, 1.2, 1.15, 1.0};
-    const Ratio r = median_ratio(a, b);
-    EXPECT_DOUBLE_EQ(r.value, 1.6203703703703702);
-    EXPECT_NEAR(r.ci.low, 1.35659, 0.02);
-    EXPECT_NEAR(r.ci.high, 1.92821, 0.02);
+// One visit each: the ratio of two medians, each with McKean and Schrader's
+// standard error. Two sets of 15 skewed values each, 2000 times: the 95%
+// interval covers the true ratio of medians at least 93% of the time and at
+// most 99% (the order statistics it starts from cover 96.5% at n = 15, not
+// 95%, so its standard error is a little too large; 98% was measured).
+TEST(Statistics, OneVisitMedianRatioCoversAtItsConfidence) {
+    std::mt19937 random(5);
+    std::lognormal_distribution<double> skewed(0.0, 0.3);
+    int covered = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        std::vector<double> a(15), b(15);
+        std::generate(a.begin(), a.end(), [&] { return 1.6 * skewed(random); });
+        std::generate(b.begin(), b.end(), [&] { return skewed(random); });
+        const Ratio r = clustered_median_ratio({a}, {b});
+        covered += r.ci.low <= 1.6 && 1.6 <= r.ci.high;
+    }
+    EXPECT_GE(covered, 1860);
+    EXPECT_LE(covered, 1980);
 }
 
 TEST(Statistics, MedianRatioRejectsAZeroDenominator) {
-    EXPECT_THROW(median_ratio(planted, std::vector<double>{0, 0, 1}), InputError);
+    EXPECT_THROW(clustered_median_ratio({planted}, {{0, 0, 1}}), InputError);
 }
 
 // The p-value and the interval are one test: the 95% interval excludes 1
-// exactly when p < 0.05, but where quantile interpolation and the p-value's
-// discreteness differ at the boundary.
+// exactly when p < 0.05.
 TEST(ClusteredRatioPValue, AgreesWithTheInterval) {
     std::mt19937 random(11);
     std::normal_distribution<double> noise(0.0, 0.04);
@@ -229,23 +233,23 @@ TEST(ClusteredRatioPValue, AgreesWithTheInterval) {
                 b[v].push_back(std::exp(noise(random)));
             }
         const Ratio r = clustered_median_ratio(a, b);
-        const double p = clustered_ratio_p_value(a, b, 2000);
+        const double p = clustered_ratio_p_value(a, b);
         const bool outside = r.ci.low > 1 || r.ci.high < 1;
         excluded += outside;
-        if (outside != (p < 0.05)) {
-            ++disagreements;
-            EXPECT_NEAR(p, 0.05, 0.01) << "trial " << trial;
-        }
+        disagreements += outside != (p < 0.05);
     }
-    EXPECT_LE(disagreements, 4);
+    EXPECT_EQ(disagreements, 0);
     EXPECT_GT(excluded, 40);
     EXPECT_LT(excluded, 190);
 }
 
-TEST(ClusteredRatioPValue, ResolvesSmallerValuesWithMoreResamples) {
-    Clusters a{{1.10, 1.11, 1.12, 1.09, 1.10, 1.11}, {1.10, 1.12, 1.11, 1.10, 1.09, 1.11}};
-    Clusters b{{1.00, 1.01, 0.99, 1.00, 1.01, 1.00}, {1.00, 0.99, 1.01, 1.00, 1.00, 1.01}};
-    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, b, 999), 2.0 / 1000);
-    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, b, 99999), 2.0 / 100000);
-    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, a, 999), 1.0);
+// Without resampling, a p-value is resolved however small: what a family
+// gate over many cases needs (alpha / m).
+TEST(ClusteredRatioPValue, ResolvesSmallValuesWithoutResampling) {
+    Clusters a{{1.10, 1.11, 1.12, 1.09, 1.10, 1.11}, {1.12, 1.12, 1.11, 1.13, 1.12, 1.11}, {1.09, 1.10, 1.10, 1.09, 1.11, 1.10}};
+    Clusters b{{1.00, 1.01, 0.99, 1.00, 1.01, 1.00}, {1.00, 0.99, 1.01, 1.00, 1.00, 1.01}, {1.01, 1.02, 1.01, 1.00, 1.01, 1.02}};
+    const double p = clustered_ratio_p_value(a, b);
+    EXPECT_GT(p, 0);
+    EXPECT_LT(p, 1e-3);
+    EXPECT_DOUBLE_EQ(clustered_ratio_p_value(a, a), 1.0);
 }

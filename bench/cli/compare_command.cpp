@@ -54,6 +54,12 @@ int chart_comparison(const CommonOptions& common, const std::string& before, con
     return code;
 }
 
+// SAME says within what: the margin of its equivalence test.
+std::string verdict_text(const BenchmarkComparison& c) {
+    if (c.verdict != Verdict::same) return to_string(c.verdict);
+    return fmt::format("SAME ±{:.3g}%", 100 * c.margin);
+}
+
 // Judging on ratios cancels the machine; its movement is still worth knowing.
 void print_machine_movement(const RunComparison& cmp, const HistorySpreads& history) {
     if (!history.anchor_floor.empty() || !history.time_floor.empty())
@@ -61,8 +67,8 @@ void print_machine_movement(const RunComparison& cmp, const HistorySpreads& hist
                    history.anchor_floor.size(), history.time_floor.size(), 100 * CompareSettings{}.machine_floor);
     if (!cmp.machine_event.empty()) fmt::print("{}: no case gets a verdict\n", cmp.machine_event);
     if (const auto n = std::ranges::count(cmp.common, Basis::sibling, &BenchmarkComparison::basis); n > 0)
-        fmt::print("sibling = ratio to a member of its group whose GLSL both runs share, where the baseline's changed "
-                   "({} cases; --json names each one's member)\n", n);
+        fmt::print("sibling = ratio to the member of its group of most like cost whose GLSL both runs share, for a baseline "
+                   "and where the baseline's GLSL changed ({} of the cases; --json names each one's member)\n", n);
     if (cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) {
         fmt::print("basis: baseline = ratio to the group's baseline, anchor = relative to the anchor workload, time = absolute\n");
         return;
@@ -99,7 +105,7 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
         benchmarks.push_back({{"id", c.id}, {"before_ns", c.before_ns}, {"after_ns", c.after_ns}, {"basis", to_string(c.basis)},
                               {"reference", c.reference},
                               {"ratio", c.ratio.value}, {"ci_low", c.ratio.ci.low}, {"ci_high", c.ratio.ci.high},
-                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"family_p", c.family_p},
+                              {"p_value", c.test.p_value}, {"verdict", to_string(c.verdict)}, {"margin", c.margin}, {"family_p", c.family_p},
                               {"holds", c.holds}, {"caveat", c.caveat}});
     const nlohmann::json j = {{"before", results_folder(before).string()},
                               {"after", results_folder(after).string()},
@@ -162,7 +168,7 @@ Command add_compare(CLI::App& app, const CommonOptions& common) {
                 for (const auto& c : cmp.common) {
                     table.add({c.id, fmt::format("{:.3f}", c.before_ns * 1e-6), fmt::format("{:.3f}", c.after_ns * 1e-6), to_string(c.basis),
                                fmt::format("{:.3f}", c.ratio.value), fmt::format("[{:.3f}, {:.3f}]", c.ratio.ci.low, c.ratio.ci.high),
-                               fmt::format("{:.3g}", c.test.p_value), to_string(c.verdict)});
+                               fmt::format("{:.3g}", c.test.p_value), verdict_text(c)});
                 }
                 table.print();
                 print_machine_movement(cmp, settings.history);

@@ -5,6 +5,7 @@
 // InputError on an empty or non-finite sample set, except the _of_sorted forms,
 // whose callers keep checked samples and which only assert.
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -71,23 +72,12 @@ std::vector<std::size_t> mad_outliers(std::span<const double> samples, double k 
 // an odd count the middle sample belongs to neither half. Needs two samples.
 double drift(std::span<const double> samples_in_order);
 
-// Ratio of the medians of two independent sample sets, a / b, with a
-// percentile bootstrap interval: each set is resampled on its own, 2000 times,
-// from a fixed seed, so that the same inputs always give the same interval.
-// Bootstrap rather than Fieller or a log-normal model because timing
-// distributions are often multimodal, where those models are wrong. The median
-// of b must not be 0.
-struct Ratio {
-    double value = 0;
-    Interval ci;
-};
-Ratio median_ratio(std::span<const double> a, std::span<const double> b, double confidence = 0.95);
-
-// Samples taken in clusters: the visits of one run, each a stretch of rounds
-// measured at a different time with freshly allocated GL objects. Samples
-// within a cluster share its conditions, so they are not independent, and a
-// confidence interval must resample the clusters first (Kalibera and Jones,
-// "Rigorous benchmarking in reasonable time", ISMM 2013).
+// A set of samples taken in clusters: the visits of one run, each a stretch
+// of rounds measured at a different time with freshly allocated GL objects.
+// Samples within a visit share its conditions (code placement, buffer
+// layout, the machine's state then), so they are not independent, and an
+// interval must treat the visit as the unit (Kalibera and Jones, "Rigorous
+// benchmarking in reasonable time", ISMM 2013).
 using Clusters = std::vector<std::vector<double>>;
 
 // Every cluster's samples in one set, cluster by cluster.
@@ -96,41 +86,54 @@ std::vector<double> pooled(const Clusters& clusters);
 // `values` split by `cluster_of` (0-based, any order); empty clusters dropped.
 Clusters split_by_cluster(std::span<const double> values, std::span<const int> cluster_of);
 
-// The median with every cluster weighing the same, however many samples it
-// holds: a cluster's samples share its weight equally. Visits stop on their
-// own noise, so a visit that is off (a layout that makes identical code 20%
-// faster for a whole visit was seen) runs to its timeout and holds the most
-// samples; pooled, it would outvote the others. With equal clusters this is
-// the plain median of all samples.
-double cluster_weighted_median(const Clusters& clusters);
+// The estimate of a clustered set of positive values (times, ratios): with
+// one cluster its median; with K >= 2 the geometric mean of the K clusters'
+// medians, every visit weighing the same however many samples it holds.
+// Visits stop on their own noise, so a visit that is off (a layout that made
+// identical code 20% faster for a whole visit was seen) runs to its timeout
+// and holds the most samples; pooled, it would outvote the others.
+double clustered_center(const Clusters& clusters);
 
-// That median with a 95% interval: with one cluster, the
-// distribution-free order-statistic interval above; with several, a two-level
-// percentile bootstrap (clusters with replacement, then samples with
-// replacement within each chosen cluster; 2000 resamples, fixed seed),
-// widened by sqrt(K / (K - 1)) for K clusters, since resampling few clusters
-// from themselves understates their spread. The interval is wide where the
-// clusters disagree, which is the point: drift over the run is part of the
-// uncertainty. Below
-// median_ci_min_samples(confidence) values in all there is no interval:
-// [0, infinity] (a case that timed out after a few slow frames).
+// That estimate with its interval (docs/statistics.md says why this one):
+//   K = 1   the distribution-free order-statistic interval of the median
+//           above; the one visit's conditions are all it can see.
+//   K >= 2  a t interval on the visits' log medians with K - 1 degrees of
+//           freedom: mean +- t(K - 1) s / sqrt(K). Each visit's median
+//           carries its visit's effect and its blocks' noise, so their
+//           spread estimates both at once, whatever their mix. At K = 3 it
+//           covers 95% where a two-level bootstrap covered 77-90% once visits
+//           disagree, at 1.95 times the width of an interval that knew the
+//           variances (1.25 at K = 6): the price of three visits.
+// Below median_ci_min_samples(confidence) values with one cluster there is
+// no interval: [0, infinity] (a case that timed out after a few slow frames).
+// InputError on an empty set or a value that is not positive and finite.
+// log_se and df keep the estimate's spread on the log scale, for an interval
+// at another confidence (interval_at; an equivalence test asks for 90%): K =
+// 1: the order-statistic interval's log width over 2 x 1.96 (McKean and
+// Schrader's standard error of a median, 1984) with n - 1 degrees of
+// freedom; K >= 2: s / sqrt(K) with K - 1. log_se is infinite where there is
+// no interval, as it is by default.
 struct Estimate {
     double value = 0;
     Interval ci;
+    double log_se = std::numeric_limits<double>::infinity(), df = 0;
 };
 Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
+// The estimate's interval at `confidence`, from its log_se and df.
+Interval interval_at(const Estimate& estimate, double confidence);
 
-// The same median of a over that of b, for two independent clustered sets (two runs), each
-// resampled at both levels on its own; [0, infinity] when either set has too
-// few values for an interval.
+// a's estimate over b's, for two independent clustered sets (two runs, or two
+// members measured apart): the difference of their log estimates, its
+// standard error from theirs, a t interval with Welch-Satterthwaite degrees
+// of freedom; [0, infinity] when either set has no interval. A ratio is an
+// estimate like any other.
+using Ratio = Estimate;
 Ratio clustered_median_ratio(const Clusters& a, const Clusters& b, double confidence = 0.95);
 
-// The two-sided p-value of "the ratio is 1" that goes with that interval:
-// the smallest 1 - confidence at which it excludes 1, from `resamples`
-// bootstrap replicates (so never below 2 / (resamples + 1): a test of many
-// cases at once needs more of them than one interval does). 1 where there
-// is no interval.
-double clustered_ratio_p_value(const Clusters& a, const Clusters& b, int resamples);
+// The two-sided p-value of "the ratio is 1" from the same t model: the
+// smallest 1 - confidence at which clustered_median_ratio's interval
+// excludes 1; 1 where there is no interval.
+double clustered_ratio_p_value(const Clusters& a, const Clusters& b);
 
 // Two-sided Mann-Whitney U test, normal approximation with tie and continuity
 // corrections; matches scipy.stats.mannwhitneyu(a, b, method="asymptotic",

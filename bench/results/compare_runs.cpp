@@ -9,7 +9,6 @@
 
 #include <fmt/core.h>
 
-#include "core/parallel.hpp"
 
 namespace litbench {
 
@@ -27,10 +26,13 @@ Verdict judge(const Ratio& ratio, const CompareSettings& s) {
     const bool significant = ratio.ci.low > 1 || ratio.ci.high < 1;
     if (significant && ratio.value > 1 + s.effect_floor) return Verdict::slower;
     if (significant && ratio.value < 1 - s.effect_floor) return Verdict::faster;
-    // SAME: the change is under the floor and the interval rules out twice the floor.
-    const bool small = std::abs(ratio.value - 1) <= s.effect_floor;
-    const bool tight = ratio.ci.low >= 1 - 2 * s.effect_floor && ratio.ci.high <= 1 + 2 * s.effect_floor;
-    return small && tight ? Verdict::same : Verdict::unsure;
+    return equivalent(ratio, s.effect_floor) ? Verdict::same : Verdict::unsure;
+}
+
+bool equivalent(const Ratio& ratio, double margin) {
+    if (!std::isfinite(ratio.log_se) || ratio.value <= 0) return false;
+    const Interval ci = interval_at(ratio, 1 - 2 * equivalence_alpha);
+    return ci.low >= 1 - margin && ci.high <= 1 + margin;
 }
 
 namespace {
@@ -145,19 +147,14 @@ struct SeriesPair {
 
 // Holm's step-down over every compared case: the i-th smallest p-value
 // (from 0) holds at alpha / (m - i), and the first that fails ends it. Only
-// FASTER and SLOWER cases can hold; the others are above 5% already, which
-// no step reaches past. Their p-values need resamples to resolve alpha / m:
-// 20 replicates below it.
+// FASTER and SLOWER cases can hold; stepping over the others only makes the
+// steps stricter. The p-values come from the same t model as the intervals.
 void hold_family_wise(std::vector<BenchmarkComparison>& cases, const std::vector<SeriesPair>& series) {
     std::vector<std::size_t> called;
     for (std::size_t i = 0; i < cases.size(); ++i)
         if (cases[i].verdict == Verdict::faster || cases[i].verdict == Verdict::slower) called.push_back(i);
     const double m = static_cast<double>(cases.size());
-    const int resamples = static_cast<int>(std::ceil(20 * m / family_alpha));
-    run_in_parallel(called.size(), [&](std::size_t k) {
-        const std::size_t i = called[k];
-        cases[i].family_p = clustered_ratio_p_value(series[i].after, series[i].before, resamples);
-    });
+    for (const std::size_t i : called) cases[i].family_p = clustered_ratio_p_value(series[i].after, series[i].before);
     std::ranges::sort(called, {}, [&](std::size_t i) { return cases[i].family_p; });
     for (std::size_t step = 0; step < called.size(); ++step) {
         BenchmarkComparison& c = cases[called[step]];
@@ -242,7 +239,9 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         Clusters b_series = sibling ? sibling_series(*b, *sibling) : series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
-        cmp.verdict = judge(cmp.ratio, on_basis(settings, cmp));
+        const CompareSettings judged = on_basis(settings, cmp);
+        cmp.margin = judged.effect_floor;
+        cmp.verdict = judge(cmp.ratio, judged);
         if (!out.machine_event.empty() && (cmp.verdict == Verdict::faster || cmp.verdict == Verdict::slower)) {
             cmp.caveat = out.machine_event;
             cmp.verdict = Verdict::unsure;

@@ -1,8 +1,9 @@
 #pragma once
-// Two runs, benchmark by benchmark: the ratio of medians with a clustered
-// bootstrap CI, and a verdict that needs the CI to exclude 1 and an effect
-// above the floor (nvbench's compare has no test; Google Benchmark's has no
-// effect size). A Mann-Whitney U test is reported beside it but decides
+// Two runs, benchmark by benchmark: the ratio of their clustered estimates
+// with a t interval over visits (statistics.hpp), and a verdict that needs
+// the interval to exclude 1 and an effect above the floor, or equivalence
+// within it (nvbench's compare has no test; Google Benchmark's has no effect
+// size). A Mann-Whitney U test is reported beside it but decides
 // nothing: it takes the blocks of one visit as independent, which they are
 // not, and the clustered interval is the test this design supports.
 //
@@ -19,7 +20,7 @@
 //   anchor    its time relative to the anchor workload measured in the same
 //             rounds, when both runs have byte-identical anchors;
 //   time      its absolute time (older results, or anchors that differ).
-// Each series is resampled over its visits, then its blocks (clustered_median_ratio).
+// Each series is summarised per visit (clustered_median_ratio).
 #include <map>
 #include <string>
 #include <vector>
@@ -77,9 +78,12 @@ struct BenchmarkComparison {
     Basis basis = Basis::time;
     std::string reference;  // on the sibling basis: the member judged against
     Verdict verdict = Verdict::unsure;
-    // For a FASTER or SLOWER verdict: its bootstrap p-value, resolved finely
-    // enough for the correction, and whether it holds for the comparison as
-    // a whole (Holm). 1 and false for the other verdicts.
+    // The floor the verdict used: FASTER and SLOWER are beyond it, SAME is
+    // equivalent within it (the margin printed beside SAME).
+    double margin = 0;
+    // For a FASTER or SLOWER verdict: its p-value under the interval's t
+    // model, and whether it holds for the comparison as a whole (Holm). 1 and
+    // false for the other verdicts.
     double family_p = 1;
     bool holds = false;
     // Why no FASTER or SLOWER could be given whatever the numbers: the runs
@@ -121,6 +125,15 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
 // Whether the comparison fails its gate: a SLOWER case that holds (family)
 // or any SLOWER case (case_by_case).
 bool gate_fails(const RunComparison& cmp, Gate gate);
+// FASTER or SLOWER: the 95% interval excludes 1 and the change is over the
+// floor. SAME: equivalent within the floor. UNSURE: neither.
 Verdict judge(const Ratio& ratio, const CompareSettings& settings);
+// The two one-sided tests of equivalence (Schuirmann, 1987): each at 5%, that
+// the ratio is above 1 - margin and below 1 + margin; together, the 90%
+// interval inside [1 - margin, 1 + margin]. Where SAME asked only for the
+// estimate within the floor and the 95% interval within twice it, it was a
+// test at 2.5% a side with twice the margin it printed.
+inline constexpr double equivalence_alpha = 0.05;
+bool equivalent(const Ratio& ratio, double margin);
 
 }  // namespace litbench

@@ -262,7 +262,7 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
 }  // namespace
 
 Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
-    if (b.id == a.baseline) return {a.ratio, {a.ratio_low, a.ratio_high}};
+    if (b.id == a.baseline) return {a.ratio, {a.ratio_low, a.ratio_high}, a.ratio_log_se, a.ratio_df};
     // The baseline's own blocks are all 1: its time over itself.
     const auto blocks = [](const CaseResult& c, const CaseResult& other) {
         if (c.id != other.baseline || !c.ratio_blocks.empty()) return series(c, Basis::baseline);
@@ -278,8 +278,7 @@ Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
     Clusters quotient = x;
     for (std::size_t k = 0; k < x.size(); ++k)
         for (std::size_t i = 0; i < x[k].size(); ++i) quotient[k][i] = x[k][i] / y[k][i];
-    const Estimate e = clustered_median(quotient);
-    return {e.value, e.ci};
+    return clustered_median(quotient);
 }
 
 std::vector<Finding> recommend(const RunResults& results, const RecommendInputs& in) {

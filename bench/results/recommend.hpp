@@ -41,7 +41,7 @@ std::vector<Finding> recommend_in_folder(const std::filesystem::path& folder, co
 
 // `a`'s time over `b`'s, two members of one group, from their paired blocks
 // (each block's ratio to the group's baseline, so a block's a/b cancels the
-// same rounds' machine state), resampled over visits as compare does.
+// same rounds' machine state), its interval over visits as compare's.
 Ratio member_ratio(const CaseResult& a, const CaseResult& b);
 
 }  // namespace litbench

@@ -54,6 +54,10 @@ const Field<double> paired_number_fields[] = {
     {"ratio_noise", &CaseResult::ratio_noise}, {"anchor_ratio", &CaseResult::anchor_ratio},
     {"anchor_low", &CaseResult::anchor_low},   {"anchor_high", &CaseResult::anchor_high},
 };
+// Written since intervals are t intervals over visits: the ratio's spread
+// on the log scale, for an interval at another confidence (SAME's 90%);
+// older files read as no spread known.
+const Field<double> spread_fields[] = {{"ratio_log_se", &CaseResult::ratio_log_se}, {"ratio_df", &CaseResult::ratio_df}};
 const Field<std::vector<double>> paired_series_fields[] = {
     {"ratio_blocks", &CaseResult::ratio_blocks}, {"anchor_blocks", &CaseResult::anchor_blocks}};
 const Field<std::vector<int>> paired_label_fields[] = {
@@ -119,6 +123,7 @@ json aggregate_entry(const CaseResult& c) {
     e["draws_per_frame"] = c.draws_per_frame;
     e["source_hash"] = c.source_hash;
     for (const auto& f : paired_number_fields) e[f.key] = finite_or_null(c.*f.member);
+    for (const auto& f : spread_fields) e[f.key] = finite_or_null(c.*f.member);
     for (const auto& f : paired_series_fields) e[f.key] = c.*f.member;
     for (const auto& f : paired_label_fields) e[f.key] = c.*f.member;
     for (const auto& f : paired_bool_fields) e[f.key] = c.*f.member;
@@ -236,6 +241,8 @@ CaseResult case_from(const json& e, const std::string& where) {
         c.draws_per_frame = field<int>(e, "draws_per_frame", where);
         c.source_hash = field<std::string>(e, "source_hash", where);
         for (const auto& f : paired_number_fields) c.*f.member = number_or_inf(e, f.key, where);
+        for (const auto& f : spread_fields)
+            if (e.contains(f.key)) c.*f.member = number_or_inf(e, f.key, where);
         for (const auto& f : paired_series_fields) c.*f.member = field<std::vector<double>>(e, f.key, where);
         for (const auto& f : paired_label_fields) c.*f.member = field<std::vector<int>>(e, f.key, where);
         for (const auto& f : paired_bool_fields) c.*f.member = field<bool>(e, f.key, where);

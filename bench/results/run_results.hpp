@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,9 +56,11 @@ struct CaseResult {
     std::int64_t cpu_iterations = 0;
 
     // Against the group's baseline (1 for the baseline itself): the median of
-    // the per-block ratios of paired rounds, its CI resampling the visits.
+    // the per-block ratios of paired rounds (its clustered estimate), its CI a t interval over the visits.
     double ratio = 1, ratio_low = 1, ratio_high = 1;
     double ratio_noise = 0;  // relative half-width of the ratio's CI
+    // The ratio's spread on the log scale (statistics.hpp's Estimate): none known by default.
+    double ratio_log_se = std::numeric_limits<double>::infinity(), ratio_df = 0;
 
     // Visits: the group was measured in this many stretches spread over the run.
     int visits = 1;

@@ -47,7 +47,8 @@ void fill_statistics(CaseResult& r, const MemberSamples& m) {
     r.samples_ns = m.ns_per_frame;
     r.sample_visits = m.visit_of;
     r.noise_history = m.noise_history;
-    r.median_ns = s.median, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = median.ci.low, r.ci_high_ns = median.ci.high;
+    // The estimate its interval is for (one estimate per case): not the pooled median.
+    r.median_ns = median.value, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = median.ci.low, r.ci_high_ns = median.ci.high;
     r.noise = relative_half_width(median.ci, median.value);
     r.outliers = mad_outliers(m.ns_per_frame).size();
     r.drift = m.ns_per_frame.size() >= 2 ? drift(m.ns_per_frame) : 0;
@@ -71,6 +72,7 @@ void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* bas
     const Estimate e = clustered(r.ratio_blocks, r.block_visits);
     r.ratio = e.value, r.ratio_low = e.ci.low, r.ratio_high = e.ci.high;
     r.ratio_noise = relative_half_width(e.ci, e.value);
+    r.ratio_log_se = e.log_se, r.ratio_df = e.df;
 }
 
 std::string now_iso8601() {
