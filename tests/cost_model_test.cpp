@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "results/cost_model.hpp"
+#include "results/weighted_least_squares.hpp"
 
 using namespace litbench;
 
@@ -263,4 +264,47 @@ TEST(CostModel, TheSummaryPrintsReadableTermsAndSaysWhichIntervalsHoldZero) {
     EXPECT_NE(md.find("(undetermined: its interval holds 0)"), std::string::npos) << md;
     EXPECT_EQ(md.find("2.5 [2.25, 2.75] ns/fragment (undetermined"), std::string::npos) << md;
     EXPECT_EQ(to_json(std::vector<CostFit>{fit}).at(0).at("terms").at(0).at("determined"), false);
+}
+
+// Fragment counts a few apart out of a billion: the per-fragment column is
+// the intercept's to within 1e-8, so no data tell a from b * fragments. The
+// fit must say it has none, not give a and b of any size that cancel.
+TEST(CostModel, ANearlyCollinearDesignIsNoFit) {
+    std::mt19937 random(3);
+    std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        cases[i].fragment_invocations = 1'000'000'000 + i;
+        cases[i].light_fragments = cases[i].fragment_invocations * cases[i].lights;
+    }
+    const auto fits = fit_cost_models(cases);
+    EXPECT_TRUE(fits.empty()) << "a = " << fits.at(0).term(CostTermKind::fixed)->value
+                              << " ns, b = " << fits.at(0).term(CostTermKind::per_fragment)->value << " ns/fragment";
+}
+
+// The solver's rank test, at either side of its tolerance: columns 1e-5
+// apart are a poorly determined design it still solves exactly (y = 2 + 3 x),
+// 1e-9 apart one it refuses; a row of weight 0 takes no part.
+TEST(CostModel, TheSolverRefusesOnlyDesignsPastItsRankTolerance) {
+    const auto design = [](double apart) {
+        Matrix x;
+        for (int i = 0; i < 5; ++i) x.push_back({1.0, 1.0 + apart * i});
+        return x;
+    };
+    const auto y_of = [](const Matrix& x) {
+        std::vector<double> y;
+        for (const auto& row : x) y.push_back(2 + 3 * row[1]);
+        return y;
+    };
+    const std::vector<double> w = {1, 2, 1, 2, 1};
+    const auto solved = weighted_least_squares(design(1e-5), y_of(design(1e-5)), w);
+    ASSERT_TRUE(solved.has_value());
+    EXPECT_NEAR(solved->beta[0], 2, 1e-6);
+    EXPECT_NEAR(solved->beta[1], 3, 1e-6);
+    EXPECT_FALSE(weighted_least_squares(design(1e-9), y_of(design(1e-9)), w).has_value());
+    Matrix x = design(1);
+    std::vector<double> y = y_of(x);
+    x.push_back({1, 100}), y.push_back(-1e9);
+    const auto weightless_row = weighted_least_squares(x, y, {1, 2, 1, 2, 1, 0});
+    ASSERT_TRUE(weightless_row.has_value());
+    EXPECT_NEAR(weightless_row->beta[1], 3, 1e-9);
 }

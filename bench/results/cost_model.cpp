@@ -10,9 +10,10 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include "results/weighted_least_squares.hpp"
+
 namespace litbench {
 namespace {
-
 
 double regressor(CostTermKind kind, const CaseResult& c) {
     const auto fragments = static_cast<double>(c.fragment_invocations);
@@ -34,36 +35,6 @@ std::vector<CostTermKind> terms_for(const std::vector<const CaseResult*>& cases)
     if (varies([](const CaseResult& c) { return c.lights; })) terms.push_back(CostTermKind::per_fragment_light);
     return terms;
 }
-
-using Matrix = std::vector<std::vector<double>>;
-
-// The inverse of a small symmetric positive definite matrix (Gauss-Jordan);
-// nullopt when it is singular.
-std::optional<Matrix> inverse(Matrix a) {
-    const std::size_t n = a.size();
-    Matrix inv(n, std::vector<double>(n, 0));
-    for (std::size_t i = 0; i < n; ++i) inv[i][i] = 1;
-    for (std::size_t col = 0; col < n; ++col) {
-        std::size_t pivot = col;
-        for (std::size_t r = col + 1; r < n; ++r)
-            if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
-        if (std::abs(a[pivot][col]) < 1e-12 * std::abs(a[col][col]) || a[pivot][col] == 0) return std::nullopt;
-        std::swap(a[col], a[pivot]), std::swap(inv[col], inv[pivot]);
-        const double d = a[col][col];
-        for (std::size_t k = 0; k < n; ++k) a[col][k] /= d, inv[col][k] /= d;
-        for (std::size_t r = 0; r < n; ++r) {
-            if (r == col) continue;
-            const double f = a[r][col];
-            for (std::size_t k = 0; k < n; ++k) a[r][k] -= f * a[col][k], inv[r][k] -= f * inv[col][k];
-        }
-    }
-    return inv;
-}
-
-struct Solution {
-    std::vector<double> beta;
-    Matrix unscaled_covariance;  // (X'X)^-1
-};
 
 // A case's time as the fit takes it, with its 95% interval.
 struct Observation {
@@ -113,34 +84,21 @@ std::vector<const CaseResult*> cases_of(const std::vector<Observation>& obs) {
     return cases;
 }
 
-// Weighted least squares on regressors scaled to unit size, so the normal
-// equations stay well conditioned when fragments * lights reach 1e7.
-std::optional<Solution> least_squares(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms) {
-    const std::vector<double> w = weights_of(obs);
-    const std::size_t p = terms.size();
-    std::vector<double> scale(p, 0);
-    for (std::size_t j = 0; j < p; ++j)
-        for (const Observation& o : obs) scale[j] = std::max(scale[j], std::abs(regressor(terms[j], *o.c)));
-    Matrix xtx(p, std::vector<double>(p, 0));
-    std::vector<double> xty(p, 0);
-    for (std::size_t i = 0; i < obs.size(); ++i)
-        for (std::size_t j = 0; j < p; ++j) {
-            const double xj = w[i] * regressor(terms[j], *obs[i].c) / scale[j];
-            xty[j] += xj * obs[i].ns;
-            for (std::size_t k = 0; k < p; ++k) xtx[j][k] += xj * regressor(terms[k], *obs[i].c) / scale[k];
-        }
-    const auto inv = inverse(xtx);
-    if (!inv) return std::nullopt;
-    Solution s{std::vector<double>(p, 0), *inv};
-    for (std::size_t j = 0; j < p; ++j) {
-        for (std::size_t k = 0; k < p; ++k) s.beta[j] += (*inv)[j][k] * xty[k];
-        s.beta[j] /= scale[j];
-        for (std::size_t k = 0; k < p; ++k) s.unscaled_covariance[j][k] /= scale[j] * scale[k];
+// The fit's design, one row of regressors per observation, solved by
+// weighted least squares (results/weighted_least_squares.hpp): nullopt where
+// its columns are too nearly collinear to tell the terms apart.
+std::optional<LeastSquares> least_squares(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms) {
+    Matrix x;
+    std::vector<double> y;
+    for (const Observation& o : obs) {
+        x.emplace_back();
+        for (const CostTermKind kind : terms) x.back().push_back(regressor(kind, *o.c));
+        y.push_back(o.ns);
     }
-    return s;
+    return weighted_least_squares(x, y, weights_of(obs));
 }
 
-double predict(const Solution& s, const std::vector<CostTermKind>& terms, const CaseResult& c) {
+double predict(const LeastSquares& s, const std::vector<CostTermKind>& terms, const CaseResult& c) {
     double y = 0;
     for (std::size_t j = 0; j < terms.size(); ++j) y += s.beta[j] * regressor(terms[j], c);
     return y;
