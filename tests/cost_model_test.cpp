@@ -308,3 +308,33 @@ TEST(CostModel, TheSolverRefusesOnlyDesignsPastItsRankTolerance) {
     ASSERT_TRUE(weightless_row.has_value());
     EXPECT_NEAR(weightless_row->beta[1], 3, 1e-9);
 }
+// A case without an interval ([0, infinity]: too few samples for one) weighs
+// nothing in the fit, so it must not count in its degrees of freedom either:
+// three of them would take t from 5 to 8 degrees of freedom and divide the
+// residuals' scale by 8, narrowing every interval.
+TEST(CostModel, CasesWithoutAnIntervalDoNotCountInTheDegreesOfFreedom) {
+    std::mt19937 random(5);
+    const std::vector<CaseResult> sweep = simulated_sweep(random, 0.02);
+    std::vector<CaseResult> with_unweighted = sweep;
+    for (std::size_t i = 0; i < 3; ++i) {
+        CaseResult c = sweep[i];
+        c.id += "~few-samples", c.median_ns *= 1.3, c.ci_low_ns = 0, c.ci_high_ns = INFINITY;
+        with_unweighted.push_back(c);
+    }
+    const auto alone = fit_cost_models(sweep), with = fit_cost_models(with_unweighted);
+    ASSERT_EQ(alone.size(), 1u);
+    ASSERT_EQ(with.size(), 1u);
+    ASSERT_EQ(with[0].terms.size(), alone[0].terms.size());
+    for (std::size_t j = 0; j < alone[0].terms.size(); ++j) {
+        const CostTerm &a = alone[0].terms[j], &w = with[0].terms[j];
+        const double width = a.high - a.low;
+        EXPECT_NEAR(w.value, a.value, 1e-9 * width) << to_string(a.kind);
+        EXPECT_NEAR(w.high - w.low, width, 1e-9 * width) << to_string(a.kind) << ": the interval is the weighted cases' alone";
+    }
+    EXPECT_EQ(with[0].cases.size(), with_unweighted.size()) << "every case is still predicted";
+    // Fragments that vary only on a case of weight 0 are no term of the fit.
+    with_unweighted.back().fragment_invocations *= 2, with_unweighted.back().light_fragments *= 2;
+    const auto varied = fit_cost_models(with_unweighted);
+    ASSERT_EQ(varied.size(), 1u);
+    EXPECT_EQ(varied[0].term(CostTermKind::per_fragment), nullptr);
+}

@@ -78,9 +78,15 @@ std::vector<double> weights_of(const std::vector<Observation>& obs) {
     return w;
 }
 
-std::vector<const CaseResult*> cases_of(const std::vector<Observation>& obs) {
+// The cases a fit over `obs` rests on: those of weight above 0. A case whose
+// interval is unbounded ([0, infinity]: too few samples for one) weighs 0; it
+// is predicted like any, but it is none of the fit's observations: not in
+// its terms, its count or its degrees of freedom.
+std::vector<const CaseResult*> weighted_cases(const std::vector<Observation>& obs) {
+    const std::vector<double> w = weights_of(obs);
     std::vector<const CaseResult*> cases;
-    for (const Observation& o : obs) cases.push_back(o.c);
+    for (std::size_t i = 0; i < obs.size(); ++i)
+        if (w[i] > 0) cases.push_back(obs[i].c);
     return cases;
 }
 
@@ -109,7 +115,8 @@ void hold_out(const std::vector<Observation>& obs, const std::vector<CostTermKin
     for (std::size_t i = 0; i < obs.size(); ++i) {
         std::vector<Observation> others = obs;
         others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
-        if (others.size() <= terms.size() || terms_for(cases_of(others)).size() != terms.size()) continue;
+        const std::vector<const CaseResult*> rest = weighted_cases(others);
+        if (rest.size() <= terms.size() || terms_for(rest).size() != terms.size()) continue;
         if (const auto without = least_squares(others, terms)) {
             CaseFit& f = fit.cases[i];
             f.held_out_ns = predict(*without, terms, *obs[i].c);
@@ -119,10 +126,11 @@ void hold_out(const std::vector<Observation>& obs, const std::vector<CostTermKin
 }
 
 std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, double anchor_ns) {
-    const std::vector<CostTermKind> terms = terms_for(cases);
-    const std::size_t n = cases.size(), p = terms.size();
-    if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
     const auto [obs, basis] = observations(cases, anchor_ns);
+    const std::vector<const CaseResult*> fitted = weighted_cases(obs);
+    const std::vector<CostTermKind> terms = terms_for(fitted);
+    const std::size_t n = fitted.size(), p = terms.size();
+    if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
     const auto s = least_squares(obs, terms);
     if (!s) return std::nullopt;
     CostFit fit{cases.front()->family, cases.front()->scene, cases.front()->variant, basis, {}, {}, 0};
@@ -133,7 +141,7 @@ std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, doub
     // then also hold where the cases' CIs understate the spread between them.
     const std::vector<double> w = weights_of(obs);
     double rss = 0;
-    for (std::size_t i = 0; i < n; ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
+    for (std::size_t i = 0; i < obs.size(); ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
     const double t = t_quantile_975(static_cast<int>(n - p)), s2 = rss / static_cast<double>(n - p);
     for (std::size_t j = 0; j < p; ++j) {
         const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
