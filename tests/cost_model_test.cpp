@@ -35,14 +35,6 @@ std::vector<CaseResult> simulated_sweep(std::mt19937& random, double noise) {
 
 }  // namespace
 
-TEST(CostModel, TQuantilesMatchTheTables) {
-    // Student's t, 97.5th percentile (e.g. NIST/SEMATECH e-Handbook, table 1.3.6.7.2).
-    EXPECT_NEAR(t_quantile_975(1), 12.706, 1e-3);
-    EXPECT_NEAR(t_quantile_975(3), 3.182, 5e-3);
-    EXPECT_NEAR(t_quantile_975(5), 2.571, 1e-3);
-    EXPECT_NEAR(t_quantile_975(30), 2.042, 1e-3);
-}
-
 // Issue 28, risk 3: cases of one variant timed on two clocks, or with two
 // draws per frame, are two fits, never one line through both.
 TEST(CostModel, CasesMeasuredDifferentlyAreFittedApart) {

@@ -10,6 +10,7 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include "measure/student_t.hpp"
 #include "results/weighted_least_squares.hpp"
 
 namespace litbench {
@@ -142,7 +143,7 @@ std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, doub
     const std::vector<double> w = weights_of(obs);
     double rss = 0;
     for (std::size_t i = 0; i < obs.size(); ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
-    const double t = t_quantile_975(static_cast<int>(n - p)), s2 = rss / static_cast<double>(n - p);
+    const double t = student_t_quantile(0.95, static_cast<double>(n - p)), s2 = rss / static_cast<double>(n - p);
     for (std::size_t j = 0; j < p; ++j) {
         const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
         fit.terms.push_back({terms[j], s->beta[j], s->beta[j] - half, s->beta[j] + half});
@@ -172,17 +173,6 @@ const char* to_string(CostTermKind kind) {
 const CostTerm* CostFit::term(CostTermKind kind) const {
     const auto it = std::ranges::find(terms, kind, &CostTerm::kind);
     return it == terms.end() ? nullptr : &*it;
-}
-
-double t_quantile_975(int dof) {
-    // The expansion is within 0.2% from 3 degrees of freedom on; below, the exact values.
-    if (dof <= 1) return 12.706204736432095;
-    if (dof == 2) return 4.302652729911275;
-    const double z = 1.959963984540054, v = dof;
-    const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z, z9 = z7 * z * z;
-    return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
-           (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v) +
-           (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
 }
 
 const char* to_string(CostBasis basis) {

@@ -64,11 +64,6 @@ struct CostFit {
 
 inline constexpr double unexplained_residual = 0.10;
 
-// Student's t quantile for two-sided 95% intervals (the Cornish-Fisher
-// expansion of Abramowitz and Stegun 26.7.5 about the normal quantile, the
-// exact values for 1 and 2 degrees of freedom).
-double t_quantile_975(int degrees_of_freedom);
-
 // One fit per variant, scene, clock and draws per frame with more counted cases than terms; cases
 // without fragment counts, and A/A copies, are left out. `anchor_ns`: the
 // run's anchor median (anchor_median_ns), 0 to fit measured times.
