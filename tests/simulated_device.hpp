@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "measure/case_probe.hpp"
 
@@ -44,6 +45,9 @@ public:
         : device_(&device), submit_ns_(submit_ns_per_frame), gpu_ns_per_draw_(gpu_ns_per_draw), vertex_ns_per_draw_(vertex_ns_per_draw) {}
 
     double timer_covers = 1.0;  // an llvmpipe-like timer sees only part of this case's frame
+    std::string id = "f/simulated@s";
+
+    const std::string& case_id() const override { return id; }
 
     void set_draws_per_frame(int draws) override { draws_ = draws; }
     int draws_per_frame() const override { return draws_; }

@@ -5,6 +5,7 @@
 // nobody checked, threaded drivers. Seeded, no timing of this machine.
 #include <gtest/gtest.h>
 
+#include "core/error.hpp"
 #include "measure/case_work.hpp"
 #include "measure/timer_calibration.hpp"
 #include "run/calibration_facts.hpp"
@@ -181,4 +182,27 @@ TEST(SimulatedDevice, AGroupWhoseTimeIsNotItsPixelsIsNotShadingBound) {
     const GroupPlan vertex_bound = plan(vertices, anchor);
     EXPECT_FALSE(vertex_bound.shading_bound);
     EXPECT_LT(vertex_bound.members[0].pixel_scaling, 1.1);
+}
+
+// Issue 29: a timer coarser than the batch (here 1 s steps against 10 ms
+// batches) reads 0 ns. Divided by it a ratio is infinite; it is a timer
+// failure, reported with the case and the clock, not a decision made on 0.
+TEST(SimulatedDevice, ATimerThatReadsZeroIsATimerFailureNamingTheCaseAndTheClock) {
+    SimulatedDevice device{.query_resolution_ns = 1e9};
+    SimulatedCase c(device, 10e3, 500e3);
+    c.id = "f/v@s/lights=4";
+    try {
+        raise_work_until_it_scales(c, TimerMode::plain, {});
+        ADD_FAILURE() << "a work ladder climbed on readings of 0 ns";
+    } catch (const DeviceError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("timer failure on f/v@s/lights=4: the gl-timer clock read 0 ns"), std::string::npos) << message;
+        EXPECT_NE(message.find("lasted 10 ms of wall time"), std::string::npos) << message;
+        EXPECT_NE(message.find("--device"), std::string::npos) << message;
+    }
+    // The clock check is where a timer is judged, not a failure: reading 0
+    // there, it does not agree, and the group is timed on the wall clock.
+    std::vector<SimulatedCase> members{{device, 5e3, 200e3}};
+    SimulatedCase anchor(device, 5e3, 200e3);
+    EXPECT_EQ(plan(members, anchor).clock.mode, TimerMode::wall);
 }

@@ -5,6 +5,8 @@
 // (submission per draw, GPU cost per fragment, query resolution, glFinish
 // latency, a clock that boosts after busy time, a threaded driver), which no
 // machine the project has can show.
+#include <string>
+
 #include "measure/timer_mode.hpp"
 
 namespace litbench {
@@ -12,6 +14,8 @@ namespace litbench {
 class CaseProbe {
 public:
     virtual ~CaseProbe() = default;
+    // The case's id, for a message about its timings.
+    virtual const std::string& case_id() const = 0;
     // How many times each mesh is drawn per frame (instanced, one draw call
     // each): the GPU's work grows with it, the CPU's submission does not.
     virtual void set_draws_per_frame(int draws) = 0;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include <fmt/core.h>
 
 #include "measure/statistics.hpp"
 #include "measure/timer_calibration.hpp"
@@ -50,8 +53,15 @@ int frames_lasting(CaseProbe& probe, double batch_ns) {
 }
 
 double timed_ns_per_frame(CaseProbe& probe, TimerMode mode, double batch_s) {
+    // The batches last batch_s of wall time whatever --sample-ms says: no
+    // option makes them longer.
+    const std::string remedy = fmt::format("Its batches lasted {:g} ms of wall time each, so the clock is too coarse or broken on "
+                                           "this device: "
+                                           "try another EGL device (--device; `litbench info` lists them).",
+                                           batch_s * 1e3);
     std::vector<double> per_frame;
-    for (const TimerTrial& t : trials_lasting(probe, mode, batch_s)) per_frame.push_back(timed_ns(t));
+    for (const TimerTrial& t : trials_lasting(probe, mode, batch_s))
+        per_frame.push_back(checked_elapsed_ns(timed_ns(t), mode, probe.case_id(), remedy));
     return median(per_frame);
 }
 
@@ -82,7 +92,7 @@ double pixel_scaling(CaseProbe& probe, TimerMode mode, const WorkSettings& setti
     probe.set_shaded_share(quarter_share);
     const double quarter = timed_ns_per_frame(probe, mode, settings.check_batch_s);
     probe.set_shaded_share(1);
-    return quarter > 0 ? full / quarter : 0;
+    return full / quarter;
 }
 
 bool shading_bound(double scaling) { return scaling >= least_pixel_scaling; }

@@ -1,12 +1,14 @@
 #include "measure/gl_case_probe.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "draw/render_case.hpp"
 
 namespace litbench {
 
-GlCaseProbe::GlCaseProbe(CaseRenderer& renderer) : renderer_(&renderer), query_(generate<GlQuery>(glGenQueries)) {}
+GlCaseProbe::GlCaseProbe(CaseRenderer& renderer, std::string case_id)
+    : renderer_(&renderer), case_id_(std::move(case_id)), query_(generate<GlQuery>(glGenQueries)) {}
 
 void GlCaseProbe::set_draws_per_frame(int draws) { renderer_->set_draws_per_frame(draws); }
 

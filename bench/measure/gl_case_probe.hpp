@@ -1,5 +1,7 @@
 #pragma once
 // A CaseRenderer as the measurement decisions see it (measure/case_probe.hpp).
+#include <string>
+
 #include "gl/objects.hpp"
 #include "measure/case_probe.hpp"
 
@@ -9,7 +11,8 @@ class CaseRenderer;
 
 class GlCaseProbe final : public CaseProbe {
 public:
-    explicit GlCaseProbe(CaseRenderer& renderer);
+    GlCaseProbe(CaseRenderer& renderer, std::string case_id);
+    const std::string& case_id() const override { return case_id_; }
     void set_draws_per_frame(int draws) override;
     int draws_per_frame() const override;
     void set_shaded_share(double share) override { shaded_share_ = share; }
@@ -17,6 +20,7 @@ public:
 
 private:
     CaseRenderer* renderer_;
+    std::string case_id_;
     GlQuery query_;
     double shaded_share_ = 1;
 };

@@ -5,6 +5,7 @@
 
 #include <fmt/core.h>
 
+#include "core/error.hpp"
 #include "gl/objects.hpp"
 #include "measure/statistics.hpp"
 
@@ -48,6 +49,14 @@ TimerDecision decide_timer_mode(const std::vector<TimerTrial>& trials) {
 bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame) {
     constexpr double submission_share = 0.5;
     return mode != TimerMode::wall && submit_ns >= submission_share * timed_ns_per_frame;
+}
+
+double checked_elapsed_ns(double elapsed_ns, TimerMode clock, std::string_view case_id, std::string_view remedy) {
+    if (elapsed_ns > 0) return elapsed_ns;
+    throw DeviceError(fmt::format("timer failure on {}: the {} clock read {:g} ns. A clock reads 0 or less only where its steps "
+                                  "are coarser than the batch it times or it is broken, and divided by that reading the case's "
+                                  "ratios would be infinite. {}",
+                                  case_id, to_string(clock), elapsed_ns, remedy));
 }
 
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode) {

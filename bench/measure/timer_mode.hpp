@@ -5,6 +5,7 @@
 // tiled GPUs defer the same way. A timer is only trusted after it agreed.
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/name_table.hpp"
@@ -61,6 +62,14 @@ bool agrees(double gpu_over_wall);
 // Under the wall clock the question does not arise (submission is part of
 // the frame either way).
 bool is_cpu_bound(TimerMode mode, double submit_ns, double timed_ns_per_frame);
+
+// What `clock` read for a batch of `case_id`'s frames, checked before it
+// becomes a sample or a decision: a clock reads 0 or less only where its
+// steps are coarser than the batch or it is broken (a driver that leaves
+// GL_TIME_ELAPSED unfilled), and divided by that reading a ratio is
+// infinite. Such a reading is a DeviceError naming the case, the clock and
+// the reading, then `remedy`: what the batch was and what the user can try.
+double checked_elapsed_ns(double elapsed_ns, TimerMode clock, std::string_view case_id, std::string_view remedy);
 
 // Draws a batch the way `mode` brackets it (the caller begins and ends the query).
 void draw_timed_batch(const DrawFrames& draw, int frames, TimerMode mode);

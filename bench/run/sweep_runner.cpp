@@ -29,6 +29,7 @@ using steady = std::chrono::steady_clock;
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
 
 constexpr std::uint32_t max_padding_bytes = 1 << 20;
+const std::string anchor_case_id = "the anchor workload";  // what a message about its timings calls it
 
 // "family/v@scene/axes" -> "family/v~aa@scene/axes": the copy is a case of its own.
 std::string copy_id(const std::string& id) {
@@ -115,7 +116,7 @@ void SweepRunner::decide_timer(int width, int height) {
         // that every group's ratios to it share one anchor frame.
         std::unique_ptr<CaseRenderer> anchor;
         allocate(anchor, *anchor_, program_cache().get());
-        GlCaseProbe probe(*anchor);
+        GlCaseProbe probe(*anchor, anchor_case_id);
         facts_.anchor = raise_work_until_it_scales(probe, timer_.mode, work_);
         facts_.timing_target = ColourFormat::rgba8;
         sensor_ = open_gpu_sensor(info.vendor, info.renderer);
@@ -131,8 +132,8 @@ namespace {
 std::vector<GlCaseProbe> probes_of(std::vector<GroupMember>& members, CaseRenderer& anchor) {
     std::vector<GlCaseProbe> probes;
     probes.reserve(members.size() + 1);
-    for (GroupMember& m : members) probes.emplace_back(*m.renderer);
-    probes.emplace_back(anchor);
+    for (GroupMember& m : members) probes.emplace_back(*m.renderer, m.sweep_case.id);
+    probes.emplace_back(anchor, anchor_case_id);
     return probes;
 }
 
