@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numeric>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -189,6 +190,28 @@ TEST(ClusteredMedian, AVisitWithManySamplesWeighsAsMuchAsAnyOther) {
     const Clusters equal = {{1, 2, 3}, {4, 5, 6}};
     EXPECT_EQ(cluster_weighted_median(equal), median(pooled(equal))) << "equal clusters: the plain median";
     EXPECT_EQ(cluster_weighted_median({{1, 2, 3}}), 2.0);
+}
+
+// Issue 29: a baseline's batch the clock read as 0 ns made the block ratios
+// over it infinite, and the run stopped on "sorted samples: a sample is not a
+// finite number", an input error (exit 2) that named nothing.
+// The sampler's check makes it a timer failure that names the case, the
+// clock and the batch, and says what to try.
+TEST(PairedRatio, ABatchReadAsZeroOrLessIsATimerFailureNotAnInfiniteRatio) {
+    SamplingSettings settings;
+    settings.sample_target_s = 0.002;
+    EXPECT_EQ(checked_batch_ns(1.5e6, TimerMode::plain, "f/v@s", 4, settings), 1.5e6);
+    for (const double read_ns : {0.0, -1.0}) {
+        try {
+            checked_batch_ns(read_ns, TimerMode::flush, "f/v@s/lights=8", 4, settings);
+            ADD_FAILURE() << read_ns << " ns taken as a sample";
+        } catch (const DeviceError& e) {
+            const std::string message = e.what();
+            EXPECT_NE(message.find("timer failure on f/v@s/lights=8: the gl-timer+flush clock read"), std::string::npos) << message;
+            EXPECT_NE(message.find("batch was 4 frames, sized to --sample-ms 2"), std::string::npos) << message;
+            EXPECT_NE(message.find("(--sample-ms 20)"), std::string::npos) << message;
+        }
+    }
 }
 
 // An interruption in one batch of a pair leaves the block's ratio alone.

@@ -7,6 +7,9 @@
 #include <memory>
 #include <numeric>
 #include <random>
+#include <utility>
+
+#include <fmt/core.h>
 
 #include "draw/render_case.hpp"
 #include "measure/statistics.hpp"
@@ -22,9 +25,10 @@ double seconds_since(steady::time_point start) { return std::chrono::duration<do
 constexpr double stable_within = 1.15;
 constexpr std::size_t ring_size = 4;
 
-// One member during one visit: its renderer, its pending timer queries, and
-// the values its steering statistic has seen.
+// One member during one visit: its id, its renderer, its pending timer
+// queries, and the values its steering statistic has seen.
 struct VisitMember {
+    const std::string* id;
     const CaseRenderer* renderer;
     MemberSamples* out;
     std::unique_ptr<TimerQueryRing> ring;
@@ -33,29 +37,38 @@ struct VisitMember {
     double visit_measuring_s = 0;
 };
 
-void add_sample(VisitMember& m, double batch_ns, int visit) {
+// What a visit's samples are taken on: a sample's clock and visit, and the
+// settings that sized its batch, for the message of a clock that failed.
+struct VisitClock {
+    TimerMode mode;
+    int visit;
+    const SamplingSettings* settings;
+};
+
+void add_sample(VisitMember& m, double read_ns, const VisitClock& clock) {
+    const double batch_ns = checked_batch_ns(read_ns, clock.mode, *m.id, m.out->frames_per_sample, *clock.settings);
     m.out->ns_per_frame.push_back(batch_ns / m.out->frames_per_sample);
-    m.out->visit_of.push_back(visit);
+    m.out->visit_of.push_back(clock.visit);
     m.out->measuring_s += batch_ns * 1e-9;
     m.visit_measuring_s += batch_ns * 1e-9;
 }
 
-void take_batch(VisitMember& m, TimerMode mode, int visit) {
-    if (mode == TimerMode::wall) {
+void take_batch(VisitMember& m, const VisitClock& clock) {
+    if (clock.mode == TimerMode::wall) {
         const auto start = steady::now();
         m.renderer->draw_batch(m.out->frames_per_sample);
         glFinish();
-        add_sample(m, seconds_since(start) * 1e9, visit);
+        add_sample(m, seconds_since(start) * 1e9, clock);
         return;
     }
     m.ring->begin();
-    draw_timed_batch([&](int frames) { m.renderer->draw_batch(frames); }, m.out->frames_per_sample, mode);
+    draw_timed_batch([&](int frames) { m.renderer->draw_batch(frames); }, m.out->frames_per_sample, clock.mode);
     m.ring->end();
 }
 
-void collect(VisitMember& m, int visit, bool wait) {
+void collect(VisitMember& m, const VisitClock& clock, bool wait) {
     if (!m.ring) return;
-    for (const std::uint64_t ns : wait ? m.ring->drain() : m.ring->poll()) add_sample(m, static_cast<double>(ns), visit);
+    for (const std::uint64_t ns : wait ? m.ring->drain() : m.ring->poll()) add_sample(m, static_cast<double>(ns), clock);
 }
 
 }  // namespace
@@ -67,6 +80,14 @@ StoppingSettings visit_stopping(const SamplingSettings& settings) {
             .min_samples = std::max(median_ci_min_samples(),
                                     static_cast<std::size_t>(std::ceil(static_cast<double>(s.min_samples) / visits))),
             .timeout_s = s.timeout_s / visits};
+}
+
+double checked_batch_ns(double batch_ns, TimerMode mode, const std::string& case_id, int frames, const SamplingSettings& settings) {
+    const double sample_ms = settings.sample_target_s * 1e3;
+    return checked_elapsed_ns(batch_ns, mode, case_id,
+                              fmt::format("Its batch was {} frames, sized to --sample-ms {:g}: try longer samples "
+                                          "(--sample-ms {:g}) or another EGL device (--device; `litbench info` lists them).",
+                                          frames, sample_ms, 10 * sample_ms));
 }
 
 double block_ratio(double member_first, double member_second, double reference_first, double reference_second) {
@@ -90,11 +111,11 @@ BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& refer
     return out;
 }
 
-GroupSampler::GroupSampler(std::size_t members, std::size_t compared, std::size_t baseline, SamplingSettings settings)
-    : compared_(compared), baseline_(baseline), settings_(settings) {
-    assert(compared >= 1 && compared <= members && baseline < compared);
-    samples_.members.resize(members);
-    pooled_.resize(members);
+GroupSampler::GroupSampler(std::vector<std::string> member_ids, std::size_t compared, std::size_t baseline, SamplingSettings settings)
+    : member_ids_(std::move(member_ids)), compared_(compared), baseline_(baseline), settings_(settings) {
+    assert(compared >= 1 && compared <= member_ids_.size() && baseline < compared);
+    samples_.members.resize(member_ids_.size());
+    pooled_.resize(member_ids_.size());
 }
 
 void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode) {
@@ -104,11 +125,11 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     // first-use costs were paid in the first visit, and the caller's first
     // frame on the fresh buffers and targets faulted them in.
     if (visit == 0) calibrate(renderers);
+    const VisitClock clock{mode, visit, &settings_};
     std::vector<VisitMember> members;
-    for (std::size_t i = 0; i < renderers.size(); ++i) {
-        members.push_back({renderers[i], &samples_.members[i],
+    for (std::size_t i = 0; i < renderers.size(); ++i)
+        members.push_back({&member_ids_[i], renderers[i], &samples_.members[i],
                            mode == TimerMode::wall ? nullptr : std::make_unique<TimerQueryRing>(ring_size), &pooled_[i], {}, 0});
-    }
     const std::size_t visit_start = samples_.members.front().ns_per_frame.size();
     StoppingRule rule(visit_stopping(settings_));
     std::mt19937 shuffle(settings_.seed * 2654435761u + static_cast<std::uint32_t>(visit));
@@ -124,9 +145,9 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
     glFinish();
     while (decision.reason == StopReason::none) {
         std::shuffle(order.begin(), order.end(), shuffle);
-        for (std::size_t i : order) take_batch(members[i], mode, visit);
-        for (auto i = order.rbegin(); i != order.rend(); ++i) take_batch(members[*i], mode, visit);
-        for (VisitMember& m : members) collect(m, visit, false);
+        for (std::size_t i : order) take_batch(members[i], clock);
+        for (auto i = order.rbegin(); i != order.rend(); ++i) take_batch(members[*i], clock);
+        for (VisitMember& m : members) collect(m, clock, false);
         while (decision.reason == StopReason::none && complete_rounds() >= 2 * (blocks + 1)) {
             const std::size_t first = visit_start + 2 * blocks++;
             double group_noise = 0, measuring_s = 0;
@@ -145,7 +166,7 @@ void GroupSampler::visit(const std::vector<const CaseRenderer*>& renderers, Time
         }
     }
     for (VisitMember& m : members) {
-        collect(m, visit, true);  // batches still in flight belong to this visit
+        collect(m, clock, true);  // batches still in flight belong to this visit
         if (m.ring) m.out->query_stalls += m.ring->stalls();
     }
     glFinish();

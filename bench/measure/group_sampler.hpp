@@ -13,6 +13,7 @@
 // samples until its own rule stops. Members past `compared` (the anchor) are
 // sampled in every round but do not steer the rule.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "measure/statistics.hpp"
@@ -87,10 +88,15 @@ struct BlockRatios {
 };
 BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& reference);
 
+// A batch's time as a member's sample, checked as checked_elapsed_ns does,
+// with the batch (`frames` frames, sized to --sample-ms) and what to try.
+double checked_batch_ns(double batch_ns, TimerMode mode, const std::string& case_id, int frames, const SamplingSettings& settings);
+
 class GroupSampler {
 public:
-    // `compared` members steer the rule (the group); `baseline` indexes them.
-    GroupSampler(std::size_t members, std::size_t compared, std::size_t baseline, SamplingSettings settings);
+    // One member per id (the ids name them in a timer failure); the first
+    // `compared` steer the rule (the group); `baseline` indexes them.
+    GroupSampler(std::vector<std::string> member_ids, std::size_t compared, std::size_t baseline, SamplingSettings settings);
 
     // One visit with freshly made renderers, one per member, in member order.
     void visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode);
@@ -101,6 +107,7 @@ private:
     void calibrate(const std::vector<const CaseRenderer*>& renderers);
     std::vector<double> steering_values(std::size_t member, std::size_t first_round) const;
 
+    std::vector<std::string> member_ids_;
     std::size_t compared_, baseline_;
     SamplingSettings settings_;
     GroupSamples samples_;

@@ -343,7 +343,10 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         }
         SamplingSettings sampling = settings_.sampling;
         sampling.seed ^= static_cast<std::uint32_t>(fnv1a_64(group_id));  // each group its own orders
-        g.sampler = std::make_unique<GroupSampler>(g.members.size() + 1, g.members.size(), g.baseline, sampling);
+        std::vector<std::string> ids;
+        for (const GroupMember& m : g.members) ids.push_back(m.sweep_case.id);
+        ids.push_back(anchor_case_id);  // sampled last in every round
+        g.sampler = std::make_unique<GroupSampler>(std::move(ids), g.members.size(), g.baseline, sampling);
         groups.push_back(std::move(g));
     }
     count_static_mixes(groups);
