@@ -10,9 +10,11 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include "measure/student_t.hpp"
+#include "results/weighted_least_squares.hpp"
+
 namespace litbench {
 namespace {
-
 
 double regressor(CostTermKind kind, const CaseResult& c) {
     const auto fragments = static_cast<double>(c.fragment_invocations);
@@ -34,36 +36,6 @@ std::vector<CostTermKind> terms_for(const std::vector<const CaseResult*>& cases)
     if (varies([](const CaseResult& c) { return c.lights; })) terms.push_back(CostTermKind::per_fragment_light);
     return terms;
 }
-
-using Matrix = std::vector<std::vector<double>>;
-
-// The inverse of a small symmetric positive definite matrix (Gauss-Jordan);
-// nullopt when it is singular.
-std::optional<Matrix> inverse(Matrix a) {
-    const std::size_t n = a.size();
-    Matrix inv(n, std::vector<double>(n, 0));
-    for (std::size_t i = 0; i < n; ++i) inv[i][i] = 1;
-    for (std::size_t col = 0; col < n; ++col) {
-        std::size_t pivot = col;
-        for (std::size_t r = col + 1; r < n; ++r)
-            if (std::abs(a[r][col]) > std::abs(a[pivot][col])) pivot = r;
-        if (std::abs(a[pivot][col]) < 1e-12 * std::abs(a[col][col]) || a[pivot][col] == 0) return std::nullopt;
-        std::swap(a[col], a[pivot]), std::swap(inv[col], inv[pivot]);
-        const double d = a[col][col];
-        for (std::size_t k = 0; k < n; ++k) a[col][k] /= d, inv[col][k] /= d;
-        for (std::size_t r = 0; r < n; ++r) {
-            if (r == col) continue;
-            const double f = a[r][col];
-            for (std::size_t k = 0; k < n; ++k) a[r][k] -= f * a[col][k], inv[r][k] -= f * inv[col][k];
-        }
-    }
-    return inv;
-}
-
-struct Solution {
-    std::vector<double> beta;
-    Matrix unscaled_covariance;  // (X'X)^-1
-};
 
 // A case's time as the fit takes it, with its 95% interval.
 struct Observation {
@@ -107,40 +79,33 @@ std::vector<double> weights_of(const std::vector<Observation>& obs) {
     return w;
 }
 
-std::vector<const CaseResult*> cases_of(const std::vector<Observation>& obs) {
+// The cases a fit over `obs` rests on: those of weight above 0. A case whose
+// interval is unbounded ([0, infinity]: too few samples for one) weighs 0; it
+// is predicted like any, but it is none of the fit's observations: not in
+// its terms, its count or its degrees of freedom.
+std::vector<const CaseResult*> weighted_cases(const std::vector<Observation>& obs) {
+    const std::vector<double> w = weights_of(obs);
     std::vector<const CaseResult*> cases;
-    for (const Observation& o : obs) cases.push_back(o.c);
+    for (std::size_t i = 0; i < obs.size(); ++i)
+        if (w[i] > 0) cases.push_back(obs[i].c);
     return cases;
 }
 
-// Weighted least squares on regressors scaled to unit size, so the normal
-// equations stay well conditioned when fragments * lights reach 1e7.
-std::optional<Solution> least_squares(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms) {
-    const std::vector<double> w = weights_of(obs);
-    const std::size_t p = terms.size();
-    std::vector<double> scale(p, 0);
-    for (std::size_t j = 0; j < p; ++j)
-        for (const Observation& o : obs) scale[j] = std::max(scale[j], std::abs(regressor(terms[j], *o.c)));
-    Matrix xtx(p, std::vector<double>(p, 0));
-    std::vector<double> xty(p, 0);
-    for (std::size_t i = 0; i < obs.size(); ++i)
-        for (std::size_t j = 0; j < p; ++j) {
-            const double xj = w[i] * regressor(terms[j], *obs[i].c) / scale[j];
-            xty[j] += xj * obs[i].ns;
-            for (std::size_t k = 0; k < p; ++k) xtx[j][k] += xj * regressor(terms[k], *obs[i].c) / scale[k];
-        }
-    const auto inv = inverse(xtx);
-    if (!inv) return std::nullopt;
-    Solution s{std::vector<double>(p, 0), *inv};
-    for (std::size_t j = 0; j < p; ++j) {
-        for (std::size_t k = 0; k < p; ++k) s.beta[j] += (*inv)[j][k] * xty[k];
-        s.beta[j] /= scale[j];
-        for (std::size_t k = 0; k < p; ++k) s.unscaled_covariance[j][k] /= scale[j] * scale[k];
+// The fit's design, one row of regressors per observation, solved by
+// weighted least squares (results/weighted_least_squares.hpp): nullopt where
+// its columns are too nearly collinear to tell the terms apart.
+std::optional<LeastSquares> least_squares(const std::vector<Observation>& obs, const std::vector<CostTermKind>& terms) {
+    Matrix x;
+    std::vector<double> y;
+    for (const Observation& o : obs) {
+        x.emplace_back();
+        for (const CostTermKind kind : terms) x.back().push_back(regressor(kind, *o.c));
+        y.push_back(o.ns);
     }
-    return s;
+    return weighted_least_squares(x, y, weights_of(obs));
 }
 
-double predict(const Solution& s, const std::vector<CostTermKind>& terms, const CaseResult& c) {
+double predict(const LeastSquares& s, const std::vector<CostTermKind>& terms, const CaseResult& c) {
     double y = 0;
     for (std::size_t j = 0; j < terms.size(); ++j) y += s.beta[j] * regressor(terms[j], c);
     return y;
@@ -151,7 +116,8 @@ void hold_out(const std::vector<Observation>& obs, const std::vector<CostTermKin
     for (std::size_t i = 0; i < obs.size(); ++i) {
         std::vector<Observation> others = obs;
         others.erase(others.begin() + static_cast<std::ptrdiff_t>(i));
-        if (others.size() <= terms.size() || terms_for(cases_of(others)).size() != terms.size()) continue;
+        const std::vector<const CaseResult*> rest = weighted_cases(others);
+        if (rest.size() <= terms.size() || terms_for(rest).size() != terms.size()) continue;
         if (const auto without = least_squares(others, terms)) {
             CaseFit& f = fit.cases[i];
             f.held_out_ns = predict(*without, terms, *obs[i].c);
@@ -161,10 +127,11 @@ void hold_out(const std::vector<Observation>& obs, const std::vector<CostTermKin
 }
 
 std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, double anchor_ns) {
-    const std::vector<CostTermKind> terms = terms_for(cases);
-    const std::size_t n = cases.size(), p = terms.size();
-    if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
     const auto [obs, basis] = observations(cases, anchor_ns);
+    const std::vector<const CaseResult*> fitted = weighted_cases(obs);
+    const std::vector<CostTermKind> terms = terms_for(fitted);
+    const std::size_t n = fitted.size(), p = terms.size();
+    if (n <= p || p == 1) return std::nullopt;  // no slope to fit, or no degree of freedom left for its interval
     const auto s = least_squares(obs, terms);
     if (!s) return std::nullopt;
     CostFit fit{cases.front()->family, cases.front()->scene, cases.front()->variant, basis, {}, {}, 0};
@@ -175,8 +142,8 @@ std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, doub
     // then also hold where the cases' CIs understate the spread between them.
     const std::vector<double> w = weights_of(obs);
     double rss = 0;
-    for (std::size_t i = 0; i < n; ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
-    const double t = t_quantile_975(static_cast<int>(n - p)), s2 = rss / static_cast<double>(n - p);
+    for (std::size_t i = 0; i < obs.size(); ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
+    const double t = student_t_quantile(0.95, static_cast<double>(n - p)), s2 = rss / static_cast<double>(n - p);
     for (std::size_t j = 0; j < p; ++j) {
         const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
         fit.terms.push_back({terms[j], s->beta[j], s->beta[j] - half, s->beta[j] + half});
@@ -206,17 +173,6 @@ const char* to_string(CostTermKind kind) {
 const CostTerm* CostFit::term(CostTermKind kind) const {
     const auto it = std::ranges::find(terms, kind, &CostTerm::kind);
     return it == terms.end() ? nullptr : &*it;
-}
-
-double t_quantile_975(int dof) {
-    // The expansion is within 0.2% from 3 degrees of freedom on; below, the exact values.
-    if (dof <= 1) return 12.706204736432095;
-    if (dof == 2) return 4.302652729911275;
-    const double z = 1.959963984540054, v = dof;
-    const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z, z9 = z7 * z * z;
-    return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
-           (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v) +
-           (79 * z9 + 776 * z7 + 1482 * z5 - 1920 * z3 - 945 * z) / (92160 * v * v * v * v);
 }
 
 const char* to_string(CostBasis basis) {
