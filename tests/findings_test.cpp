@@ -53,7 +53,10 @@ TEST(Findings, TheFastestAllowedRobustMemberIsRecommendedAndAFasterFragileOneIsP
     EXPECT_TRUE(says(d.passed_over, "directional/separate-directional")) << d.passed_over;
     EXPECT_TRUE(says(d.passed_over, "max error")) << d.passed_over;
     EXPECT_TRUE(says(d.passed_over, "and 1 more")) << d.passed_over;
-    EXPECT_TRUE(says(finding_line(d), "directional/branch 0.95 [0.94, 0.96] vs directional/wmul FASTER (floor 2%)")) << finding_line(d);
+    // Chosen among 3 members: its interval is its blocks' at 1 - 0.05/3, not the file's 95% [0.94, 0.96] (written by hand).
+    EXPECT_TRUE(says(finding_line(d), "directional/branch 0.95 [0.943, 0.958] (98.33% CI, corrected for choosing among 3 members) vs "
+                                      "directional/wmul FASTER (floor 2%)"))
+        << finding_line(d);
 
     // Without the stress results the broken variant would have been the answer.
     const auto unstressed = findings_of({.variants = &lt::catalogue().variants()});

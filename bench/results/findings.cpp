@@ -8,9 +8,11 @@ std::string finding_line(const Finding& f) {
     std::string line = fmt::format("{} ({}): ", f.family, f.where);
     if (f.recommended.empty()) return line + "no member passes; " + f.passed_over;
     line += f.recommended;
-    if (f.recommended != f.against)
-        line += fmt::format(" {:.3g} [{:.3g}, {:.3g}] vs {} {} (floor {:.3g}%)", f.ratio, f.ratio_low, f.ratio_high, f.against, f.verdict,
-                            100 * f.floor);
+    if (f.recommended != f.against) {
+        line += fmt::format(" {:.3g} [{:.3g}, {:.3g}]", f.ratio, f.ratio_low, f.ratio_high);
+        if (f.chosen_among > 1) line += fmt::format(" ({:.4g}% CI, corrected for choosing among {} members)", 100 * f.confidence, f.chosen_among);
+        line += fmt::format(" vs {} {} (floor {:.3g}%)", f.against, f.verdict, 100 * f.floor);
+    }
     if (f.across_runs > 0)
         line += fmt::format(", over {} runs {:.3g} [{:.3g}, {:.3g}]{}", f.across_runs, f.across_ratio, f.across_low, f.across_high,
                             f.in_machine_state ? " (this run's measured in that machine state)" : "");

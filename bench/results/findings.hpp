@@ -20,6 +20,11 @@ struct Finding {
     // Of the row's group where the recommended variant's claim is weakest (its largest ratio).
     std::string shown_group;
     double ratio = 1, ratio_low = 1, ratio_high = 1;
+    // The confidence of that interval and of the group's verdicts: 1 - 0.05/m
+    // where the recommendation chose among m members compared with `against`
+    // (recommend.hpp says why); 0.95 where m is 1, or 0 (the baseline alone).
+    double confidence = 0.95;
+    int chosen_among = 1;  // m
     double ratio_min = 1, ratio_max = 1;  // over the row's groups
     std::string verdict;                  // FASTER, SAME, SLOWER, UNSURE or "-" for the variant against itself
     double floor = 0;                     // compare's effect floor the verdict used
@@ -35,7 +40,8 @@ struct Finding {
     bool in_machine_state = false;  // this run's ratio is outside it, measured in a machine state the history does not share
 };
 
-// "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] FASTER ..." for the terminal.
+// "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] (98.33% CI, corrected for
+// choosing among 3 members) vs ssbo-attenuated FASTER ..." for the terminal and summary.md.
 std::string finding_line(const Finding& f);
 
 }  // namespace litbench

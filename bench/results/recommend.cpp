@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <optional>
 #include <ranges>
@@ -92,14 +93,17 @@ std::string stress_refusal(const std::vector<StressScore>* scores, const std::st
 
 struct Member {
     const CaseResult* c;
-    Ratio ratio;
-    std::optional<Verdict> verdict;  // none for the member compared against
+    Ratio ratio;                     // to the member compared against, at the group's simultaneous confidence
+    std::optional<Verdict> verdict;  // on that ratio; none for the member compared against
+    bool faster_alone = false;       // FASTER on its own 95% interval, as before the pick was corrected for
     std::string refusal;
 };
 
 struct GroupAnswer {
     std::string family, group, scene, against;
     std::map<std::string, std::string> axes;
+    std::size_t compared = 0;  // members compared against `against`: the m the pick is corrected for
+    double confidence = 0.95;  // simultaneous_confidence(compared)
     std::optional<Member> recommended;
     std::string why, passed_over;
 };
@@ -110,24 +114,90 @@ const CaseResult* member_named(const std::vector<const CaseResult*>& group, cons
     return nullptr;
 }
 
+// "b (0.8x) not recommended: <reason> (and 2 more)" for the fastest of
+// `passed`, the others counted; "" when there are none.
+std::string fastest_passed_line(const std::vector<const Member*>& passed, const std::function<std::string(const Member&)>& reason) {
+    if (passed.empty()) return "";
+    const Member* best = *std::ranges::min_element(passed, {}, [](const Member* m) { return m->ratio.value; });
+    std::string line = fmt::format("{} ({:.3g}x) not recommended: {}", best->c->variant, best->ratio.value, reason(*best));
+    if (passed.size() > 1) line += fmt::format(" (and {} more)", passed.size() - 1);
+    return line;
+}
+
+// The faster members than the chosen one that are passed over for their image or stress.
 std::string passed_over_line(const std::vector<Member>& members, const Member* chosen) {
     std::vector<const Member*> faster;
     for (const Member& m : members)
         if (!m.refusal.empty() && m.verdict == Verdict::faster && (!chosen || m.ratio.value < chosen->ratio.value)) faster.push_back(&m);
-    if (faster.empty()) return "";
-    const Member* best = *std::ranges::min_element(faster, {}, [](const Member* m) { return m->ratio.value; });
-    std::string line = fmt::format("{} ({:.3g}x) not recommended: {}", best->c->variant, best->ratio.value, best->refusal);
-    if (faster.size() > 1) line += fmt::format(" (and {} more)", faster.size() - 1);
-    return line;
+    return fastest_passed_line(faster, [](const Member& m) { return m.refusal; });
+}
+
+// The allowed members faster than the chosen one that are FASTER on their own
+// 95% interval but not on the corrected one: the claims the correction withdrew.
+std::string withdrawn_line(const std::vector<Member>& members, const Member* chosen, const GroupAnswer& g) {
+    std::vector<const Member*> withdrawn;
+    for (const Member& m : members)
+        if (m.refusal.empty() && m.faster_alone && m.verdict != Verdict::faster && (!chosen || m.ratio.value < chosen->ratio.value))
+            withdrawn.push_back(&m);
+    return fastest_passed_line(withdrawn, [&](const Member&) {
+        return fmt::format("FASTER on its own 95% interval, not at the {:.4g}% each that choosing among {} members needs",
+                           100 * g.confidence, g.compared);
+    });
 }
 
 // The interval a verdict uses: this run's, or the case's over earlier runs
 // where that is wider (a run is one sample of the machine's state; its own
-// interval cannot know how far the state moves the ratio).
+// interval cannot know how far the state moves the ratio). The one over runs
+// is the history's 95% prediction interval, not corrected for the pick.
 Ratio judged_ratio(const CaseResult& c, const CaseResult& against, const Ratio& this_run) {
     if (c.across.runs == 0 || against.id != c.baseline) return this_run;
     const bool wider = std::log(c.across.high / c.across.low) > std::log(this_run.ci.high / this_run.ci.low);
     return wider ? Ratio{c.across.ratio, {c.across.low, c.across.high}} : this_run;
+}
+
+// Every member's ratio to `against` at the group's simultaneous confidence,
+// its verdicts (corrected and alone) and why it may not replace `against`.
+std::vector<Member> judged_members(const std::vector<const CaseResult*>& group, const CaseResult& against, const GroupAnswer& g,
+                                   const RecommendInputs& in, const std::vector<Edge>& edges) {
+    std::vector<Member> members;
+    for (const CaseResult* c : group) {
+        Member m{.c = c, .ratio = c == &against ? Ratio{1, {1, 1}} : member_ratio(*c, against, g.confidence)};
+        if (c != &against) {
+            m.verdict = judge(judged_ratio(*c, against, m.ratio), in.settings);
+            m.faster_alone = judge(judged_ratio(*c, against, member_ratio(*c, against)), in.settings) == Verdict::faster;
+        }
+        m.refusal = accuracy_refusal(edges, *c, against);
+        if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against.variant);
+        members.push_back(m);
+    }
+    return members;
+}
+
+// The fastest allowed FASTER member, else `against` where it is allowed, else
+// the fastest allowed member; null where none is allowed. Says why in g.why.
+const Member* chosen_member(const std::vector<Member>& members, GroupAnswer& g) {
+    std::vector<const Member*> allowed, faster;
+    const Member* against = nullptr;
+    for (const Member& m : members) {
+        if (!m.verdict) against = &m;
+        if (!m.refusal.empty()) continue;
+        allowed.push_back(&m);
+        if (m.verdict == Verdict::faster) faster.push_back(&m);
+    }
+    const auto by_ratio = [](const Member* m) { return m->ratio.value; };
+    if (!faster.empty()) {
+        g.why = fmt::format("the fastest of {} allowed members, FASTER than {}", allowed.size(), g.against);
+        // Why its interval can be trusted although it was picked (recommend.hpp).
+        if (g.compared > 1) g.why += fmt::format("; interval corrected for choosing among {} members ({:.4g}% each)", g.compared, 100 * g.confidence);
+        return *std::ranges::min_element(faster, {}, by_ratio);
+    }
+    if (against->refusal.empty()) {
+        g.why = fmt::format("no allowed member is FASTER than {}", g.against);
+        return against;
+    }
+    if (allowed.empty()) return nullptr;
+    g.why = fmt::format("the fastest allowed member; {} itself is not allowed", g.against);
+    return *std::ranges::min_element(allowed, {}, by_ratio);
 }
 
 GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const RecommendInputs& in, const std::vector<Edge>& edges) {
@@ -141,36 +211,13 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     const CaseResult* against = chosen_baseline == in.baselines.end() ? nullptr : member_named(group, chosen_baseline->second);
     if (!against) against = base;
     g.against = against->variant;
-    std::vector<Member> members;
-    for (const CaseResult* c : group) {
-        Member m{.c = c, .ratio = c == against ? Ratio{1, {1, 1}} : member_ratio(*c, *against)};
-        if (c != against) m.verdict = judge(judged_ratio(*c, *against, m.ratio), in.settings);
-        m.refusal = accuracy_refusal(edges, *c, *against);
-        if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against->variant);
-        members.push_back(m);
-    }
-    std::vector<const Member*> allowed, faster;
-    for (const Member& m : members)
-        if (m.refusal.empty()) {
-            allowed.push_back(&m);
-            if (m.verdict == Verdict::faster) faster.push_back(&m);
-        }
-    const auto by_ratio = [](const Member* m) { return m->ratio.value; };
-    const Member* against_member = nullptr;
-    for (const Member& m : members)
-        if (m.c == against) against_member = &m;
-    const Member* chosen = nullptr;
-    if (!faster.empty()) {
-        chosen = *std::ranges::min_element(faster, {}, by_ratio);
-        g.why = fmt::format("the fastest of {} allowed members, FASTER than {}", allowed.size(), against->variant);
-    } else if (against_member->refusal.empty()) {
-        chosen = against_member;
-        g.why = fmt::format("no allowed member is FASTER than {}", against->variant);
-    } else if (!allowed.empty()) {
-        chosen = *std::ranges::min_element(allowed, {}, by_ratio);
-        g.why = fmt::format("the fastest allowed member; {} itself is not allowed", against->variant);
-    }
+    // Judged together so that picking the fastest cannot break the picked one's interval (recommend.hpp).
+    g.compared = group.size() - 1;
+    g.confidence = simultaneous_confidence(g.compared);
+    const std::vector<Member> members = judged_members(group, *against, g, in, edges);
+    const Member* chosen = chosen_member(members, g);
     if (chosen) g.recommended = *chosen;
+    if (const std::string withdrawn = withdrawn_line(members, chosen, g); !withdrawn.empty()) g.why += "; " + withdrawn;
     // A group that never scaled with its work measured submission, not shading (run/group_results.cpp).
     if (std::ranges::any_of(group, [](const CaseResult* c) { return c->cpu_bound; }))
         g.why += "; fixed costs dominate (submission-bound): variants look alike by construction";
@@ -227,7 +274,8 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
     for (const GroupAnswer* g : run)
         if (g->recommended && g->recommended->ratio.value > shown->recommended->ratio.value) shown = g;
     Finding f{.family = shown->family, .where = place_of(run), .against = shown->against, .recommended = recommended_of(*shown),
-              .why = shown->why, .shown_group = shown->group, .floor = in.settings.effect_floor, .passed_over = shown->passed_over};
+              .why = shown->why, .shown_group = shown->group, .confidence = shown->confidence,
+              .chosen_among = static_cast<int>(shown->compared), .floor = in.settings.effect_floor, .passed_over = shown->passed_over};
     for (const GroupAnswer* g : run) {
         f.groups.push_back(g->group);
         if (f.passed_over.empty()) f.passed_over = g->passed_over;
@@ -261,8 +309,16 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
 
 }  // namespace
 
-Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
-    if (b.id == a.baseline) return {a.ratio, {a.ratio_low, a.ratio_high}};
+double simultaneous_confidence(std::size_t compared) { return 1 - 0.05 / static_cast<double>(std::max<std::size_t>(compared, 1)); }
+
+Ratio member_ratio(const CaseResult& a, const CaseResult& b, double confidence) {
+    if (b.id == a.baseline) {
+        // The run's own ratio, which its group's table shows, with the run's
+        // interval or one at `confidence` from the same blocks.
+        if (confidence == 0.95) return {a.ratio, {a.ratio_low, a.ratio_high}};
+        if (a.ratio_blocks.empty()) return {a.ratio, {0, INFINITY}};
+        return {a.ratio, clustered_median(series(a, Basis::baseline), confidence).ci};
+    }
     // The baseline's own blocks are all 1: its time over itself.
     const auto blocks = [](const CaseResult& c, const CaseResult& other) {
         if (c.id != other.baseline || !c.ratio_blocks.empty()) return series(c, Basis::baseline);
@@ -274,11 +330,11 @@ Ratio member_ratio(const CaseResult& a, const CaseResult& b) {
     // Results from before paired blocks: a ratio of ratios, no interval.
     if (pooled(x).empty() || pooled(y).empty()) return {a.ratio / b.ratio, {0, INFINITY}};
     const bool paired = std::ranges::equal(x, y, {}, &std::vector<double>::size, &std::vector<double>::size);
-    if (!paired) return clustered_median_ratio(x, y);
+    if (!paired) return clustered_median_ratio(x, y, confidence);
     Clusters quotient = x;
     for (std::size_t k = 0; k < x.size(); ++k)
         for (std::size_t i = 0; i < x[k].size(); ++i) quotient[k][i] = x[k][i] / y[k][i];
-    const Estimate e = clustered_median(quotient);
+    const Estimate e = clustered_median(quotient, confidence);
     return {e.value, e.ci};
 }
 

@@ -7,6 +7,15 @@
 // found worse than the baseline (fragile or broken where the baseline is not). Faster means compare's FASTER on the paired ratio
 // to the baseline, with compare's effect floor; without a FASTER member the
 // baseline itself is the answer.
+//
+// Picking the fastest of several FASTER members favours whichever one's
+// estimate came out lowest by chance, so its own 95% interval would cover
+// its true ratio less often than 95%. In a group of m members compared
+// (all but the one compared against) each is judged and shown on its
+// interval at 1 - 0.05/m (Bonferroni): all m hold at once at least 95% of
+// the time, so the picked one's does whichever is picked. With m = 1 that is
+// the plain 95% interval.
+#include <cstddef>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -41,7 +50,13 @@ std::vector<Finding> recommend_in_folder(const std::filesystem::path& folder, co
 
 // `a`'s time over `b`'s, two members of one group, from their paired blocks
 // (each block's ratio to the group's baseline, so a block's a/b cancels the
-// same rounds' machine state), resampled over visits as compare does.
-Ratio member_ratio(const CaseResult& a, const CaseResult& b);
+// same rounds' machine state), resampled over visits as compare does, with
+// an interval at `confidence`. Results without paired blocks have no interval
+// but the run's own 95% one to the baseline: at another confidence, none.
+Ratio member_ratio(const CaseResult& a, const CaseResult& b, double confidence = 0.95);
+
+// The confidence each of `compared` members is judged at so that all their
+// intervals hold at once 95% of the time: 1 - 0.05 / compared (Bonferroni).
+double simultaneous_confidence(std::size_t compared);
 
 }  // namespace litbench

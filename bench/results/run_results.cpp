@@ -261,6 +261,7 @@ json finding_json(const Finding& f) {
     for (const auto& k : finding_strings) e[k.key] = f.*k.member;
     for (const auto& k : finding_numbers) e[k.key] = finite_or_null(f.*k.member);
     for (const auto& k : finding_across_numbers) e[k.key] = finite_or_null(f.*k.member);
+    e["confidence"] = f.confidence, e["chosen_among"] = f.chosen_among;
     return e;
 }
 
@@ -277,6 +278,10 @@ Finding finding_from(const json& e, const std::string& where) {
     for (const auto& k : finding_numbers) f.*k.member = number_or_inf(e, k.key, where);
     if (e.contains("across_runs"))
         for (const auto& k : finding_across_numbers) f.*k.member = number_or_inf(e, k.key, where);
+    if (e.contains("confidence")) {  // since the pick among members was corrected for; before, every interval was 95%
+        f.confidence = field<double>(e, "confidence", where);
+        f.chosen_among = field<int>(e, "chosen_among", where);
+    }
     return f;
 }
 
