@@ -142,7 +142,7 @@ def percent(c):
     return 100 * c.noise  # the relative half-width of the median's CI, as litbench computed it
 
 
-FINDINGS_HEAD = ["family", "where", "recommended", "ratio [95% CI]", "vs", "verdict", "ref p99", "ref max", "stress",
+FINDINGS_HEAD = ["family", "where", "recommended", "ratio [CI]", "vs", "verdict", "ref p99", "ref max", "stress",
                  "why", "not recommended"]
 
 
@@ -152,6 +152,8 @@ def finding_cells(f):
         return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
     same = f["recommended"] == f["against"]
     ratio = "1 (baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
+    if not same and f["chosen_among"] > 1:
+        ratio += f"<br><small>{100 * f['confidence']:.4g}% CI, corrected for choosing among {f['chosen_among']} members</small>"
     if not same and f["across_runs"]:
         ratio += f"<br><small>over {f['across_runs']} runs {interval(f['across_ratio'], f['across_low'], f['across_high'])}</small>"
         if f["in_machine_state"]:
@@ -188,9 +190,10 @@ def findings_table(run):
 
 FINDINGS_LEGEND = ("Recommended: the fastest member whose image the family's declared relations allow and that no stress case "
                    "found worse than the baseline. ratio: its time over the one in “vs”, the median of paired blocks with its "
-                   "95% CI. FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: under the floor, the CI "
-                   "within twice it; UNSURE: neither. ref p99 and ref max: its error against the float64 reference. stress: "
-                   "its worst verdict in <code>litbench stress</code>.")
+                   "95% CI, or, chosen among m members, the 1 − 5%/m CI that all m hold at once (Bonferroni: picking the "
+                   "fastest cannot break it). FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: "
+                   "under the floor, the CI within twice it; UNSURE: neither. ref p99 and ref max: its error against the "
+                   "float64 reference. stress: its worst verdict in <code>litbench stress</code>.")
 
 
 GROUP_HEAD = ["variant", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front",

@@ -127,7 +127,9 @@ FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "again
 
 # Written since the history: the shown ratio over earlier runs (across_runs 0: none).
 FINDING_OPTIONAL_KEYS = {"across_runs": ("integer", 0), "across_ratio": ("number", 1.0), "across_low": ("number", 1.0),
-                         "across_high": ("number", 1.0), "in_machine_state": ("boolean", False)}
+                         "across_high": ("number", 1.0), "in_machine_state": ("boolean", False),
+                         # since the pick among m members was corrected for: the interval's confidence and m
+                         "confidence": ("number", 0.95), "chosen_among": ("integer", 1)}
 
 # What context.history holds (history/run_history.hpp writes it): this run's machine state, and the trends per family.
 MACHINE_STATE_KEYS = {"runs": "integer", "deviation": "number", "differs": "boolean", "line": "string"}
