@@ -174,9 +174,9 @@ void print_accounting(const RunAccounting& a) {
 
 // Printed once under the findings: what their columns mean (the report's names).
 constexpr const char* findings_legend =
-    "legend: ratio = time over the baseline's (vs ...), the median of paired blocks with its 95% CI, or chosen among m members "
+    "legend: ratio = time over the baseline's (vs ...), the estimate of paired blocks over visits with its 95% CI, or chosen among m members "
     "the 1 - 5%/m CI that all m hold together (Bonferroni); FASTER or SLOWER: the CI "
-    "excludes 1 and the change is over the floor; SAME: under the floor, the CI within twice it; UNSURE: neither; ref p99 and "
+    "excludes 1 and the change is over the floor; SAME: equivalent within the floor (its 90% CI inside it); UNSURE: neither; ref p99 and "
     "max = error against the float64 reference; stress = the worst `litbench stress` verdict; `--verbose` prints every group's table";
 
 // The run against the device's history: a state that differs is a warning,

@@ -192,7 +192,7 @@ FINDINGS_LEGEND = ("Recommended: the fastest member whose image the family's dec
                    "found worse than the baseline. ratio: its time over the one in “vs”, the median of paired blocks with its "
                    "95% CI, or, chosen among m members, the 1 − 5%/m CI that all m hold at once (Bonferroni: picking the "
                    "fastest cannot break it). FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: "
-                   "under the floor, the CI within twice it; UNSURE: neither. ref p99 and ref max: its error against the "
+                   "equivalent within the floor (its 90% CI inside it); UNSURE: neither. ref p99 and ref max: its error against the "
                    "float64 reference. stress: its worst verdict in <code>litbench stress</code>.")
 
 
