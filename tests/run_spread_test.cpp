@@ -68,3 +68,27 @@ TEST(MachineState, ABusyStretchIsJudgedAgainstTheUsualStateAndALastingOneBecomes
     EXPECT_NEAR(h.states[4].deviation, 12.0 / 7.8 - 1, 1e-9);  // not against a median dragged up by the first busy run
     EXPECT_EQ(h.usual, (std::vector<double>{9.4, 9.3, 9.4, 9.4}));
 }
+
+// The second sentinel (issue 27): a loaded run whose anchor stayed within its
+// spread while 25 of its 124 ratios fell outside their intervals over runs.
+TEST(MachineState, RatiosOutsideTheirIntervalsFarMoreOftenThanChanceAreAStateOfTheirOwn) {
+    MachineState loaded = machine_state(8.757e6, std::vector<double>{9.028e6, 9.620e6, 9.473e6, 5.556e6});
+    EXPECT_FALSE(loaded.anchor_differs);
+    judge_ratios(loaded, 124, 25);
+    EXPECT_TRUE(loaded.ratios_differ);
+    EXPECT_TRUE(loaded.differs);
+    EXPECT_NE(machine_state_line(loaded).find("25 of its 124 ratios fell outside their 95% intervals over runs (6.2 expected)"),
+              std::string::npos)
+        << machine_state_line(loaded);
+    MachineState quiet = machine_state(9.473e6, std::vector<double>{5.556e6, 9.028e6, 9.620e6});
+    judge_ratios(quiet, 124, 11);  // the quiet fourth run: P(X >= 11) = 4%, above 1%
+    EXPECT_FALSE(quiet.ratios_differ);
+    EXPECT_FALSE(quiet.differs);
+}
+
+TEST(MachineState, TheBinomialTailIsExact) {
+    EXPECT_DOUBLE_EQ(binomial_upper_tail(10, 0, 0.05), 1.0);
+    EXPECT_NEAR(binomial_upper_tail(2, 2, 0.05), 0.0025, 1e-15);
+    EXPECT_NEAR(binomial_upper_tail(2, 1, 0.05), 1 - 0.95 * 0.95, 1e-15);
+    EXPECT_LT(binomial_upper_tail(124, 25, 0.05), 1e-6);
+}

@@ -49,17 +49,22 @@ std::string baseline_hash_of(const RunResults& r, const CaseResult& c) {
 
 void judge_against_history(const HistoryStore& store, RunResults& results) {
     const std::vector<StoredRun> runs = store.runs(device_key(results.context));
-    const MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash_of(results))).usual);
-    results.context["history"] = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
+    MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash_of(results))).usual);
     const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
+    std::vector<CaseResult*> outside;
+    std::size_t judged = 0;
     for (CaseResult& c : results.cases) {
         const auto s = series.find(c.id);
         if (c.id == c.baseline || c.reused || s == series.end()) continue;
         const std::optional<AcrossRuns> across = across_runs(earlier_ratios(s->second, c, baseline_hash_of(results, c)));
         if (!across) continue;
         c.across = *across;
-        c.across.in_machine_state = state.differs && (c.ratio < across->low || c.ratio > across->high);
+        ++judged;
+        if (c.ratio < across->low || c.ratio > across->high) outside.push_back(&c);
     }
+    judge_ratios(state, judged, outside.size());
+    for (CaseResult* c : outside) c->across.in_machine_state = state.differs;
+    results.context["history"] = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
 }
 
 namespace {

@@ -38,8 +38,24 @@ MachineState machine_state(double anchor_ns, std::span<const double> earlier_anc
     const std::size_t from = earlier_anchor_ns.size() > history_window ? earlier_anchor_ns.size() - history_window : 0;
     const RunSpread earlier = run_spread(earlier_anchor_ns.subspan(from));
     if (anchor_ns <= 0 || earlier.runs < min_history_runs) return {.anchor_ns = anchor_ns};
+    const bool moved = is_machine_event(std::log(anchor_ns / earlier.median), earlier.spread);
     return {.runs = earlier.runs, .anchor_ns = anchor_ns, .median_ns = earlier.median, .spread = earlier.spread,
-            .deviation = anchor_ns / earlier.median - 1, .differs = is_machine_event(std::log(anchor_ns / earlier.median), earlier.spread)};
+            .deviation = anchor_ns / earlier.median - 1, .anchor_differs = moved, .differs = moved};
+}
+
+double binomial_upper_tail(std::size_t n, std::size_t k, double p) {
+    double tail = 0;
+    for (std::size_t x = k; x <= n; ++x) {
+        const double nx = static_cast<double>(n), xx = static_cast<double>(x);
+        tail += std::exp(std::lgamma(nx + 1) - std::lgamma(xx + 1) - std::lgamma(nx - xx + 1) + xx * std::log(p) + (nx - xx) * std::log1p(-p));
+    }
+    return std::min(1.0, tail);
+}
+
+void judge_ratios(MachineState& state, std::size_t judged, std::size_t outside) {
+    state.ratios_judged = judged, state.ratios_outside = outside;
+    state.ratios_differ = judged > 0 && binomial_upper_tail(judged, outside, 0.05) < ratio_state_alpha;
+    state.differs = state.anchor_differs || state.ratios_differ;
 }
 
 MachineHistory machine_history(std::span<const double> anchors) {
@@ -56,14 +72,19 @@ MachineHistory machine_history(std::span<const double> anchors) {
 
 std::string machine_state_line(const MachineState& s) {
     if (s.runs == 0) return "";
-    return fmt::format("this machine ran the anchor {:.0f}% {} than its median over {} runs ({:.3f} ms against {:.3f} ms; spread {:.1f}%)",
-                       100 * std::abs(s.deviation), s.deviation >= 0 ? "slower" : "faster", s.runs, s.anchor_ns * 1e-6,
-                       s.median_ns * 1e-6, 100 * s.spread);
+    std::string line = fmt::format("this machine ran the anchor {:.0f}% {} than its median over {} runs ({:.3f} ms against {:.3f} ms; spread {:.1f}%)",
+                                   100 * std::abs(s.deviation), s.deviation >= 0 ? "slower" : "faster", s.runs, s.anchor_ns * 1e-6,
+                                   s.median_ns * 1e-6, 100 * s.spread);
+    if (s.ratios_judged > 0)
+        line += fmt::format(", and {} of its {} ratios fell outside their 95% intervals over runs ({:.1f} expected)", s.ratios_outside,
+                            s.ratios_judged, 0.05 * static_cast<double>(s.ratios_judged));
+    return line;
 }
 
 nlohmann::json to_json(const MachineState& s) {
     return {{"runs", s.runs}, {"anchor_ns", s.anchor_ns}, {"median_ns", s.median_ns}, {"spread", s.spread},
-            {"deviation", s.deviation}, {"differs", s.differs}, {"line", machine_state_line(s)}};
+            {"deviation", s.deviation}, {"ratios_judged", s.ratios_judged}, {"ratios_outside", s.ratios_outside},
+            {"anchor_differs", s.anchor_differs}, {"ratios_differ", s.ratios_differ}, {"differs", s.differs}, {"line", machine_state_line(s)}};
 }
 
 std::optional<AcrossRuns> across_runs(std::span<const double> earlier_ratios) {

@@ -34,13 +34,27 @@ RunSpread run_spread(std::span<const double> values);
 double machine_event_threshold(double spread);
 bool is_machine_event(double log_deviation, double spread);
 
-// This run's anchor time against the device's earlier runs of the same anchor.
+// This run's anchor time against the device's earlier runs of the same
+// anchor, and its ratios against their intervals over earlier runs.
 struct MachineState {
     std::size_t runs = 0;  // 0: fewer than min_history_runs earlier runs
     double anchor_ns = 0, median_ns = 0, spread = 0;
     double deviation = 0;  // anchor_ns / median_ns - 1
-    bool differs = false;
+    std::size_t ratios_judged = 0, ratios_outside = 0;
+    bool anchor_differs = false, ratios_differ = false;
+    bool differs = false;  // either
 };
+// The second sentinel: identical code responds alike to the machine, and so
+// can the anchor and a run's shaders, but not always. With a CPU-bound process
+// beside a main-job run here, the anchor ran 5% faster than its median over 4
+// runs (within their 4.7% spread) while 25 of its 124 ratios fell outside
+// their 95% intervals over runs, where about 6 are expected. So a run whose
+// ratios fall outside more often than 5% allows (binomial upper tail under
+// 1%) is in a machine state of its own, whatever its anchor says.
+inline constexpr double ratio_state_alpha = 0.01;
+void judge_ratios(MachineState& state, std::size_t judged, std::size_t outside);
+// P(X >= k) for X ~ Binomial(n, p).
+double binomial_upper_tail(std::size_t n, std::size_t k, double p);
 MachineState machine_state(double anchor_ns, std::span<const double> earlier_anchor_ns);
 // A device's anchor times in run order, each run judged against the usual
 // state before it: the earlier runs that were not machine events themselves,
