@@ -291,3 +291,16 @@ TEST(CompareBasis, AChangedBaselineIsJudgedAgainstAnUnchangedMemberAndOnlyItIsCa
     }
     EXPECT_TRUE(gate_fails(cmp, Gate::family));
 }
+
+// A run that found its machine state differing from its history (here its
+// ratios, its anchor within its spread): compare names it and calls nothing.
+TEST(CompareBasis, ARunWhoseOwnMachineStateDifferedGivesNoVerdict) {
+    const RunResults before = lt::synthetic_run({.index = 1, .seed = 1});
+    RunResults after = lt::synthetic_run({.index = 2, .member_ratio = 0.9, .seed = 2});
+    EXPECT_EQ(find(compare_runs(before, after, {}), "f/member@s").verdict, Verdict::slower);
+    after.context["history"] = {{"machine_state", {{"differs", true}, {"line", "25 of its 124 ratios fell outside"}}}};
+    const RunComparison cmp = compare_runs(before, after, {});
+    EXPECT_NE(cmp.machine_event.find("the after run's machine state differed from its history (25 of its 124"), std::string::npos)
+        << cmp.machine_event;
+    for (const auto& c : cmp.common) EXPECT_NE(c.verdict, Verdict::slower) << c.id;
+}

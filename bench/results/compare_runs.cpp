@@ -130,6 +130,17 @@ CompareSettings on_basis(const CompareSettings& settings, const BenchmarkCompari
     return out;
 }
 
+// A run that found its own machine state differing from its history (the
+// history's verdict in its context: history/run_spread.hpp), or "".
+std::string recorded_state(const RunResults& r, const char* which) {
+    const auto& history = r.context.is_object() ? r.context.value("history", nlohmann::json::object()) : nlohmann::json::object();
+    const auto& state = history.is_object() ? history.value("machine_state", nlohmann::json::object()) : nlohmann::json::object();
+    if (!state.is_object() || !state.value("differs", false)) return "";
+    return fmt::format("machine event: the {} run's machine state differed from its history ({}); each case moves with the machine "
+                       "by its own amount",
+                       which, state.value("line", ""));
+}
+
 std::string machine_event(const RunComparison& cmp, const HistorySpreads& history) {
     if (history.machine_threshold <= 0 || !cmp.anchors_match || cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) return "";
     const double moved = cmp.anchor_after_ns / cmp.anchor_before_ns;
@@ -225,6 +236,8 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
     out.anchor_after_ns = anchor_median_ns(after);
     out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
     out.machine_event = machine_event(out, settings.history);
+    for (const auto& [run, which] : {std::pair{&after, "after"}, std::pair{&before, "before"}})
+        if (out.machine_event.empty()) out.machine_event = recorded_state(*run, which);
     for (const auto& c : after.cases) {
         const CaseResult* b = earlier.find(c.id);
         if (!b) {

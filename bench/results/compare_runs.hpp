@@ -100,7 +100,9 @@ struct RunComparison {
     double anchor_before_ns = 0, anchor_after_ns = 0;
     bool anchors_match = false;
     // Set where the two anchors are further apart than the history's machine
-    // threshold: the machine changed between the runs, so no case gets a verdict.
+    // threshold, or where either run found its own machine state differing
+    // from its history (its anchor, or its ratios outside their intervals over
+    // runs): the machine changed between the runs, so no case gets a verdict.
     std::string machine_event;
 };
 
