@@ -182,7 +182,7 @@ constexpr const char* findings_legend =
 // The run against the device's history: a state that differs is a warning,
 // with the ratios it moved outside their across-run intervals.
 void print_machine_state(const RunResults& results) {
-    const nlohmann::json state = results.context.value("history", nlohmann::json::object()).value("machine_state", nlohmann::json::object());
+    const nlohmann::json state = recorded_machine_state(results);
     if (state.value("runs", 0) == 0) return;
     const auto marked = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.across.in_machine_state; });
     if (!state.value("differs", false)) return fmt::print("history: {}, within its spread\n", state.value("line", ""));

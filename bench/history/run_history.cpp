@@ -12,11 +12,6 @@
 namespace litbench {
 namespace {
 
-std::string anchor_hash_of(const RunResults& r) {
-    const nlohmann::json a = r.context.value("anchor", nlohmann::json::object());
-    return a.is_object() ? a.value("hash", "") : "";
-}
-
 // The device's earlier anchor times of this anchor workload, oldest first.
 std::vector<double> earlier_anchors(const std::vector<StoredRun>& runs, const std::string& hash) {
     std::vector<double> out;
@@ -49,7 +44,7 @@ std::string baseline_hash_of(const RunResults& r, const CaseResult& c) {
 
 void judge_against_history(const HistoryStore& store, RunResults& results) {
     const std::vector<StoredRun> runs = store.runs(device_key(results.context));
-    MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash_of(results))).usual);
+    MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash(results))).usual);
     const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
     std::vector<CaseResult*> outside;
     std::size_t judged = 0;
@@ -117,7 +112,7 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
     std::vector<StoredRun> runs = store.runs(device_key(after.context));
     const std::set<std::int64_t> events = event_runs(machine_events(runs));
     std::erase_if(runs, [&](const StoredRun& r) { return events.contains(r.id); });
-    const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash_of(after)));
+    const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash(after)));
     if (machine.runs >= min_history_runs) out.machine_threshold = machine_event_threshold(machine.spread), out.machine_runs = machine.runs;
     const std::map<std::string, CaseSeries> series = series_by_case(store, after.context);
     for (const CaseResult& c : before.cases) {
@@ -127,7 +122,7 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
         for (const CasePoint& p : s->second.points) {
             if (p.source_hash != c.source_hash || events.contains(p.run)) continue;
             time.push_back(p.median_ns);
-            if (p.anchor_hash == anchor_hash_of(after)) anchor.push_back(p.anchor_ratio);
+            if (p.anchor_hash == anchor_hash(after)) anchor.push_back(p.anchor_ratio);
         }
         const auto last = [](const std::vector<double>& v) { return std::span(v).subspan(v.size() > history_window ? v.size() - history_window : 0); };
         const RunSpread a = run_spread(last(anchor)), t = run_spread(last(time));

@@ -62,10 +62,6 @@ Interval t_interval(const LogEstimate& e, double confidence) {
     return {std::exp(e.center - half), std::exp(e.center + half)};
 }
 
-void check_confidence(double confidence, const char* what) {
-    if (!(confidence > 0.0 && confidence < 1.0)) throw InputError(fmt::format("{}: confidence {} is not between 0 and 1", what, confidence));
-}
-
 LogEstimate checked_ratio(const Clusters& a, const Clusters& b) {
     check_clusters(a, "median ratio");
     check_clusters(b, "median ratio");

@@ -25,13 +25,6 @@ void check_samples(std::span<const double> samples, const char* what) {
     }
 }
 
-void check_confidence(double confidence, const char* what) {
-    if (!(confidence > 0.0 && confidence < 1.0)) {
-        throw InputError(std::string(what) + ": confidence " + std::to_string(confidence) +
-                         " is not between 0 and 1");
-    }
-}
-
 std::vector<double> sorted_copy(std::span<const double> samples, const char* what) {
     check_samples(samples, what);
     std::vector<double> sorted(samples.begin(), samples.end());
@@ -119,6 +112,13 @@ Summary summarize(std::span<const double> samples) {
         .stddev = sorted.size() > 1 ? std::sqrt(squares / (n - 1.0)) : 0.0,
         .count = sorted.size(),
     };
+}
+
+void check_confidence(double confidence, const char* what) {
+    if (!(confidence > 0.0 && confidence < 1.0)) {
+        throw InputError(std::string(what) + ": confidence " + std::to_string(confidence) +
+                         " is not between 0 and 1");
+    }
 }
 
 std::size_t median_ci_min_samples(double confidence) {

@@ -38,6 +38,9 @@ struct Interval {
 // coverage is only 1 - 2^(1-n).
 Interval median_confidence_interval(std::span<const double> samples, double confidence = 0.95);
 Interval median_confidence_interval_of_sorted(std::span<const double> sorted, double confidence = 0.95);
+// InputError naming `what` unless 0 < confidence < 1.
+void check_confidence(double confidence, const char* what);
+
 // The smallest n for which an order-statistic interval reaches `confidence`.
 std::size_t median_ci_min_samples(double confidence = 0.95);
 

@@ -50,10 +50,6 @@ struct RunView {
     }
 };
 
-std::string anchor_hash(const RunResults& r) {
-    const auto& a = r.context.value("anchor", nlohmann::json::object());
-    return a.is_object() ? a.value("hash", "") : "";
-}
 
 
 bool baseline_unchanged(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
@@ -82,31 +78,36 @@ bool paired_with(const CaseResult& c, const CaseResult& member) {
            (c.id == c.baseline || c.ratio_blocks.size() == member.ratio_blocks.size());
 }
 
+// The same member of c's group in each run, on the sibling basis.
+struct Sibling {
+    const CaseResult *before = nullptr, *after = nullptr;
+};
+
 // A member of c's group other than c and the baseline whose GLSL both runs
 // share, paired with c in both: of those, the one whose ratio to the baseline
 // is nearest c's, since shaders of like cost move most alike with the machine.
-const CaseResult* sibling_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
-    const CaseResult* best = nullptr;
+Sibling sibling_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after) {
+    Sibling best;
     const auto group = before.by_group.find(b.group);
-    if (group == before.by_group.end()) return nullptr;
+    if (group == before.by_group.end()) return best;
     const double own = b.id == b.baseline ? 1.0 : b.ratio;
     for (const CaseResult* m : group->second) {
         const CaseResult* later = after.find(m->id);
         if (m->id == b.id || m->id == m->baseline || !later || m->source_hash.empty() || later->source_hash != m->source_hash) continue;
         if (!paired_with(b, *m) || !paired_with(a, *later) || m->ratio <= 0 || own <= 0) continue;
-        if (!best || std::abs(std::log(m->ratio / own)) < std::abs(std::log(best->ratio / own))) best = m;
+        if (!best.before || std::abs(std::log(m->ratio / own)) < std::abs(std::log(best.before->ratio / own))) best = {m, later};
     }
     return best;
 }
 
 struct Footing {
     Basis basis;
-    const CaseResult* sibling = nullptr;  // in the before run, on the sibling basis
+    Sibling sibling;  // on the sibling basis
 };
 
 Footing footing_of(const CaseResult& b, const CaseResult& a, const RunView& before, const RunView& after, bool anchors_match) {
     if (baseline_unchanged(b, a, before, after)) return {Basis::baseline};
-    if (const CaseResult* sibling = sibling_of(b, a, before, after)) return {Basis::sibling, sibling};
+    if (const Sibling sibling = sibling_of(b, a, before, after); sibling.before) return {Basis::sibling, sibling};
     if (anchors_match && !a.anchor_blocks.empty() && !b.anchor_blocks.empty()) return {Basis::anchor};
     return {Basis::time};
 }
@@ -133,9 +134,8 @@ CompareSettings on_basis(const CompareSettings& settings, const BenchmarkCompari
 // A run that found its own machine state differing from its history (the
 // history's verdict in its context: history/run_spread.hpp), or "".
 std::string recorded_state(const RunResults& r, const char* which) {
-    const auto& history = r.context.is_object() ? r.context.value("history", nlohmann::json::object()) : nlohmann::json::object();
-    const auto& state = history.is_object() ? history.value("machine_state", nlohmann::json::object()) : nlohmann::json::object();
-    if (!state.is_object() || !state.value("differs", false)) return "";
+    const nlohmann::json state = recorded_machine_state(r);
+    if (!state.value("differs", false)) return "";
     return fmt::format("machine event: the {} run's machine state differed from its history ({}); each case moves with the machine "
                        "by its own amount",
                        which, state.value("line", ""));
@@ -247,9 +247,9 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
         BenchmarkComparison cmp{.id = c.id, .before_ns = b->median_ns, .after_ns = c.median_ns};
         const auto [basis, sibling] = footing_of(*b, c, earlier, later, out.anchors_match);
         cmp.basis = basis;
-        if (sibling) cmp.reference = sibling->id;
-        Clusters a_series = sibling ? sibling_series(c, *later.find(sibling->id)) : series(c, cmp.basis);
-        Clusters b_series = sibling ? sibling_series(*b, *sibling) : series(*b, cmp.basis);
+        if (sibling.before) cmp.reference = sibling.before->id;
+        Clusters a_series = sibling.after ? sibling_series(c, *sibling.after) : series(c, cmp.basis);
+        Clusters b_series = sibling.before ? sibling_series(*b, *sibling.before) : series(*b, cmp.basis);
         cmp.ratio = clustered_median_ratio(a_series, b_series);
         cmp.test = mann_whitney_u(pooled(a_series), pooled(b_series));
         const CompareSettings judged = on_basis(settings, cmp);

@@ -301,6 +301,17 @@ double anchor_median_ns(const RunResults& results) {
     return a.is_object() && a.contains("median_ns") && a.at("median_ns").is_number() ? a.at("median_ns").get<double>() : 0.0;
 }
 
+std::string anchor_hash(const RunResults& results) {
+    const json a = results.context.is_object() ? results.context.value("anchor", json::object()) : json::object();
+    return a.is_object() ? a.value("hash", "") : "";
+}
+
+json recorded_machine_state(const RunResults& results) {
+    const json history = results.context.is_object() ? results.context.value("history", json::object()) : json::object();
+    const json state = history.is_object() ? history.value("machine_state", json::object()) : json::object();
+    return state.is_object() ? state : json::object();
+}
+
 json to_json(const RunResults& results) {
     json j = {{"schema_version", results_schema_version},
               {"context", results.context},
@@ -422,7 +433,7 @@ std::string summary_markdown(const RunResults& results) {
         for (const Finding& f : results.findings) md += "- " + finding_line(f) + "\n";
     }
     // The history's verdict on the machine (history/run_spread.hpp writes the line).
-    const json state = results.context.is_object() ? results.context.value("history", json::object()).value("machine_state", json::object()) : json::object();
+    const json state = recorded_machine_state(results);
     if (state.value("runs", 0) > 0)
         md += fmt::format("\nMachine state: {}{}.\n", state.value("line", ""),
                           state.value("differs", false) ? ": it differs from its history" : ", within its spread");

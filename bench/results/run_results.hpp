@@ -124,6 +124,11 @@ struct RunResults {
 // The anchor workload's median time over the run (context's "anchor"); 0
 // where the run had none.
 double anchor_median_ns(const RunResults& results);
+// The anchor workload's source hash (context's "anchor"); "" where none.
+std::string anchor_hash(const RunResults& results);
+// The history's verdict on the run's machine state (context's
+// "history"."machine_state", history/run_spread.hpp); {} where none.
+nlohmann::json recorded_machine_state(const RunResults& results);
 
 // The layout of results.json, written into every file as "schema_version".
 // Raised when a key changes meaning or goes; a file without it is version 1.
