@@ -20,7 +20,7 @@ RunResults run(double speed, double member_cost, const std::string& baseline_has
     std::mt19937 random(seed);
     std::lognormal_distribution<double> noise(0.0, 0.03);
     RunResults r;
-    r.context = {{"anchor", {{"hash", anchor_hash}, {"median_ns", 5e6 * speed}}}};
+    r.context.anchor = AnchorRecord{.hash = anchor_hash, .median_ns = 5e6 * speed};
     for (const auto& [id, cost, hash] : {std::tuple{"f/base@s", 1.0, baseline_hash}, std::tuple{"f/member@s", member_cost, std::string("m")}}) {
         CaseResult c;
         c.id = id, c.baseline = "f/base@s", c.source_hash = hash, c.visits = 2;
@@ -85,7 +85,7 @@ TEST(CompareBasis, AChangedBaselineFallsBackToTheAnchorAndDifferentAnchorsToTime
 TEST(CompareBasis, OlderResultsAreComparedOnTime) {
     RunResults before = run(1.0, 1.0, "", "", 1), after = run(1.0, 1.0, "", "", 2);
     for (RunResults* r : {&before, &after}) {
-        r->context = nlohmann::json::object();
+        r->context = RunContext{};
         for (CaseResult& c : r->cases) c.sample_visits.clear(), c.ratio_blocks.clear(), c.anchor_blocks.clear(), c.block_visits.clear();
     }
     const RunComparison cmp = compare_runs(before, after, {});
@@ -132,7 +132,7 @@ struct VisitNoise {
 RunResults clustered_run(std::size_t cases, double slow, const VisitNoise& noise, std::mt19937& random) {
     std::normal_distribution<double> visit_effect(0.0, noise.tau), block_noise(0.0, noise.sigma);
     RunResults r;
-    r.context = {{"anchor", {{"hash", "a"}, {"median_ns", 5e6}}}};
+    r.context.anchor = AnchorRecord{.hash = "a", .median_ns = 5e6};
     CaseResult base;
     base.id = base.baseline = "f/base@s", base.source_hash = "b";
     for (int v = 0; v < noise.visits; ++v)
@@ -252,7 +252,7 @@ RunResults sibling_run(double baseline_cost, const std::string& baseline_hash, d
     std::mt19937 random(seed);
     std::lognormal_distribution<double> noise(0.0, 0.01);
     RunResults r;
-    r.context = {{"anchor", {{"hash", "a"}, {"median_ns", 5e6}}}};
+    r.context.anchor = AnchorRecord{.hash = "a", .median_ns = 5e6};
     for (int k = -1; k < 3; ++k) {
         CaseResult c;
         c.id = k < 0 ? "f/base@s" : "f/m" + std::to_string(k) + "@s";
@@ -298,7 +298,7 @@ TEST(CompareBasis, ARunWhoseOwnMachineStateDifferedGivesNoVerdict) {
     const RunResults before = lt::synthetic_run({.index = 1, .seed = 1});
     RunResults after = lt::synthetic_run({.index = 2, .member_ratio = 0.9, .seed = 2});
     EXPECT_EQ(find(compare_runs(before, after, {}), "f/member@s").verdict, Verdict::slower);
-    after.context["history"] = {{"machine_state", {{"differs", true}, {"line", "25 of its 124 ratios fell outside"}}}};
+    after.context.history = {{"machine_state", {{"differs", true}, {"line", "25 of its 124 ratios fell outside"}}}};
     const RunComparison cmp = compare_runs(before, after, {});
     EXPECT_NE(cmp.machine_event.find("the after run's machine state differed from its history (25 of its 124"), std::string::npos)
         << cmp.machine_event;

@@ -107,12 +107,17 @@ TEST(RunLog, NonTerminalProgressShowsTheEtaAndTheContextTheBuild) {
     EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\[0/\d+\] \S+ \(\d+ s elapsed, ETA after the first group\))"))) << r.output;
     EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(\[[1-9]\d*/\d+\] \S+ \(\d+ s elapsed, ETA \d+ s\))"))) << r.output;
     const RunResults results = read_results(out);
-    EXPECT_DOUBLE_EQ(results.context["settings"]["max_noise"].get<double>(), 0.05);
-    EXPECT_EQ(results.context["litbench_version"], LITBENCH_VERSION);
-    ASSERT_TRUE(results.context.contains("git_commit"));
-    const std::string commit = results.context["git_commit"];
+    ASSERT_TRUE(results.context.settings);
+    EXPECT_DOUBLE_EQ(results.context.settings->max_noise, 0.05);
+    EXPECT_EQ(results.context.litbench_version, LITBENCH_VERSION);
+    const std::string commit = results.context.git_commit;
     EXPECT_FALSE(commit.empty());
-    EXPECT_EQ(results.context["git_dirty"].get<bool>(), commit.ends_with("-dirty")) << commit;
+    EXPECT_EQ(results.context.git_dirty, commit.ends_with("-dirty")) << commit;
+#ifdef NDEBUG
+    EXPECT_EQ(results.context.library_build_type, "release");
+#else
+    EXPECT_EQ(results.context.library_build_type, "debug");
+#endif
 }
 
 // A cached rerun copies every chart; a changed case redraws only the charts that draw it.

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "results/cost_model.hpp"
+#include "results/run_analysis.hpp"
+#include "results/summary_markdown.hpp"
 #include "results/weighted_least_squares.hpp"
 
 using namespace litbench;
@@ -237,7 +239,9 @@ TEST(CostModel, AFitOverACodePerLightCountSaysSo) {
     EXPECT_FALSE(one.light_count_in_code);
     EXPECT_GT(per_count.held_out_max_error, 0.10) << "a switch of code inside the sweep no line predicts";
     EXPECT_LT(one.held_out_max_error, 0.10);
-    const std::string md = cost_model_markdown(fits, cases);
+    RunResults run{.cases = cases};
+    run.analysis = analyse_run(run);
+    const std::string md = summary_markdown(run);
     EXPECT_NE(md.find("| f/array | s |"), std::string::npos) << md;
     EXPECT_NE(md.find("(a code per light count)"), std::string::npos) << md;
     EXPECT_EQ(to_json(fits).at(per_count.variant == fits[0].variant ? 0 : 1).at("light_count_in_code"), true);
@@ -250,7 +254,7 @@ TEST(CostModel, TheSummaryPrintsReadableTermsAndSaysWhichIntervalsHoldZero) {
     fit.terms = {{CostTermKind::fixed, 6.896e6, -4.295e7, 5.674e7}, {CostTermKind::per_fragment, 2.5, 2.25, 2.75}};
     EXPECT_FALSE(fit.terms[0].determined());
     EXPECT_TRUE(fit.terms[1].determined());
-    const std::string md = cost_model_markdown({fit}, {});
+    const std::string md = cost_row(fit).terms;
     EXPECT_EQ(md.find("e+0"), std::string::npos) << md;
     EXPECT_NE(md.find("6.9×10^6 [-4.29×10^7, 5.67×10^7]"), std::string::npos) << md;
     EXPECT_NE(md.find("(undetermined: its interval holds 0)"), std::string::npos) << md;

@@ -38,7 +38,7 @@ TEST(Export, GbenchAggregatesHasOneEntryPerCase) {
         EXPECT_EQ(e["time_unit"], "ns");
         EXPECT_DOUBLE_EQ(e["real_time"].get<double>(), run.cases[i].median_ns);
     }
-    EXPECT_EQ(j["context"]["gl_renderer"], run.context["gl_renderer"]);
+    EXPECT_EQ(j["context"]["gl_renderer"], run.context.gl_renderer);
     EXPECT_EQ(read_results(folder / "gbench.json").cases.size(), run.cases.size()) << "litbench reads it back too";
 
     if (!fs::exists("/usr/share/benchmark/compare.py")) GTEST_SKIP() << "libbenchmark-tools not installed";

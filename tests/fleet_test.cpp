@@ -52,7 +52,7 @@ std::vector<ShardRun> shards_of_small_run(int count) {
     std::vector<ShardRun> shards;
     for (int index = 0; index < count; ++index) {
         ShardRun s{fmt::format("shard-{}", index + 1), {whole.context, {}}};
-        s.results.context["settings"]["shard"] = to_string({.index = index, .count = count});
+        s.results.context.settings->shard = to_string({.index = index, .count = count});
         for (const CaseResult& c : whole.cases)
             if (in_shard({.index = index, .count = count}, c.group)) s.results.cases.push_back(c);
         shards.push_back(std::move(s));
@@ -122,9 +122,10 @@ TEST(Merge, CompleteConsistentSetMerges) {
     const RunResults whole = read_results(small_run);
     const RunResults merged = merge_shard_runs(shards_of_small_run(3), {});
     EXPECT_EQ(merged.cases.size(), whole.cases.size());
-    EXPECT_EQ(merged.context["shards"]["complete"], true);
-    EXPECT_EQ(merged.context["shards"]["missing"].size(), 0u);
-    EXPECT_EQ(merged.context["merged_from"].size(), 3u);
+    ASSERT_TRUE(merged.context.shards);
+    EXPECT_TRUE(merged.context.shards->complete);
+    EXPECT_TRUE(merged.context.shards->missing.empty());
+    EXPECT_EQ(merged.context.merged_from.size(), 3u);
 }
 
 TEST(Merge, RefusesEachKindOfInconsistentSet) {
@@ -155,7 +156,10 @@ TEST(Merge, RefusesEachKindOfInconsistentSet) {
     };
     for (const auto& d : differences) {
         auto shards = shards_of_small_run(2);
-        shards[1].results.context[nlohmann::json::json_pointer(d.pointer)] = d.value;
+        // Changed in its JSON, where a shard written elsewhere would differ.
+        nlohmann::json context = to_json(shards[1].results.context);
+        context[nlohmann::json::json_pointer(d.pointer)] = d.value;
+        shards[1].results.context = context_from(context, "shard-2");
         const std::string message = refused(shards);
         EXPECT_NE(message.find(d.says), std::string::npos) << d.pointer << ": " << message;
         EXPECT_NE(message.find("shard-1 and shard-2 differ"), std::string::npos) << message;
@@ -169,9 +173,10 @@ TEST(Merge, AllowPartialRecordsTheGap) {
     auto shards = shards_of_small_run(4);
     shards.erase(shards.begin() + 2);
     const RunResults merged = merge_shard_runs(shards, {.allow_partial = true});
-    EXPECT_EQ(merged.context["shards"]["complete"], false);
-    EXPECT_EQ(merged.context["shards"]["missing"], nlohmann::json::array({"3/4"}));
-    EXPECT_EQ(merged.context["shards"]["merged"], nlohmann::json::array({"1/4", "2/4", "4/4"}));
+    ASSERT_TRUE(merged.context.shards);
+    EXPECT_FALSE(merged.context.shards->complete);
+    EXPECT_EQ(merged.context.shards->missing, std::vector<std::string>({"3/4"}));
+    EXPECT_EQ(merged.context.shards->merged, std::vector<std::string>({"1/4", "2/4", "4/4"}));
 }
 
 // The CLI: exit 2 naming the gap; --allow-partial writes it and says so.
@@ -190,7 +195,7 @@ TEST(Merge, CommandExitsTwoOnAMissingShardAndStatesThePartialMerge) {
     const auto partial = lt::run_litbench("merge --allow-partial" + inputs + " -o " + (folder / "all").string());
     ASSERT_EQ(partial.exit_code, 0) << partial.output;
     EXPECT_NE(partial.output.find("partial"), std::string::npos) << partial.output;
-    EXPECT_EQ(read_results(folder / "all").context["shards"]["missing"], nlohmann::json::array({"2/3"}));
+    EXPECT_EQ(read_results(folder / "all").context.shards.value_or(ShardsRecord{}).missing, std::vector<std::string>({"2/3"}));
 }
 
 TEST(Merge, StoresEachShardsRunInTheHistoryOnce) {

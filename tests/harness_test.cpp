@@ -123,7 +123,7 @@ TEST(Sweep, AxesOverridesAndCapacitySkips) {
 
 TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     RunResults r;
-    r.context = {{"gl_renderer", "test"}};
+    r.context.gl_renderer = "test";
     CaseResult c;
     c.id = "a/b@s/lights=2";
     c.variant = "a/b";
@@ -240,24 +240,25 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     ASSERT_TRUE(copy && baseline);
     EXPECT_EQ(copy->source_hash, baseline->source_hash);
     EXPECT_EQ(copy->variant, baseline->variant + "~aa");
-    EXPECT_FALSE(r.context["anchor"]["hash"].get<std::string>().empty());
-    EXPECT_GT(r.context["anchor"]["median_ns"].get<double>(), 0);
-    EXPECT_EQ(r.context["self_test"]["pairs"].get<int>(), 1);
+    ASSERT_TRUE(r.context.anchor);
+    EXPECT_FALSE(r.context.anchor->hash.empty());
+    EXPECT_GT(r.context.anchor->median_ns, 0);
+    EXPECT_EQ(self_test(r.cases).pairs, 1u);
     // A software renderer's "GPU" is the CPU, so the wall clock, decided
     // without a calibration that heavy load could tip from one run to the
     // next; a GPU's clock is whichever its calibration validated.
-    if (r.context["software_renderer"].get<bool>()) {
-        EXPECT_EQ(r.context["timer"]["mode"], "wall-clock");
-        EXPECT_NE(r.context["timer"]["reason"].get<std::string>().find("software renderer"), std::string::npos) << r.context["timer"];
-        EXPECT_TRUE(r.context["calibration"]["device"].is_null()) << "no calibration runs on a software renderer";
+    ASSERT_TRUE(r.context.timer);
+    if (r.context.software_renderer) {
+        EXPECT_EQ(r.context.timer->mode, TimerMode::wall);
+        EXPECT_NE(r.context.timer->reason.find("software renderer"), std::string::npos) << r.context.timer->reason;
+        EXPECT_TRUE(r.context.calibration["device"].is_null()) << "no calibration runs on a software renderer";
     } else {
-        EXPECT_TRUE(value_named(timer_mode_names, r.context["timer"]["mode"].get<std::string>())) << r.context["timer"];
-        EXPECT_GT(r.context["calibration"]["device"]["iterations"].get<int>(), 0) << r.context["calibration"];
+        EXPECT_GT(r.context.calibration["device"]["iterations"].get<int>(), 0) << r.context.calibration;
     }
     // Measured without the debug bit and with the drivers' threads off.
-    EXPECT_EQ(r.context["measuring"]["debug_context"], false);
-    EXPECT_EQ(r.context["measuring"]["driver_threads"]["mesa_glthread"]["value"], "false");
-    EXPECT_EQ(r.context["measuring"]["driver_threads"]["__GL_THREADED_OPTIMIZATIONS"]["value"], "0");
+    EXPECT_EQ(r.context.measuring["debug_context"], false);
+    EXPECT_EQ(r.context.measuring["driver_threads"]["mesa_glthread"]["value"], "false");
+    EXPECT_EQ(r.context.measuring["driver_threads"]["__GL_THREADED_OPTIMIZATIONS"]["value"], "0");
     // Identical runs are identical on every basis.
     const auto same = lt::run_litbench("compare " + out.string() + " " + out.string() + " --json -");
     EXPECT_EQ(same.exit_code, 0) << same.output;

@@ -110,11 +110,11 @@ TEST(HistoryCommand, ARunRemembersItselfAndReadsItsEarlierRuns) {
         ASSERT_EQ(r.exit_code, 0) << r.output;
     }
     const RunResults second = read_results(root / "b");
-    EXPECT_EQ(second.context["history"]["earlier_runs"], 1);
-    EXPECT_EQ(second.context["history"]["trends"]["families"][0]["cases"][0]["points"].size(), 2u);
+    EXPECT_EQ(second.context.history["earlier_runs"], 1);
+    EXPECT_EQ(second.context.history["trends"]["families"][0]["cases"][0]["points"].size(), 2u);
     const auto off = lt::run_litbench(tiny_run + " --out " + (root / "c").string() + " --history ''");
     ASSERT_EQ(off.exit_code, 0) << off.output;
-    EXPECT_FALSE(read_results(root / "c").context.contains("history"));
+    EXPECT_TRUE(read_results(root / "c").context.history.is_null());
 }
 
 TEST(HistoryCommand, ADamagedHistoryIsNamedAndTheRunsResultsAreStillWritten) {

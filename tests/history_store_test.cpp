@@ -40,7 +40,7 @@ TEST(HistoryStore, ReusedCasesAreNotMeasurementsOfThisRun) {
     EXPECT_TRUE(store.append(run, "run"));
     EXPECT_EQ(store.runs()[0].cases, 1);
     run.cases[1].reused = true;
-    run.context["date"] = "another";
+    run.context.date = "another";
     EXPECT_FALSE(store.append(run, "nothing measured"));
     EXPECT_EQ(store.runs().size(), 1u);
 }

@@ -216,6 +216,13 @@ TEST(Report, AMeasuredLightSweepGetsItsCostModelAndTheInstructionChart) {
         << "each fit's per-light term with its interval";
     EXPECT_NE(report.find("charts/instructions-multilight.png"), std::string::npos);
     EXPECT_NE(report.find("(a code per light count)"), std::string::npos) << "the compile-time array's caveat";
+    // The rows the analysis wrote, in summary.md as in the report (its × is escaped by neither).
+    const std::string summary = read_text(out / "summary.md");
+    ASSERT_EQ(results["analysis"]["cost_rows"].size(), 2u);
+    for (const auto& row : results["analysis"]["cost_rows"]) {
+        EXPECT_NE(summary.find(row["terms"].get<std::string>()), std::string::npos) << row["terms"];
+        EXPECT_NE(report.find(row["terms"].get<std::string>()), std::string::npos) << row["terms"];
+    }
 }
 
 // The charts read results through results_reader.py, which knows the schema

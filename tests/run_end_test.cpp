@@ -43,12 +43,12 @@ TEST(RunEnd, FindingsAndALegendOnceNotTablesAndACachedRerunSaysWhatItReused) {
     EXPECT_NE(first.output.find(litbench::finding_line(results.findings.front())), std::string::npos) << first.output;
 
     // The machine's load and clock, recorded at both ends; the warning is printed exactly when the start was busy.
-    const auto& machine = results.context["machine"];
-    for (const char* when : {"start", "end"}) {
-        ASSERT_EQ(machine[when]["load_average"].size(), 3u) << machine.dump();
-        EXPECT_TRUE(machine[when].contains("cpu_mhz")) << machine.dump();
+    const auto& machine = results.context.machine;
+    for (const auto& when : {machine.start, machine.end}) {
+        ASSERT_TRUE(when);
+        ASSERT_EQ(when->load_average.size(), 3u);
     }
-    const bool busy = machine["start"]["load_average"][0].get<double>() > 0.5 * results.context["num_cpus"].get<double>();
+    const bool busy = machine.start->load_average[0] > 0.5 * results.context.num_cpus;
     EXPECT_EQ(first.output.find("warning: the machine was busy: load average") != std::string::npos, busy) << first.output;
 
     const auto again = lt::run_litbench(spot_run(folder / "again", cache));

@@ -176,8 +176,8 @@ TEST(RunSafety, ResultsSayWhichRendererAndLightArraySizeTheyHad) {
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const RunResults results = read_results(out);
     const GlInfo& info = lt::context().info();
-    EXPECT_EQ(results.context.value("light_array_vec4s", -1), light_array_vec4s(info.limits));
+    EXPECT_EQ(results.context.light_array_vec4s, light_array_vec4s(info.limits));
     const bool software = is_software_renderer(info.device_extensions, info.renderer);
-    EXPECT_EQ(results.context.value("software_renderer", !software), software);
+    EXPECT_EQ(results.context.software_renderer, software);
     EXPECT_EQ(result.output.find("WARNING: measuring on a software renderer") != std::string::npos, software) << result.output;
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "results/run_results.hpp"
+#include "results/summary_markdown.hpp"
 #include "results/sweep_order.hpp"
 
 using namespace litbench;

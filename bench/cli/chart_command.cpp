@@ -27,6 +27,7 @@ Command add_chart(CLI::App& app, const CommonOptions& common) {
                 const Catalogue catalogue = load_catalogue(common);
                 RunResults results = read_results(folder);
                 add_findings(folder, results, catalogue, baseline_choices(catalogue, o->baselines));
+                results.analysis = analyse_run(results);
                 write_results(folder, results);
                 std::vector<std::string> arguments = {o->folder};
                 if (!o->cache.empty()) arguments.insert(arguments.end(), {"--cache", o->cache});

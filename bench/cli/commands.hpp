@@ -95,6 +95,6 @@ void add_findings(const std::filesystem::path& folder, RunResults& results, cons
                   const std::map<std::string, std::string>& baselines);
 
 // When and with what a result was made: date, litbench version and commit, GL and EGL identity.
-nlohmann::json device_context(const GlInfo& info);
+RunContext device_context(const GlInfo& info);
 
 }  // namespace litbench::cli

@@ -1,6 +1,6 @@
 // `litbench merge SHARD... -o OUT`: one run from a sweep's shards, refused
 // unless they form one complete, consistent set (results/merge_shards.hpp).
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "cli/commands.hpp"
 #include "core/folder_lock.hpp"
@@ -40,11 +40,11 @@ Command add_merge(CLI::App& app, const CommonOptions&) {
                 write_results(o->out, merged);
                 if (history_failure) std::rethrow_exception(history_failure);
                 if (!o->history.empty()) fmt::print("history: {} of {} shards' runs added to {}\n", stored, o->inputs.size(), o->history);
-                const auto& shards = merged.context["shards"];
-                fmt::print("merged {} benchmarks from {} of {} shards into {}\n", merged.cases.size(), o->inputs.size(),
-                           shards["count"].get<int>(), o->out);
-                if (!shards["complete"].get<bool>())
-                    fmt::print("partial: shards {} are missing (recorded in context.shards.missing)\n", shards["missing"].dump());
+                const ShardsRecord& shards = *merged.context.shards;
+                fmt::print("merged {} benchmarks from {} of {} shards into {}\n", merged.cases.size(), o->inputs.size(), shards.count,
+                           o->out);
+                if (!shards.complete)
+                    fmt::print("partial: shards {} are missing (recorded in context.shards.missing)\n", fmt::join(shards.missing, ", "));
                 return 0;
             }};
 }

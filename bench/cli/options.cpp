@@ -93,13 +93,13 @@ std::exception_ptr with_history(const std::string& file, const std::filesystem::
     });
     findings();
     unless_history_failed(failure, [&] {
-        if (history && history->append(results, out.string())) results.context["history"]["trends"] = history_trends(*history, results);
+        if (history && history->append(results, out.string())) results.context.history["trends"] = history_trends(*history, results);
     });
     // What the history costs a run, findings included (docs/history.md). Inside
     // "history", which the run's key in the history leaves out, as it must:
     // this is known only after the run was stored.
-    if (results.context.contains("history"))
-        results.context["history"]["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (results.context.history.is_object())
+        results.context.history["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return failure;
 }
 
@@ -108,20 +108,14 @@ void add_findings(const std::filesystem::path& folder, RunResults& results, cons
     results.findings = recommend_in_folder(folder, results, {.variants = &catalogue.variants(), .baselines = baselines});
 }
 
-nlohmann::json device_context(const GlInfo& info) {
-    nlohmann::json context = build_context();
-    context.update({{"date", fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)))},
-                    {"gl_vendor", info.vendor},
-                    {"gl_renderer", info.renderer},
-                    {"gl_version", info.version},
-                    {"glsl_version", info.glsl_version},
-                    {"driver", info.version},
-                    {"egl_platform", info.platform},
-                    {"egl_device", info.device_name},
-                    {"software_renderer", is_software_renderer(info.device_extensions, info.renderer)},
-                    // array-max declares its light array from this: another driver compiles another shader.
-                    {"light_array_vec4s", light_array_vec4s(info.limits)}});
-    return context;
+RunContext device_context(const GlInfo& info) {
+    RunContext c = build_context();
+    c.date = fmt::format("{:%Y-%m-%dT%H:%M:%S}", fmt::localtime(std::time(nullptr)));
+    c.gl_vendor = info.vendor, c.gl_renderer = info.renderer, c.gl_version = info.version, c.glsl_version = info.glsl_version;
+    c.driver = info.version, c.egl_platform = info.platform, c.egl_device = info.device_name;
+    c.software_renderer = is_software_renderer(info.device_extensions, info.renderer);
+    c.light_array_vec4s = light_array_vec4s(info.limits);
+    return c;
 }
 
 }  // namespace litbench::cli

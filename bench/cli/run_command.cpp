@@ -3,17 +3,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <optional>
-#include <set>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <iterator>
+#include <map>
+#include <optional>
+#include <set>
 
 #include <fmt/chrono.h>
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
-#include "cli/table.hpp"
+#include "cli/progress_line.hpp"
+#include "cli/run_end.hpp"
 #include "core/error.hpp"
 #include "core/filter_pattern.hpp"
 #include "core/folder_lock.hpp"
@@ -81,69 +84,32 @@ int list_cases(const Catalogue& catalogue, const SweepOptions& sweep_opts, const
     return 0;
 }
 
-nlohmann::json load_json(const MachineLoad& load) {
-    return {{"load_average", {load.load_1min, load.load_5min, load.load_15min}},
-            {"cpu_mhz", load.cpu_mhz ? nlohmann::json(*load.cpu_mhz) : nlohmann::json(nullptr)}};
-}
-
-nlohmann::json run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard) {
+RunContext run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard) {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
-    nlohmann::json context = device_context(info);
-    context.update({{"host_name", host},
-                    {"executable", "litbench"},
-                    {"num_cpus", ::sysconf(_SC_NPROCESSORS_ONLN)},
-                    {"cpu_model", cpu_model()},
-                    {"library_build_type", "release"},
-                    {"size", o.size},
-                    {"settings",
-                     {{"max_noise", o.max_noise}, {"min_samples", o.min_samples}, {"timeout_s", o.timeout_s},
-                      {"sample_ms", o.sample_ms}, {"cpu_min_time_s", o.cpu_min_time_s}, {"seed", o.seed}, {"filter", o.filter}, {"family", o.family},
-                      {"visits", o.visits}, {"aa", o.aa},
-                      {"axes", o.axes}, {"sets", o.sets}, {"shard", to_string(shard.shard)}, {"reference", !o.no_reference}}},
-                    {"shard_source", shard.source},
-                    {"machine", {{"start", load_json(machine_load())}}}});
-    return context;
+    RunContext c = device_context(info);
+    c.host_name = host;
+    c.num_cpus = static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
+    c.cpu_model = cpu_model();
+    c.size = o.size;
+    c.settings = RunSettingsRecord{.max_noise = o.max_noise, .timeout_s = o.timeout_s, .sample_ms = o.sample_ms,
+                                   .cpu_min_time_s = o.cpu_min_time_s, .min_samples = o.min_samples, .seed = o.seed,
+                                   .visits = o.visits, .filter = o.filter, .family = o.family, .aa = o.aa,
+                                   .shard = to_string(shard.shard), .axes = o.axes, .sets = o.sets, .reference = !o.no_reference};
+    c.shard_source = shard.source;
+    c.machine.start = load_record(machine_load());
+    return c;
 }
 
 // Per scene the sweep draws, a hash of its file: compare refuses runs whose scenes differ.
-nlohmann::json scene_file_hashes(const Catalogue& catalogue, const Sweep& sweep) {
-    nlohmann::json hashes = nlohmann::json::object();
+std::map<std::string, std::string> scene_file_hashes(const Catalogue& catalogue, const Sweep& sweep) {
+    std::map<std::string, std::string> hashes;
     for (const SweepCase& c : sweep.cases) {
         const SceneSpec scene = catalogue.scene(c.request.scene);
         std::ifstream in(scene.file, std::ios::binary);
         hashes[scene.name] = fmt::format("{:016x}", fnv1a_64(std::string(std::istreambuf_iterator<char>(in), {})));
     }
     return hashes;
-}
-
-class ProgressLine {
-public:
-    ProgressLine() : tty_(::isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now()) {}
-    void operator()(std::size_t done, std::size_t total, const std::string& current) const {
-        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-        const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0;
-        if (!tty_) {
-            // A CI log has no bar to watch: each line carries the estimate the bar would show.
-            if (!current.empty())
-                fmt::print(stderr, "[{}/{}] {} ({:.0f} s elapsed, ETA {})\n", done, total, current, elapsed,
-                           done > 0 ? fmt::format("{:.0f} s", eta) : std::string("after the first group"));
-            return;
-        }
-        const int width = 24;
-        const int filled = total ? static_cast<int>(width * done / total) : width;
-        fmt::print(stderr, "\r\033[K[{:=<{}}{: <{}}] {}/{} steps  {:.0f}s  ETA {:.0f}s  {}", "", filled, "", width - filled, done,
-                   total, elapsed, eta, current);
-        if (current.empty()) fmt::print(stderr, "\r\033[K");
-    }
-
-private:
-    bool tty_;
-    std::chrono::steady_clock::time_point start_;
-};
-
-nlohmann::json timer_json(const TimerDecision& timer) {
-    return {{"mode", to_string(timer.mode)}, {"agreement", timer.agreement}, {"reason", timer.reason}};
 }
 
 // How the context measured: without the debug bit, with the drivers' threads off.
@@ -153,94 +119,49 @@ nlohmann::json measuring_json(const GlInfo& info, const std::vector<DriverSettin
     return {{"debug_context", info.debug_context}, {"driver_threads", threads}};
 }
 
-nlohmann::json anchor_json(const AnchorSummary& a) {
-    return {{"hash", a.hash}, {"median_ns", a.median_ns}, {"ci_low_ns", a.ci.low}, {"ci_high_ns", a.ci.high}};
+TimerRecord timer_record(const TimerDecision& timer) { return {.mode = timer.mode, .agreement = timer.agreement, .reason = timer.reason}; }
+
+AnchorRecord anchor_record(const AnchorSummary& a) {
+    return {.hash = a.hash, .median_ns = a.median_ns, .ci_low_ns = a.ci.low, .ci_high_ns = a.ci.high};
 }
 
-nlohmann::json self_test_json(const SelfTest& t) {
-    return {{"pairs", t.pairs}, {"called_different", t.called_different}, {"worst", t.worst}};
+nlohmann::json accounting_json(const RunAccounting& a) {
+    return {{"total_s", a.total_s},           {"measured_s", a.measured_s},         {"warmup_s", a.warmup_s},
+            {"compile_s", a.compile_s},       {"reference_s", a.reference_s},       {"images_s", a.images_s},
+            {"timer_check_s", a.timer_check_s}, {"counting_s", a.counting.pipeline_s}, {"static_mix_s", a.counting.static_mix_s},
+            {"shader_clock_s", a.counting.clock_s}};
 }
 
-void print_accounting(const RunAccounting& a) {
-    const auto pct = [&](double s) { return a.total_s > 0 ? 100 * s / a.total_s : 0; };
-    fmt::print("\nwall time {:.1f} s: measured frames {:.1f} s ({:.1f}%), warm-up {:.1f} s ({:.1f}%), compile {:.2f} s ({:.1f}%), "
-               "timer check {:.2f} s ({:.1f}%), reference {:.1f} s ({:.1f}%), images {:.1f} s ({:.1f}%), counting {:.2f} s ({:.1f}%), "
-               "static mix {:.2f} s ({:.1f}%), other {:.2f} s ({:.1f}%)\n",
-               a.total_s, a.measured_s, pct(a.measured_s), a.warmup_s, pct(a.warmup_s), a.compile_s, pct(a.compile_s), a.timer_check_s,
-               pct(a.timer_check_s), a.reference_s, pct(a.reference_s), a.images_s, pct(a.images_s), a.counting.pipeline_s,
-               pct(a.counting.pipeline_s), a.counting.static_mix_s, pct(a.counting.static_mix_s), a.other_s(), pct(a.other_s()));
-    if (a.counting.clock_s > 0) fmt::print("shader clock's instrumented frames {:.2f} s ({:.1f}%)\n", a.counting.clock_s, pct(a.counting.clock_s));
+// What the runner knows only once it has run: its clock, its anchor, its calibration and where the time went.
+void record_runner(RunContext& c, const SweepRunner& runner) {
+    c.timer = timer_record(runner.timer());
+    c.anchor = anchor_record(runner.anchor());
+    c.calibration = to_json(runner.calibration());
+    c.accounting = accounting_json(runner.accounting());
 }
 
-// Printed once under the findings: what their columns mean (the report's names).
-constexpr const char* findings_legend =
-    "legend: ratio = time over the baseline's (vs ...), the estimate of paired blocks over visits with its 95% CI, or chosen among m members "
-    "the 1 - 5%/m CI that all m hold together (Bonferroni); FASTER or SLOWER: the CI "
-    "excludes 1 and the change is over the floor; SAME: equivalent within the floor (its 90% CI inside it); UNSURE: neither; ref p99 and "
-    "max = error against the float64 reference; stress = the worst `litbench stress` verdict; `--verbose` prints every group's table";
-
-// The run against the device's history: a state that differs is a warning,
-// with the ratios it moved outside their across-run intervals.
-void print_machine_state(const RunResults& results) {
-    const nlohmann::json state = recorded_machine_state(results);
-    if (state.value("runs", 0) == 0) return;
-    const auto marked = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.across.in_machine_state; });
-    if (!state.value("differs", false)) return fmt::print("history: {}, within its spread\n", state.value("line", ""));
-    fmt::print("warning: {}: its state differs from its history; {} ratios outside their interval over earlier runs are "
-               "marked as measured in that machine state\n",
-               state.value("line", ""), marked);
-}
-
-// What a reader must know before trusting the numbers: cases that ran out of
-// time, a machine that was busy or changed speed, and the clock that measured.
-void print_warnings(const RunResults& results, const RunOptions& o, const TimerDecision& timer, const CalibrationFacts& calibration) {
-    std::size_t measured = 0, timed_out = 0;
-    for (const CaseResult& c : results.cases)
-        if (!c.reused) ++measured, timed_out += c.stop_reason == StopReason::timed_out;
-    if (timed_out > 0)
-        fmt::print("warning: {} of {} measured cases timed out (--timeout {} s) before reaching --max-noise {}: their intervals are wider\n",
-                   timed_out == measured ? "all" : std::to_string(timed_out), measured, o.timeout_s, o.max_noise_text);
-    const nlohmann::json machine = results.context.value("machine", nlohmann::json::object());
-    const double cpus = results.context.value("num_cpus", 1.0);
-    const auto load = [&](const char* when) { return machine.contains(when) ? machine[when]["load_average"][0].get<double>() : 0.0; };
-    const auto mhz = [&](const char* when) {
-        return machine.contains(when) && machine[when]["cpu_mhz"].is_number() ? fmt::format("{:.0f} MHz", machine[when]["cpu_mhz"].get<double>())
-                                                                               : std::string("unknown");
-    };
-    // The run itself adds up to about one CPU's load; more than half the others busy before it started is someone else.
-    if (load("start") > 0.5 * cpus)
-        fmt::print("warning: the machine was busy: load average {:.2f} at the start, {:.2f} at the end, on {} CPUs; CPU clock {} at the start, {} at the end\n",
-                   load("start"), load("end"), cpus, mhz("start"), mhz("end"));
-    if (measured > 0 && !timer.reason.empty()) fmt::print("clock: {} ({})\n", to_string(timer.mode), timer.reason);
-    for (const std::string& line : calibration_warnings(calibration)) fmt::print("warning: {}\n", line);
-    print_machine_state(results);
-}
-
-void print_findings(const RunResults& results) {
-    for (const Finding& f : results.findings) fmt::print("{}\n", finding_line(f));
-}
-
-// The end of a run: the findings first; the tables only when asked for.
-void print_end(const RunResults& results, const RunOptions& o, const SweepRunner& runner, const std::filesystem::path& out) {
-    if (o.quiet) return print_findings(results);
-    if (o.verbose) {
-        fmt::print("{}", group_tables_markdown(results));
-        print_accounting(runner.accounting());
-        fmt::print("\n");
+// For --resume after a crash. Each costs more as the results grow (0.4 s
+// at the end of the main job's run), so the next waits 100 times as long as
+// this one took (and at least 5 s): snapshots stay under 1% of the run.
+class Snapshots {
+public:
+    Snapshots(const std::filesystem::path& out, const SweepRunner& runner) : out_(out), runner_(runner) {}
+    void operator()(const RunResults& so_far) {
+        using steady = std::chrono::steady_clock;
+        const auto start = steady::now();
+        if (next_ && start < *next_) return;
+        RunResults snapshot = so_far;
+        snapshot.context.timer = timer_record(runner_.timer());
+        snapshot.context.anchor = anchor_record(runner_.anchor());
+        write_results_json(out_, snapshot);
+        next_ = steady::now() + std::max<steady::duration>(std::chrono::seconds(5), 100 * (steady::now() - start));
     }
-    fmt::print("Findings, one line per family (the report has the details):\n");
-    print_findings(results);
-    fmt::print("{}\n", findings_legend);
-    print_warnings(results, o, runner.timer(), runner.calibration());
-    const auto reused = std::ranges::count_if(results.cases, [](const CaseResult& c) { return c.reused; });
-    if (reused > 0)
-        fmt::print("{} of {} reused (unchanged inputs, from the results cache or --resume; --force measures them again)\n", reused,
-                   results.cases.size());
-    if (const SelfTest aa = self_test(results.cases); aa.pairs > 0)
-        fmt::print("A/A self-test: {} of {} identical pairs called different (95% CI excludes 1), worst |ratio - 1| {:.1f}%\n",
-                   aa.called_different, aa.pairs, 100 * aa.worst);
-    fmt::print("results: {}\n", (out / "results.json").string());
-}
+
+private:
+    std::filesystem::path out_;
+    const SweepRunner& runner_;
+    std::optional<std::chrono::steady_clock::time_point> next_;
+};
 
 int draw_report(const DataPaths& paths, const std::filesystem::path& out, const RunOptions& o) {
     std::vector<std::string> chart_arguments = {out.string()};
@@ -256,102 +177,112 @@ void validate(const RunOptions& o) {
     for (const auto& [name, value] : {std::pair{"--max-noise", o.max_noise}, {"--timeout", o.timeout_s},
                                       {"--sample-ms", o.sample_ms}, {"--cpu-min-time", o.cpu_min_time_s}})
         if (!std::isfinite(value) || value <= 0) throw InputError(fmt::format("{} must be a positive number, got {}", name, value));
+    if (!o.aa.empty()) filter_pattern("--aa", o.aa);
 }
 
-int run(const CommonOptions& common, RunOptions o) {
-    o.max_noise = parse_fraction("--max-noise", o.max_noise_text);
-    validate(o);
-    const std::optional<std::regex> aa_groups = o.aa.empty() ? std::nullopt : std::optional(filter_pattern("--aa", o.aa));
-    const ScheduledShard shard = resolve_shard(o.shard, environment_variable);
-    const SweepOptions sweep_opts = sweep_options(o, shard.shard);
-    ContextOptions context_opts = context_options(common);
-    context_opts.synchronous_debug_output = false;
-    context_opts.debug_context = false;
-    const DataPaths paths = data_paths(common.data_root);
-    const Catalogue catalogue = load_catalogue(common);
-    check_family(catalogue, o.family);
-    const auto baselines = baseline_choices(catalogue, o.baselines);
-    if (o.list) return list_cases(catalogue, sweep_opts, shard);
-    const std::vector<DriverSetting> driver_threads = turn_off_driver_threads();
-    GlContext context(context_opts);
-    print_passed_over(context.info());
-    if (o.require_hardware)
-        if (const std::string refusal = hardware_refusal(context.info()); !refusal.empty()) throw DeviceError(refusal);
-    if (const std::string warning = software_renderer_warning(context.info()); !warning.empty()) fmt::print(stderr, "{}\n", warning);
-    const Sweep sweep = expand_sweep(catalogue, context.info().limits, sweep_opts);
-    for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
-    if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --family, --axis and --shard");
+struct RunInputs {
+    DataPaths paths;
+    Catalogue catalogue;
+    std::map<std::string, std::string> baselines;  // --baseline per family
+};
 
-    const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
-    const FileLock folder_lock = lock_results_folder(out, o.wait);
-    const FileLock device_lock = lock_device(context.info().renderer + " on " + context.info().device_name);
+// The results to add to: empty, or with --resume what the folder's run finished.
+RunResults start_results(const RunOptions& o, const std::filesystem::path& out, const GlInfo& info) {
     RunResults results;
-    if (o.resume && std::filesystem::exists(out / "results.json")) {
-        results = read_results(out);
-        if (results.context.value("gl_renderer", "") != context.info().renderer)
-            throw InputError(fmt::format("{}: was measured on '{}', this is '{}'; --resume needs the same device", out.string(),
-                                         results.context.value("gl_renderer", ""), context.info().renderer));
-        fmt::print(stderr, "resuming {}: {} cases already measured\n", out.string(), results.cases.size());
-        for (auto& c : results.cases) c.reused = true;
-    }
-    results.context = run_context(context.info(), o, shard);
-    nlohmann::json skipped = nlohmann::json::array();
-    for (const auto& s : sweep.skipped) skipped.push_back({{"id", s.id}, {"reason", s.reason}});
-    results.context["skipped"] = skipped;
-    results.context["scene_files"] = scene_file_hashes(catalogue, sweep);
-    results.context["measuring"] = measuring_json(context.info(), driver_threads);
+    if (!o.resume || !std::filesystem::exists(out / "results.json")) return results;
+    results = read_results(out);
+    if (results.context.gl_renderer != info.renderer)
+        throw InputError(fmt::format("{}: was measured on '{}', this is '{}'; --resume needs the same device", out.string(),
+                                     results.context.gl_renderer, info.renderer));
+    fmt::print(stderr, "resuming {}: {} cases already measured\n", out.string(), results.cases.size());
+    for (auto& c : results.cases) c.reused = true;
+    return results;
+}
 
+RunSettings runner_settings(const RunOptions& o, const std::filesystem::path& out) {
     RunSettings settings;
     settings.sampling.stopping = {.max_noise = o.max_noise, .min_samples = o.min_samples, .timeout_s = o.timeout_s};
     settings.sampling.sample_target_s = o.sample_ms * 1e-3;
     settings.sampling.seed = o.seed;
     settings.sampling.visits = o.visits;
-    settings.aa_groups = aa_groups;
+    settings.aa_groups = o.aa.empty() ? std::nullopt : std::optional(filter_pattern("--aa", o.aa));
     settings.cpu_min_time_s = o.cpu_min_time_s;
     settings.reference = !o.no_reference;
     if (const auto images = o.images.folder(out)) settings.images = *images;
     settings.cache = o.cache;
     settings.force = o.force;
     settings.shader_clock = o.shader_clock;
-    SweepRunner runner(context, catalogue, paths, settings);
-    const ProgressLine progress;
-    using steady = std::chrono::steady_clock;
-    std::optional<steady::time_point> next_snapshot;
-    runner.run(sweep, results,
-               {.progress = progress,
-                .group_finished = [&](const RunResults& so_far) {
-                    // For --resume after a crash. Each costs more as the
-                    // results grow (0.4 s at the end of the main job's run),
-                    // so the next waits 100 times as long as this one took
-                    // (and at least 5 s): snapshots stay under 1% of the run.
-                    const auto start = steady::now();
-                    if (next_snapshot && start < *next_snapshot) return;
-                    RunResults snapshot = so_far;
-                    snapshot.context["timer"] = timer_json(runner.timer());
-                    snapshot.context["anchor"] = anchor_json(runner.anchor());
-                    snapshot.context["self_test"] = self_test_json(self_test(snapshot.cases));
-                    write_results_json(out, snapshot);
-                    next_snapshot = steady::now() + std::max<steady::duration>(std::chrono::seconds(5), 100 * (steady::now() - start));
-                }});
-    const RunAccounting& a = runner.accounting();
-    results.context["timer"] = timer_json(runner.timer());
-    results.context["anchor"] = anchor_json(runner.anchor());
-    results.context["calibration"] = to_json(runner.calibration());
-    const SelfTest aa = self_test(results.cases);
-    results.context["self_test"] = self_test_json(aa);
-    results.context["accounting"] = {{"total_s", a.total_s}, {"measured_s", a.measured_s}, {"warmup_s", a.warmup_s},
-                                     {"compile_s", a.compile_s}, {"reference_s", a.reference_s}, {"images_s", a.images_s},
-                                     {"timer_check_s", a.timer_check_s}, {"counting_s", a.counting.pipeline_s},
-                                     {"static_mix_s", a.counting.static_mix_s}, {"shader_clock_s", a.counting.clock_s}};
-    results.context["machine"]["end"] = load_json(machine_load());
+    return settings;
+}
+
+// The EGL context the run measures in has no debug bit.
+ContextOptions measuring_options(const CommonOptions& common) {
+    ContextOptions context_opts = context_options(common);
+    context_opts.synchronous_debug_output = false;
+    context_opts.debug_context = false;
+    return context_opts;
+}
+
+// The device EGL gave: said, and refused where --require-hardware asks for a hardware GPU.
+void check_device(const GlInfo& info, const RunOptions& o) {
+    print_passed_over(info);
+    if (o.require_hardware)
+        if (const std::string refusal = hardware_refusal(info); !refusal.empty()) throw DeviceError(refusal);
+    if (const std::string warning = software_renderer_warning(info); !warning.empty()) fmt::print(stderr, "{}\n", warning);
+}
+
+Sweep measured_sweep(const Catalogue& catalogue, const GlInfo& info, const SweepOptions& sweep_opts) {
+    Sweep sweep = expand_sweep(catalogue, info.limits, sweep_opts);
+    for (const auto& s : sweep.skipped) fmt::print(stderr, "skipped {}: {}\n", s.id, s.reason);
+    if (sweep.cases.empty()) throw InputError("the sweep has no cases: check --filter, --family, --axis and --shard");
+    return sweep;
+}
+
+EndDetail end_detail(const RunOptions& o) {
+    return o.quiet ? EndDetail::findings_only : o.verbose ? EndDetail::verbose : EndDetail::normal;
+}
+
+// The run's end: the history judges it, the findings and the analysis are
+// made once, and everything is written, printed and charted from them.
+int finish_run(RunResults& results, const RunOptions& o, const RunInputs& in, const SweepRunner& runner, const std::filesystem::path& out) {
+    record_runner(results.context, runner);
+    results.context.machine.end = load_record(machine_load());
     const std::exception_ptr history_failure =
-        with_history(o.history, out, results, [&] { add_findings(out, results, catalogue, baselines); });
+        with_history(o.history, out, results, [&] { add_findings(out, results, in.catalogue, in.baselines); });
+    results.analysis = analyse_run(results);
     write_results(out, results);
-    print_end(results, o, runner, out);
-    const int charted = o.no_chart ? 0 : draw_report(paths, out, o);
+    print_run_end(results, end_detail(o), runner.accounting(), out);
+    const int charted = o.no_chart ? 0 : draw_report(in.paths, out, o);
     if (!history_failure) return charted;
     fmt::print(stderr, "{} is written; this run is not in the history\n", (out / "results.json").string());
     std::rethrow_exception(history_failure);
+}
+
+int run(const CommonOptions& common, RunOptions o) {
+    o.max_noise = parse_fraction("--max-noise", o.max_noise_text);
+    validate(o);
+    const ScheduledShard shard = resolve_shard(o.shard, environment_variable);
+    const SweepOptions sweep_opts = sweep_options(o, shard.shard);
+    RunInputs in{.paths = data_paths(common.data_root), .catalogue = load_catalogue(common)};
+    check_family(in.catalogue, o.family);
+    in.baselines = baseline_choices(in.catalogue, o.baselines);
+    if (o.list) return list_cases(in.catalogue, sweep_opts, shard);
+    const std::vector<DriverSetting> driver_threads = turn_off_driver_threads();
+    GlContext context(measuring_options(common));
+    check_device(context.info(), o);
+    const Sweep sweep = measured_sweep(in.catalogue, context.info(), sweep_opts);
+    const std::filesystem::path out = o.out.empty() ? default_out(context.info()) : std::filesystem::path(o.out);
+    const FileLock folder_lock = lock_results_folder(out, o.wait);
+    const FileLock device_lock = lock_device(context.info().renderer + " on " + context.info().device_name);
+    RunResults results = start_results(o, out, context.info());
+    results.context = run_context(context.info(), o, shard);
+    results.context.skipped = sweep.skipped;
+    results.context.scene_files = scene_file_hashes(in.catalogue, sweep);
+    results.context.measuring = measuring_json(context.info(), driver_threads);
+    SweepRunner runner(context, in.catalogue, in.paths, runner_settings(o, out));
+    Snapshots snapshots(out, runner);
+    runner.run(sweep, results, {.progress = ProgressLine(), .group_finished = std::ref(snapshots)});
+    return finish_run(results, o, in, runner, out);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ void print_summary(const StressReport& report) {
 }
 
 nlohmann::json stress_context(const GlInfo& info, const StressOptions& options) {
-    nlohmann::json context = device_context(info);
+    nlohmann::json context = to_json(device_context(info));
     context.update({{"filter", options.filter}, {"cases", options.case_filter}});
     return context;
 }

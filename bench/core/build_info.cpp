@@ -9,9 +9,4 @@ BuildInfo build_info() {
     return {.version = LITBENCH_VERSION, .git_commit = describe, .git_dirty = describe.ends_with("-dirty")};
 }
 
-nlohmann::json build_context() {
-    const BuildInfo b = build_info();
-    return {{"litbench_version", b.version}, {"git_commit", b.git_commit}, {"git_dirty", b.git_dirty}};
-}
-
 }  // namespace litbench

@@ -14,7 +14,4 @@ struct BuildInfo {
 
 BuildInfo build_info();
 
-// {"litbench_version", "git_commit", "git_dirty"}, as every results context carries them.
-nlohmann::json build_context();
-
 }  // namespace litbench

@@ -26,10 +26,6 @@ CREATE INDEX runs_by_device ON runs(device_id, settings_key);
 
 std::string hex(std::uint64_t hash) { return fmt::format("{:016x}", hash); }
 
-std::string text_at(const nlohmann::json& j, const char* key) {
-    return j.is_object() && j.contains(key) && j.at(key).is_string() ? j.at(key).get<std::string>() : "";
-}
-
 // Per visit, the median of its samples: what a run says about each stretch it measured.
 std::string visit_medians(const CaseResult& c) {
     if (c.samples_ns.empty()) return "[]";
@@ -42,8 +38,8 @@ std::string visit_medians(const CaseResult& c) {
 
 // Which run this is: its context names it (date, host, shard, settings), the history's own key left out.
 std::string source_key(const RunResults& run) {
-    nlohmann::json context = run.context;
-    if (context.is_object()) context.erase("history");
+    nlohmann::json context = to_json(run.context);
+    context.erase("history");
     return hex(fnv1a_64(context.dump()));
 }
 
@@ -69,17 +65,13 @@ std::string DeviceIdentity::key() const {
     return hex(fnv1a_64(fmt::format("{}\n{}\n{}\n{}\n{}\n{}\n{}", renderer, driver, gl_version, cpu_model, cpu_cores, gpu_vendor, gpu_device)));
 }
 
-DeviceIdentity device_of(const nlohmann::json& context) {
-    DeviceIdentity d{.renderer = text_at(context, "gl_renderer"), .driver = text_at(context, "driver"),
-                     .gl_version = text_at(context, "gl_version"), .cpu_model = text_at(context, "cpu_model"),
-                     .gpu_vendor = text_at(context, "gl_vendor"), .gpu_device = text_at(context, "egl_device")};
-    if (context.is_object() && context.contains("num_cpus") && context.at("num_cpus").is_number_integer())
-        d.cpu_cores = context.at("num_cpus").get<int>();
-    return d;
+DeviceIdentity device_of(const RunContext& c) {
+    return {.renderer = c.gl_renderer, .driver = c.driver, .gl_version = c.gl_version, .cpu_model = c.cpu_model,
+            .gpu_vendor = c.gl_vendor, .gpu_device = c.egl_device, .cpu_cores = c.num_cpus};
 }
 
-std::string device_key(const nlohmann::json& context) { return device_of(context).key(); }
-std::string settings_key(const nlohmann::json& context) { return hex(fnv1a_64(judging_settings(context).dump())); }
+std::string device_key(const RunContext& context) { return device_of(context).key(); }
+std::string settings_key(const RunContext& context) { return hex(fnv1a_64(judging_settings(context).dump())); }
 
 HistoryStore::HistoryStore(const std::filesystem::path& file) : db_(file) { create_or_check_schema(db_); }
 
@@ -99,14 +91,14 @@ bool HistoryStore::append(const RunResults& run, const std::string& source) {
     Transaction transaction(db_);
     Statement seen = db_.prepare("SELECT 1 FROM runs WHERE source_key = ?");
     if (seen.bind(1, source_key(run)).step()) return false;
-    const nlohmann::json anchor = run.context.value("anchor", nlohmann::json::object());
+    const AnchorRecord anchor = run.context.anchor.value_or(AnchorRecord{});
     Statement insert_run = db_.prepare(
         "INSERT INTO runs(device_id, source_key, source, date, git_commit, settings_key, settings, anchor_hash, anchor_ns, "
         "anchor_low_ns, anchor_high_ns) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-    insert_run.bind(1, device_row(device_of(run.context))).bind(2, source_key(run)).bind(3, source).bind(4, text_at(run.context, "date"));
-    insert_run.bind(5, text_at(run.context, "git_commit")).bind(6, settings_key(run.context)).bind(7, judging_settings(run.context).dump());
-    insert_run.bind(8, text_at(anchor, "hash")).bind(9, anchor_median_ns(run)).bind(10, anchor.value("ci_low_ns", 0.0));
-    insert_run.bind(11, anchor.value("ci_high_ns", 0.0)).step();
+    insert_run.bind(1, device_row(device_of(run.context))).bind(2, source_key(run)).bind(3, source).bind(4, run.context.date);
+    insert_run.bind(5, run.context.git_commit).bind(6, settings_key(run.context)).bind(7, judging_settings(run.context).dump());
+    insert_run.bind(8, anchor.hash).bind(9, anchor.median_ns).bind(10, anchor.ci_low_ns);
+    insert_run.bind(11, anchor.ci_high_ns).step();
     const std::int64_t run_id = db_.last_insert_id();
     Statement insert_case = db_.prepare(
         "INSERT INTO cases(run_id, case_id, family, variant, baseline, source_hash, baseline_hash, median_ns, visit_medians, ratio, "

@@ -30,11 +30,11 @@ struct DeviceIdentity {
     int cpu_cores = 0;
     std::string key() const;  // a hash of all of the above
 };
-DeviceIdentity device_of(const nlohmann::json& context);
+DeviceIdentity device_of(const RunContext& context);
 
 // Of a run's context: its device's key and a hash of its judging settings.
-std::string device_key(const nlohmann::json& context);
-std::string settings_key(const nlohmann::json& context);
+std::string device_key(const RunContext& context);
+std::string settings_key(const RunContext& context);
 
 struct StoredRun {
     std::int64_t id = 0;

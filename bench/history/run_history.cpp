@@ -28,7 +28,7 @@ std::vector<double> earlier_ratios(const CaseSeries& series, const CaseResult& c
     return out;
 }
 
-std::map<std::string, CaseSeries> series_by_case(const HistoryStore& store, const nlohmann::json& context) {
+std::map<std::string, CaseSeries> series_by_case(const HistoryStore& store, const RunContext& context) {
     std::map<std::string, CaseSeries> out;
     for (CaseSeries& s : case_series(store.points({.device_key = device_key(context), .settings_key = settings_key(context)})))
         out.emplace(s.case_id, std::move(s));
@@ -44,7 +44,7 @@ std::string baseline_hash_of(const RunResults& r, const CaseResult& c) {
 
 void judge_against_history(const HistoryStore& store, RunResults& results) {
     const std::vector<StoredRun> runs = store.runs(device_key(results.context));
-    MachineState state = machine_state(anchor_median_ns(results), machine_history(earlier_anchors(runs, anchor_hash(results))).usual);
+    MachineState state = machine_state(anchor_median_ns(results.context), machine_history(earlier_anchors(runs, anchor_hash(results.context))).usual);
     const std::map<std::string, CaseSeries> series = series_by_case(store, results.context);
     std::vector<CaseResult*> outside;
     std::size_t judged = 0;
@@ -59,7 +59,7 @@ void judge_against_history(const HistoryStore& store, RunResults& results) {
     }
     judge_ratios(state, judged, outside.size());
     for (CaseResult* c : outside) c->across.in_machine_state = state.differs;
-    results.context["history"] = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
+    results.context.history = {{"file", store.file().string()}, {"earlier_runs", runs.size()}, {"machine_state", to_json(state)}};
 }
 
 namespace {
@@ -112,7 +112,7 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
     std::vector<StoredRun> runs = store.runs(device_key(after.context));
     const std::set<std::int64_t> events = event_runs(machine_events(runs));
     std::erase_if(runs, [&](const StoredRun& r) { return events.contains(r.id); });
-    const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash(after)));
+    const RunSpread machine = run_spread(earlier_anchors(runs, anchor_hash(after.context)));
     if (machine.runs >= min_history_runs) out.machine_threshold = machine_event_threshold(machine.spread), out.machine_runs = machine.runs;
     const std::map<std::string, CaseSeries> series = series_by_case(store, after.context);
     for (const CaseResult& c : before.cases) {
@@ -122,7 +122,7 @@ HistorySpreads history_spreads(const HistoryStore& store, const RunResults& befo
         for (const CasePoint& p : s->second.points) {
             if (p.source_hash != c.source_hash || events.contains(p.run)) continue;
             time.push_back(p.median_ns);
-            if (p.anchor_hash == anchor_hash(after)) anchor.push_back(p.anchor_ratio);
+            if (p.anchor_hash == anchor_hash(after.context)) anchor.push_back(p.anchor_ratio);
         }
         const auto last = [](const std::vector<double>& v) { return std::span(v).subspan(v.size() > history_window ? v.size() - history_window : 0); };
         const RunSpread a = run_spread(last(anchor)), t = run_spread(last(time));

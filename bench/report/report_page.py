@@ -43,7 +43,8 @@ h2 { margin: 0.6em 0 0.4em; }
 #findings td, #findings th { padding: 0.1em 0.4em; }
 #findings td.num { white-space: nowrap; }
 #findings td:nth-last-child(-n+2) { max-width: 24em; }
-p.legend, p.self-test { font-size: 0.85em; margin: 0.3em 0; }
+p.legend, p.self-test, p.warning { font-size: 0.85em; margin: 0.3em 0; }
+p.warning { color: #8a4b00; }
 .grid { display: flex; flex-wrap: wrap; }
 """
 
@@ -146,54 +147,38 @@ FINDINGS_HEAD = ["family", "where", "recommended", "ratio [CI]", "vs", "verdict"
                  "why", "not recommended"]
 
 
-def finding_cells(f):
-    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order (the names `litbench run` prints)."""
+def finding_cells(f, cells):
+    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order: its text as litbench wrote it (`cells`,
+    results.json's analysis.findings), the same words `litbench run` prints."""
     if not f["recommended"]:
         return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
-    same = f["recommended"] == f["against"]
-    ratio = "1 (baseline)" if same else interval(f["ratio"], f["ratio_low"], f["ratio_high"])
-    if not same and f["chosen_among"] > 1:
-        ratio += f"<br><small>{100 * f['confidence']:.4g}% CI, corrected for choosing among {f['chosen_among']} members</small>"
-    if not same and f["across_runs"]:
-        ratio += f"<br><small>over {f['across_runs']} runs {interval(f['across_ratio'], f['across_low'], f['across_high'])}</small>"
-        if f["in_machine_state"]:
-            ratio += "<br><small><strong>this run's measured in that machine state</strong></small>"
-    if not same and len(f["groups"]) > 1 and f["ratio_min"] != f["ratio_max"]:
-        ratio += f"<br><small>{num(f['ratio_min'])} to {num(f['ratio_max'])} over {len(f['groups'])} groups</small>"
-    verdict = "–" if same else f"<strong>{e(f['verdict'])}</strong> <small>(floor {num(100 * f['floor'])}%)</small>"
-    stress = e(f["stress"] or "not run") + (f" <small>({e(f['stress_case'])})</small>" if f["stress_case"] else "")
-    error = (lambda v: num(v)) if f["scored"] else (lambda v: "not scored")
+    ratio = e(cells["ratio"]) if cells["ratio"] else "1 (baseline)"
+    ratio += "".join(f"<br><small>{e(cells[k])}</small>" for k in ("ci_note", "across_note", "groups_note") if cells[k])
+    verdict = f"<strong>{e(cells['verdict'])}</strong>" if cells["verdict"] else "–"
+    unscored = "not scored"
     return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
-            (verdict, False), (error(f["ref_p99_abs"]), True), (error(f["ref_max_abs"]), True), (stress, False),
-            (e(f["why"]), False), (e(f["passed_over"]) or "–", False)]
+            (verdict, False), (e(cells["ref_p99"] or unscored), True), (e(cells["ref_max"] or unscored), True),
+            (e(cells["stress"] or "not run"), False), (e(f["why"]), False), (e(f["passed_over"]) or "–", False)]
 
 
 def findings_table(run):
-    if not run.findings:
+    if not run.findings or not run.analysis:
         return ("<p>No findings in this results file (written before litbench computed them): "
                 "<code>litbench chart DIR</code> computes them.</p>")
     rows = []
     by_family = {}
-    for f in run.findings:
-        by_family.setdefault(f["family"], []).append(f)
+    for f, cells in zip(run.findings, run.analysis["findings"]):
+        by_family.setdefault(f["family"], []).append((f, cells))
     for family, findings in by_family.items():
         # One row per family: a family whose answer changes along an axis spans several lines of that row.
         span = f' rowspan="{len(findings)}"' if len(findings) > 1 else ""
-        for i, f in enumerate(findings):
-            cells = "".join(f'<td class="num">{t}</td>' if n else f"<td>{t}</td>" for t, n in finding_cells(f))
+        for i, (f, cells) in enumerate(findings):
+            row = "".join(f'<td class="num">{t}</td>' if n else f"<td>{t}</td>" for t, n in finding_cells(f, cells))
             head = f'<th class="family"{span}>{e(family)}</th>' if i == 0 else ""
-            rows.append(f"<tr>{head}{cells}</tr>")
+            rows.append(f"<tr>{head}{row}</tr>")
     head = "".join(f"<th>{e(h)}</th>" for h in FINDINGS_HEAD)
     return (f'<table id="findings"><thead><tr>{head}</tr></thead><tbody>{"".join(rows)}</tbody></table>'
-            f"<p class=\"legend\"><small>{FINDINGS_LEGEND}</small></p>")
-
-
-FINDINGS_LEGEND = ("Recommended: the fastest member whose image the family's declared relations allow and that no stress case "
-                   "found worse than the baseline. ratio: its time over the one in “vs”, the median of paired blocks with its "
-                   "95% CI, or, chosen among m members, the 1 − 5%/m CI that all m hold at once (Bonferroni: picking the "
-                   "fastest cannot break it). FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: "
-                   "equivalent within the floor (its 90% CI inside it); UNSURE: neither. ref p99 and ref max: its error against the "
-                   "float64 reference. stress: its worst verdict in <code>litbench stress</code>.")
+            f"<p class=\"legend\"><small>{e(run.analysis['findings_legend'])}</small></p>")
 
 
 GROUP_HEAD = ["variant", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front",
@@ -210,36 +195,20 @@ def group_row(c):
 
 
 COST_HEAD = ["variant", "scene", "terms (95% CI)", "held-out max error", "unexplained cases"]
-
-
-def caveat(fit):
-    """Why a fit's held-out error is not the model's test, where it is not (results/cost_model.cpp says the same)."""
-    return " <small>(a code per light count)</small>" if fit["light_count_in_code"] else ""
+COST_CELLS = ["variant", "scene", "terms", "held_out", "unexplained"]
 
 
 def cost_model_table(run):
-    """litbench's cost model per variant and scene: time = a + b·fragments + c·fragments·lights, the terms its axes vary."""
-    if not run.cost_model:
+    """litbench's cost model per variant and scene, as its analysis words it."""
+    rows = run.analysis.get("cost_rows", [])
+    if not rows:
         return ("<p>No cost model in this run: it needs counted fragments (pipeline statistics) on cases whose fragments "
                 "or lights vary.</p>")
     head = "".join(f"<th>{e(h)}</th>" for h in COST_HEAD)
-    rows = []
-    for f in run.cost_model:
-        terms = "; ".join(f"{interval(t['value'], t['low'], t['high'])} {e(t['unit'])}"
-                          + ("" if t.get("determined", True) else " (undetermined: its interval holds 0)") for t in f["terms"])
-        unexplained = ", ".join(f"{e(c['id'])} ({num(100 * c['residual'])}%)" for c in f["cases"] if c["unexplained"])
-        rows.append(f"<tr><td>{e(f['variant'])}</td><td>{e(f['scene'])}</td><td>{terms}</td>"
-                    f'<td class="num">{num(100 * f["held_out_max_error"])}%{caveat(f)}</td><td>{unexplained or "–"}</td></tr>')
-    note = ""
-    if any(f["light_count_in_code"] for f in run.cost_model):
-        note += ("<p>A code per light count: the variant compiles its light count into its code, so each count is a "
-                 "different program, which the driver may compile differently (unrolling short loops, not long ones). "
-                 "Its held-out error measures that, not the model, which takes one code with a fixed cost per light.</p>")
-    basis = (" Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the "
-             "anchor's median over the run, so the machine's drift between the groups a sweep spans cancels."
-             if any(f["basis"] == "anchor" for f in run.cost_model) else "")
-    return ("<p>Held out: each case predicted by a fit without it; unexplained: the fit misses the case's CI by more "
-            f"than 10%.{basis}</p><table><tr>{head}</tr>{''.join(rows)}</table>{note}")
+    body = "".join("<tr>" + "".join(f"<td>{e(r[k])}</td>" for k in COST_CELLS) + "</tr>" for r in rows)
+    notes = "".join(f"<p>{e(n)}</p>" for n in run.analysis["cost_model_notes"])
+    return (f"<p>{e(run.analysis['cost_model_title'])}. {e(run.analysis['cost_model_legend'])}</p>"
+            f"<table><tr>{head}</tr>{body}</table>{notes}")
 
 
 def group_tables(run):
@@ -324,15 +293,16 @@ def stress_section(folder, stress, charts):
             f"<h3>What is not robust</h3>{records_table(failing) if failing else '<p>Nothing: every variant was robust.</p>'}")
 
 
-def self_test_paragraph(context):
-    """The run's own honesty, measured: byte-identical copies it called different (run --aa)."""
-    t = context.get("self_test")
-    if not isinstance(t, dict) or not t.get("pairs"):
-        return ("<p class=\"self-test\">No A/A self-test in this run (<code>run --aa</code> measures byte-identical copies "
-                "of baselines): its false-positive rate on this machine is unknown.</p>")
-    return (f'<p class="self-test"><strong>Measured on this machine: {t["called_different"]} of {t["pairs"]} identical pairs '
-            f'called different</strong> (95% CI of the ratio excludes 1; worst |ratio − 1| {100 * t["worst"]:.1f}%). '
-            "At 95% confidence about 1 in 20 would be by chance.</p>")
+def self_test_paragraph(run):
+    """The run's own honesty, measured (run --aa), then what a reader must know before trusting the numbers."""
+    a = run.analysis
+    if not a:
+        return ""
+    strong = a["self_test"]["pairs"] > 0
+    line = f"<strong>{e(a['self_test_line'])}</strong>" if strong else e(a["self_test_line"])
+    warnings = "".join(f'<p class="warning">Warning: {e(w)}</p>' for w in a["warnings"])
+    clock = f'<p class="legend">{e(a["clock_line"])}</p>' if a["clock_line"] else ""
+    return f'<p class="self-test">{line}</p>{warnings}{clock}'
 
 
 def machine_state_paragraph(run):
@@ -340,15 +310,13 @@ def machine_state_paragraph(run):
     history = run.history
     if not history:
         return "<p class=\"machine\">No history: run without <code>--history ''</code> to keep one.</p>"
-    state = history["machine_state"]
-    if not state["runs"]:
+    line = run.analysis.get("machine_state_line", "")
+    if not line:
         text = "Fewer than 3 earlier runs of this anchor on this device: its machine state cannot be judged yet."
-    elif state["differs"]:
-        marked = sum(1 for f in run.findings if f["in_machine_state"])
-        text = (f"<strong>Warning: {e(state['line'])}</strong>: its state differs from its history; {marked} findings' ratios "
-                "outside their interval over earlier runs are marked as measured in that machine state.")
+    elif run.analysis["machine_state_differs"]:
+        text = f"<strong>Warning: {e(line)}</strong>."
     else:
-        text = e(state["line"]) + ", within its spread."
+        text = e(line) + "."
     steps = [f"{e(c['id'])}: {e(ch['series'])} {100 * ch['size']:+.1f}% from run {ch['run']} (commit {e(ch['commit'])}, "
              f"confidence {ch['confidence']:.3f}; {e(ch['cause'])})"
              for family in history["families"] for c in family["cases"] for ch in c["changes"] if not ch["machine_event"]]
@@ -369,7 +337,7 @@ def report_html(folder, run, charts, stress):
 <h1>{e(title)}</h1>
 <h2>Findings</h2>
 {findings_table(run)}
-{self_test_paragraph(run.context)}
+{self_test_paragraph(run)}
 {machine_state_paragraph(run)}
 <h2>Per group, fastest first</h2>
 {group_tables(run)}

@@ -68,6 +68,9 @@ class Run:
     light_sweeps: list = field(default_factory=list)  # the cost model's line per variant on each light-count series
     cost_model: list = field(default_factory=list)  # per variant and scene: the fit's terms, held-out error, cases
     history: dict = field(default_factory=dict)  # context.history, checked (read_history); {} without a history
+    # litbench's analysis of the run (results/run_analysis.hpp): every sentence and formatted cell the
+    # report shows of the findings, the A/A test, the warnings and the cost model; {} in older results.
+    analysis: dict = field(default_factory=dict)
 
     @property
     def device(self):
@@ -246,7 +249,33 @@ def read_run(path):
     light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
     cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file,
                              COST_FIT_OPTIONAL_KEYS, {"terms": COST_TERM_OPTIONAL_KEYS})
-    return Run(file, context, cases, findings, light_sweeps, cost_model, read_history(context, file))
+    analysis = read_analysis(data, len(findings), file)
+    return Run(file, context, cases, findings, light_sweeps, cost_model, read_history(context, file), analysis)
+
+
+# What "analysis" holds (results/run_analysis.cpp writes it).
+ANALYSIS_KEYS = {"findings": "array", "findings_legend": "string", "self_test": "object", "self_test_line": "string",
+                 "machine_state_line": "string", "machine_state_differs": "boolean", "warnings": "array", "clock_line": "string",
+                 "cost_model_title": "string", "cost_model_legend": "string", "cost_rows": "array", "cost_model_notes": "array"}
+FINDING_CELL_KEYS = {k: "string" for k in ("ratio", "ci_note", "verdict", "across_note", "groups_note", "ref_p99", "ref_max", "stress")}
+COST_ROW_KEYS = {k: "string" for k in ("variant", "scene", "terms", "held_out", "unexplained")}
+
+
+def read_analysis(data, finding_count, file):
+    """results.json's "analysis", checked: one cell row per finding; {} where absent (older results, a snapshot)."""
+    if "analysis" not in data:
+        return {}
+    where = f"{file}: analysis"
+    raw = required(data, "analysis", "object", str(file))
+    analysis = {key: required(raw, key, kind, where) for key, kind in ANALYSIS_KEYS.items()}
+    analysis["findings"] = checked_rows(analysis["findings"], FINDING_CELL_KEYS, f"{where}.findings")
+    if len(analysis["findings"]) != finding_count:
+        raise ResultsError(f"{where}.findings: {len(analysis['findings'])} rows for {finding_count} findings")
+    analysis["cost_rows"] = checked_rows(analysis["cost_rows"], COST_ROW_KEYS, f"{where}.cost_rows")
+    for key in ("warnings", "cost_model_notes"):
+        if not all(isinstance(line, str) for line in analysis[key]):
+            raise ResultsError(f"{where}.{key}: should hold strings")
+    return analysis
 
 
 def read_history(context, file):

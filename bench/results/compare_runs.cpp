@@ -134,7 +134,7 @@ CompareSettings on_basis(const CompareSettings& settings, const BenchmarkCompari
 // A run that found its own machine state differing from its history (the
 // history's verdict in its context: history/run_spread.hpp), or "".
 std::string recorded_state(const RunResults& r, const char* which) {
-    const nlohmann::json state = recorded_machine_state(r);
+    const nlohmann::json state = recorded_machine_state(r.context);
     if (!state.value("differs", false)) return "";
     return fmt::format("machine event: the {} run's machine state differed from its history ({}); each case moves with the machine "
                        "by its own amount",
@@ -194,37 +194,22 @@ const char* to_string(Basis basis) {
     return "?";
 }
 
-namespace {
-const std::set<std::string> selecting_settings = {"filter", "family", "shard", "axes", "sets", "aa"};
-}  // namespace
-
-nlohmann::json judging_settings(const nlohmann::json& context) {
-    nlohmann::json out = nlohmann::json::object();
-    if (!context.is_object()) return out;
-    if (context.contains("size")) out["size"] = context.at("size");
-    if (const auto s = context.find("settings"); s != context.end() && s->is_object())
-        for (const auto& [key, value] : s->items())
-            if (!selecting_settings.contains(key)) out[key] = value;
-    return out;
-}
-
 std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after) {
     std::vector<RunDifference> out;
     const auto differ = [&](const std::string& what, const nlohmann::json& a, const nlohmann::json& b) {
         if (!a.is_null() && !b.is_null() && a != b)
             out.push_back({what, a.is_string() ? a.get<std::string>() : a.dump(), b.is_string() ? b.get<std::string>() : b.dump()});
     };
-    const auto at = [](const nlohmann::json& context, const char* key) {
-        return context.is_object() && context.contains(key) ? context.at(key) : nlohmann::json();
-    };
-    for (const char* key : {"size", "gl_renderer", "driver"}) differ(key, at(before.context, key), at(after.context, key));
-    const nlohmann::json a_scenes = at(before.context, "scene_files"), b_scenes = at(after.context, "scene_files");
-    if (a_scenes.is_object() && b_scenes.is_object())
-        for (const auto& [scene, hash] : a_scenes.items()) differ("scene file " + scene, hash, at(b_scenes, scene.c_str()));
-    const nlohmann::json a_settings = at(before.context, "settings"), b_settings = at(after.context, "settings");
-    if (a_settings.is_object() && b_settings.is_object())
+    const RunContext &a = before.context, &b = after.context;
+    const auto text = [](const std::string& s) { return s.empty() ? nlohmann::json() : nlohmann::json(s); };
+    for (const auto& [key, member] : {std::pair{"size", &RunContext::size}, {"gl_renderer", &RunContext::gl_renderer}, {"driver", &RunContext::driver}})
+        differ(key, text(a.*member), text(b.*member));
+    for (const auto& [scene, hash] : a.scene_files)
+        if (const auto other = b.scene_files.find(scene); other != b.scene_files.end()) differ("scene file " + scene, hash, other->second);
+    const nlohmann::json a_settings = judging_settings(a), b_settings = judging_settings(b);
+    if (a.settings && b.settings)
         for (const auto& [key, value] : a_settings.items())
-            if (!selecting_settings.contains(key)) differ("setting " + key, value, at(b_settings, key.c_str()));
+            if (key != "size" && b_settings.contains(key)) differ("setting " + key, value, b_settings[key]);
     return out;
 }
 
@@ -232,9 +217,10 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
     const RunView earlier(before), later(after);
     RunComparison out;
     std::vector<SeriesPair> calls;  // each common case's series, after and before
-    out.anchor_before_ns = anchor_median_ns(before);
-    out.anchor_after_ns = anchor_median_ns(after);
-    out.anchors_match = !anchor_hash(before).empty() && anchor_hash(before) == anchor_hash(after);
+    out.anchor_before_ns = anchor_median_ns(before.context);
+    out.anchor_after_ns = anchor_median_ns(after.context);
+    out.anchors_match = before.context.anchor && after.context.anchor && !before.context.anchor->hash.empty() &&
+                        before.context.anchor->hash == after.context.anchor->hash;
     out.machine_event = machine_event(out, settings.history);
     for (const auto& [run, which] : {std::pair{&after, "after"}, std::pair{&before, "before"}})
         if (out.machine_event.empty()) out.machine_event = recorded_state(*run, which);

@@ -118,10 +118,6 @@ struct RunDifference {
     std::string what, before, after;
 };
 std::vector<RunDifference> run_differences(const RunResults& before, const RunResults& after);
-// What of a run's context makes its numbers comparable with another's: the
-// size and every setting but those that only select cases; {} where the
-// context records no settings. The history keys a case's series by it.
-nlohmann::json judging_settings(const nlohmann::json& context);
 
 RunComparison compare_runs(const RunResults& before, const RunResults& after, const CompareSettings& settings);
 // Whether the comparison fails its gate: a SLOWER case that holds (family)

@@ -312,46 +312,4 @@ std::string difference_from_baseline(const CaseResult& c, const CaseResult& base
     return fmt::format("{}", fmt::join(parts, "; "));
 }
 
-namespace {
-
-// Three significant figures, powers of ten outside [0.001, 10^6): the report's numbers, in text.
-std::string readable(double value) {
-    if (value == 0 || !std::isfinite(value) || (std::abs(value) >= 1e-3 && std::abs(value) < 1e6)) return fmt::format("{:.3g}", value);
-    const int exponent = static_cast<int>(std::floor(std::log10(std::abs(value))));
-    return fmt::format("{:.3g}×10^{}", value / std::pow(10.0, exponent), exponent);
-}
-
-}  // namespace
-
-std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases) {
-    if (fits.empty()) return {};
-    std::string md = "\n### cost model: time = a + b * fragments + c * fragments * lights shaded (the terms its axes vary)\n\n";
-    if (std::ranges::any_of(fits, [](const CostFit& f) { return f.basis == CostBasis::anchor; }))
-        md += "Times on the anchor: each case's ratio to the anchor workload sampled in the same rounds, times the anchor's "
-              "median over the run, so the machine's drift between the groups a sweep spans cancels.\n\n";
-    md += "| variant | scene | terms (95% CI) | held-out max error | unexplained cases |\n|---|---|---|---:|---|\n";
-    for (const CostFit& f : fits) {
-        std::string terms, unexplained;
-        for (const CostTerm& t : f.terms)
-            terms += fmt::format("{}{} [{}, {}] {}{}", terms.empty() ? "" : "; ", readable(t.value), readable(t.low), readable(t.high),
-                                 to_string(t.kind), t.determined() ? "" : " (undetermined: its interval holds 0)");
-        for (const CaseFit& c : f.cases)
-            if (c.unexplained) unexplained += fmt::format("{}{} ({:+.0f}%)", unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
-        md += fmt::format("| {} | {} | {} | {:.1f}%{} | {} |\n", f.variant, f.scene, terms, 100 * f.held_out_max_error,
-                          f.light_count_in_code ? " (a code per light count)" : "", unexplained.empty() ? "-" : unexplained);
-    }
-    if (std::ranges::any_of(fits, &CostFit::light_count_in_code))
-        md += "\n\"a code per light count\": the variant compiles its light count into its code, so each count is a different "
-              "program, which the driver may compile differently (unrolling short loops, not long ones); its held-out error "
-              "measures that, not the model, which takes one code with a fixed cost per light.\n";
-    if (std::ranges::any_of(cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; })) {
-        const ShaderClockCheck clock = validate_shader_clock(fits, cases);
-        md += fmt::format("\nshader clock {} on this device: {}.\n", clock.trusted ? "trusted" : "NOT trusted", clock.reason);
-    }
-    for (const PerLightAgreement& a : same_code_agreement(fits, cases))
-        md += fmt::format("\n{} and {} on {} have the same fragment code: their ns/fragment/light {}.\n", a.a, a.b, a.scene,
-                          a.agree ? "agree within their intervals" : "do NOT agree within their intervals");
-    return md;
-}
-
 }  // namespace litbench

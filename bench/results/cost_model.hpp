@@ -18,7 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "results/run_results.hpp"
+#include "results/case_result.hpp"
 
 namespace litbench {
 
@@ -104,6 +104,6 @@ nlohmann::json to_json(const std::vector<CostFit>& fits);
 // baseline itself and where neither was counted.
 // The clock's tick ratio joins it where `clock_trusted`.
 std::string difference_from_baseline(const CaseResult& c, const CaseResult& baseline, bool clock_trusted);
-std::string cost_model_markdown(const std::vector<CostFit>& fits, const std::vector<CaseResult>& cases);
+
 
 }  // namespace litbench

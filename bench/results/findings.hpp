@@ -38,7 +38,21 @@ struct Finding {
     int across_runs = 0;
     double across_ratio = 1, across_low = 1, across_high = 1;
     bool in_machine_state = false;  // this run's ratio is outside it, measured in a machine state the history does not share
+    bool operator==(const Finding&) const = default;
 };
+
+// A finding's numbers and notes as text, written once here: the terminal's
+// and summary.md's line and report.html's row are made of these. Empty where
+// the finding has no such part (the baseline recommended has no ratio).
+struct FindingCells {
+    std::string ratio;        // "0.356 [0.350, 0.364]"
+    std::string ci_note;      // "98.33% CI, corrected for choosing among 3 members"
+    std::string verdict;      // "FASTER (floor 2%)"
+    std::string across_note;  // "over 4 runs 0.95 [0.92, 0.975] (this run's measured in that machine state)"
+    std::string groups_note;  // "0.9 to 0.95 over 3 groups"
+    std::string ref_p99, ref_max, stress;
+};
+FindingCells finding_cells(const Finding& f);
 
 // "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] (98.33% CI, corrected for
 // choosing among 3 members) vs ssbo-attenuated FASTER ..." for the terminal and summary.md.

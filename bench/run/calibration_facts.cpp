@@ -63,6 +63,8 @@ nlohmann::json to_json(const CalibrationFacts& facts) {
                              {"shading_bound", plan.shading_bound},
                              {"members", members}};
     }
+    // What the analysis warns of (results/run_analysis.hpp), written once here.
+    out["warnings"] = calibration_warnings(facts);
     return out;
 }
 

@@ -33,6 +33,7 @@ struct SweepCase {
 struct SkippedCase {
     std::string id;
     std::string reason;
+    bool operator==(const SkippedCase&) const = default;
 };
 
 struct Sweep {
