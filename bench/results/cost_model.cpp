@@ -16,14 +16,17 @@
 namespace litbench {
 namespace {
 
-double regressor(CostTermKind kind, const CaseResult& c) {
-    const auto fragments = static_cast<double>(c.fragment_invocations);
+double regressor(CostTermKind kind, double fragments, double light_fragments) {
     switch (kind) {
         case CostTermKind::fixed: return 1;
         case CostTermKind::per_fragment: return fragments;
-        case CostTermKind::per_fragment_light: return static_cast<double>(c.light_fragments);
+        case CostTermKind::per_fragment_light: return light_fragments;
     }
     return 0;
+}
+
+double regressor(CostTermKind kind, const CaseResult& c) {
+    return regressor(kind, static_cast<double>(c.fragment_invocations), static_cast<double>(c.light_fragments));
 }
 
 // The terms whose regressor varies over the cases: a constant one is the intercept's.
@@ -143,9 +146,13 @@ std::optional<CostFit> fit_one(const std::vector<const CaseResult*>& cases, doub
     const std::vector<double> w = weights_of(obs);
     double rss = 0;
     for (std::size_t i = 0; i < obs.size(); ++i) rss += w[i] * std::pow(obs[i].ns - predict(*s, terms, *obs[i].c), 2);
-    const double t = student_t_quantile(0.95, static_cast<double>(n - p)), s2 = rss / static_cast<double>(n - p);
+    const double s2 = rss / static_cast<double>(n - p);
+    fit.t_quantile = student_t_quantile(0.95, static_cast<double>(n - p));
+    fit.covariance = s->unscaled_covariance;
+    for (auto& row : fit.covariance)
+        for (double& v : row) v *= s2;
     for (std::size_t j = 0; j < p; ++j) {
-        const double half = t * std::sqrt(s2 * s->unscaled_covariance[j][j]);
+        const double half = fit.t_quantile * std::sqrt(fit.covariance[j][j]);
         fit.terms.push_back({terms[j], s->beta[j], s->beta[j] - half, s->beta[j] + half});
     }
     for (const Observation& o : obs) {
@@ -173,6 +180,21 @@ const char* to_string(CostTermKind kind) {
 const CostTerm* CostFit::term(CostTermKind kind) const {
     const auto it = std::ranges::find(terms, kind, &CostTerm::kind);
     return it == terms.end() ? nullptr : &*it;
+}
+
+FittedTime fitted_time(const CostFit& fit, double fragments, double light_fragments) {
+    std::vector<double> x;
+    FittedTime at;
+    for (const CostTerm& t : fit.terms) {
+        x.push_back(regressor(t.kind, fragments, light_fragments));
+        at.ns += t.value * x.back();
+    }
+    double variance = 0;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        for (std::size_t j = 0; j < x.size(); ++j) variance += x[i] * fit.covariance[i][j] * x[j];
+    const double half = fit.t_quantile * std::sqrt(std::max(variance, 0.0));
+    at.low = at.ns - half, at.high = at.ns + half;
+    return at;
 }
 
 const char* to_string(CostBasis basis) {

@@ -19,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "results/run_results.hpp"
+#include "results/weighted_least_squares.hpp"
 
 namespace litbench {
 
@@ -59,8 +60,21 @@ struct CostFit {
     // with their count: c is per light shaded, and no line in the lights
     // drawn draws the fit (light_sweeps.hpp).
     LightCulling light_culling = LightCulling::none;
+    // The terms' covariance (in their order: the residuals' scale times
+    // (X'WX)^-1) and the t of their 95% intervals: what an interval of the
+    // fit's time at some case needs, which the terms' own intervals do not
+    // give, since the fixed cost and the slope are estimated together.
+    Matrix covariance;
+    double t_quantile = 0;
     const CostTerm* term(CostTermKind kind) const;
 };
+
+// The fit's time at these regressors with its 95% interval: x'beta ± t sqrt(x' cov x),
+// the interval of the fitted time there, not of one more measurement of it.
+struct FittedTime {
+    double ns = 0, low = 0, high = 0;
+};
+FittedTime fitted_time(const CostFit& fit, double fragments, double light_fragments);
 
 inline constexpr double unexplained_residual = 0.10;
 
