@@ -147,6 +147,11 @@ LIGHT_SWEEP_KEYS = {"family": "string", "scene": "string", "axes": "object", "fe
 SWEEP_LINE_KEYS = {"variant": "string", "fixed_ns": "number", "per_light_ns": "number", "per_light_low": "number",
                    "per_light_high": "number"}
 SWEEP_CROSSOVER_KEYS = {"a": "string", "b": "string", "lights": "number", "time_ns": "number"}
+# Written since a line carried its 95% interval and a crossover was kept only where the lines' intervals are
+# apart at both ends: older lines read without a band.
+SWEEP_LINE_OPTIONAL_KEYS = {"band": ("array", [])}
+SWEEP_BAND_KEYS = {"lights": "number", "ns": "number", "low": "number", "high": "number"}
+SWEEP_CROSSOVER_OPTIONAL_KEYS = {"lights_low": ("number", None), "lights_high": ("number", None)}
 # What "cost_model" rows hold (results/cost_model.hpp writes them).
 COST_FIT_KEYS = {"family": "string", "scene": "string", "variant": "string", "held_out_max_error": "number",
                  "terms": "array", "cases": "array"}
@@ -243,10 +248,22 @@ def read_run(path):
     for c in cases:
         c.samples_ns = samples.get(c.id, [])
     findings = checked_rows(data.get("findings", []), FINDING_KEYS, f"{file}: findings", FINDING_OPTIONAL_KEYS)
-    light_sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file)
+    light_sweeps = read_light_sweeps(data, file)
     cost_model = nested_rows(data, "cost_model", COST_FIT_KEYS, {"terms": COST_TERM_KEYS, "cases": COST_CASE_KEYS}, file,
                              COST_FIT_OPTIONAL_KEYS, {"terms": COST_TERM_OPTIONAL_KEYS})
     return Run(file, context, cases, findings, light_sweeps, cost_model, read_history(context, file))
+
+
+def read_light_sweeps(data, file):
+    """results.json's light_sweeps, each line's band checked. An older file's crossovers, which lack the interval,
+    are dropped: they were wherever two fitted lines crossed, unchecked against the lines' intervals."""
+    sweeps = nested_rows(data, "light_sweeps", LIGHT_SWEEP_KEYS, {"lines": SWEEP_LINE_KEYS, "crossovers": SWEEP_CROSSOVER_KEYS}, file,
+                         child_optional_keys={"lines": SWEEP_LINE_OPTIONAL_KEYS, "crossovers": SWEEP_CROSSOVER_OPTIONAL_KEYS})
+    for i, sweep in enumerate(sweeps):
+        for j, line in enumerate(sweep["lines"]):
+            line["band"] = checked_rows(line["band"], SWEEP_BAND_KEYS, f"{file}: light_sweeps[{i}].lines[{j}].band")
+        sweep["crossovers"] = [x for x in sweep["crossovers"] if x["lights_low"] is not None]
+    return sweeps
 
 
 def read_history(context, file):

@@ -56,21 +56,35 @@ def model_of(run, key):
     return None
 
 
+def draw_band(ax, line, colour):
+    """The line's 95% interval at the light counts litbench gives (none in older results)."""
+    band = line["band"]
+    if band:
+        ax.fill_between([p["lights"] for p in band], [ms(p["low"]) for p in band], [ms(p["high"]) for p in band],
+                        color=colour, alpha=0.15, linewidth=0)
+
+
 def draw_model(ax, model, colours):
-    """The model's dashed line per variant over the measured light counts, and
-    where two cross, numbered on the chart and listed beside it: with several
-    variants their names would not fit next to the points."""
+    """The model's dashed line per variant over the measured light counts with its band, and the crossovers
+    litbench found (where two lines' intervals are apart at both ends), numbered on the chart with the light counts
+    where the intervals overlap as a bar, and listed beside it: with several variants their names would not fit
+    next to the points."""
     grid = np.geomspace(max(model["fewest_lights"], 1), model["most_lights"], 50)
     for line in model["lines"]:
         t = line["fixed_ns"] + line["per_light_ns"] * grid
         ax.plot(grid[t > 0], ms(t[t > 0]), "--", color=colours.get(line["variant"], "grey"), linewidth=0.8)
-    ax.plot([], [], "k--", linewidth=0.8, label="cost model: time = a + b·lights")
+        draw_band(ax, line, colours.get(line["variant"], "grey"))
+    ax.plot([], [], "k--", linewidth=0.8, label="cost model: time = a + b·lights, shaded: its 95% CI")
     found = model["crossovers"]
     for n, x in enumerate(found, 1):
-        ax.plot([x["lights"]], [ms(x["time_ns"])], "kX", markersize=7, label="crossover of two lines" if n == 1 else None)
-        ax.annotate(str(n), (x["lights"], ms(x["time_ns"])), textcoords="offset points", xytext=(4, 4), fontsize=7, fontweight="bold")
+        at = (x["lights"], ms(x["time_ns"]))
+        ax.errorbar([at[0]], [at[1]], xerr=[[x["lights"] - x["lights_low"]], [x["lights_high"] - x["lights"]]], fmt="kX",
+                    markersize=7, capsize=3, label="crossover: the lines' CIs apart at both ends (bar: where they overlap)"
+                    if n == 1 else None)
+        ax.annotate(str(n), at, textcoords="offset points", xytext=(4, 4), fontsize=7, fontweight="bold")
     if found:
-        listing = "\n".join(f"{n}: {x['a']} = {x['b']} at {x['lights']:.3g} lights" for n, x in enumerate(found, 1))
+        listing = "\n".join(f"{n}: {x['a']} = {x['b']} at {x['lights']:.3g} lights [{x['lights_low']:.3g}, {x['lights_high']:.3g}]"
+                            for n, x in enumerate(found, 1))
         ax.text(1.02, 0.0, "crossovers\n" + listing, transform=ax.transAxes, fontsize=6.5, va="bottom")
 
 
@@ -115,7 +129,9 @@ def sweep_chart(run, sweep, key, lines, model, folder):
                     "relative to the anchor where the run has one, so a point may sit off its line by the drift "
                     "between groups; b with its 95% CI in the legend; none for a variant that compiles its light count "
                     "in, whose counts are different codes, or culls lights per draw, whose shaded lights are no line in "
-                    "those drawn); X: where two lines cross inside the measured range")
+                    "those drawn), shaded: the line's 95% CI; X: where two lines cross, drawn only where their CIs "
+                    "are apart at the fewest and the most lights, one below and the other above, its bar the light "
+                    "counts where the CIs overlap")
     return Chart(sweep.kind, save_figure(fig, folder / f"{sweep.kind}-{file_stem(name)}"), caption + ".")
 
 
