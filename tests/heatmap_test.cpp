@@ -2,6 +2,8 @@
 // read back from the PNG files litbench writes, through OpenImageIO.
 #include <array>
 #include <cmath>
+#include <filesystem>
+#include <utility>
 #include <string>
 
 #include <OpenImageIO/imagebuf.h>
@@ -38,12 +40,27 @@ struct Png {
     std::string metadata(const std::string& key) const { return pixels.spec().get_string_attribute(key); }
 };
 
-Png heatmap_file(const std::string& name, const Image& a, const Image& b) {
-    const auto file = lt::temporary_folder("heatmap") / (name + ".png");
-    litbench::write_heatmap(file, litbench::difference_heatmap(a, b));
+Png read_png(const std::filesystem::path& file) {
     Png png{OIIO::ImageBuf(file.string())};
     png.pixels.read(0, 0, true, OIIO::TypeDesc::FLOAT);
     return png;
+}
+
+Png heatmap_file(const std::string& name, const Image& a, const Image& b) {
+    const auto file = lt::temporary_folder("heatmap") / (name + ".png");
+    litbench::write_heatmap(file, litbench::difference_heatmap(a, b));
+    return read_png(file);
+}
+
+// `litbench diff A B -o heat.png` on two EXR files: its output and its heatmap.
+std::pair<std::string, Png> diff_heatmap(const std::string& name, const Image& a, const Image& b) {
+    const auto folder = lt::temporary_folder("heatmap-diff-" + name);
+    litbench::write_image(folder / "a.exr", a);
+    litbench::write_image(folder / "b.exr", b);
+    const auto result = lt::run_litbench("diff " + (folder / "a.exr").string() + " " + (folder / "b.exr").string() + " -o " +
+                                         (folder / "heat.png").string());
+    EXPECT_EQ(result.exit_code, 0) << result.output;
+    return {result.output, read_png(folder / "heat.png")};
 }
 
 }  // namespace
@@ -108,4 +125,26 @@ TEST(Heatmap, TheColourBarRunsFromFullColourAtTheTopToBlackAtTheBottom) {
     ASSERT_GE(bar_x, 0) << "no bar";
     EXPECT_EQ(png.at(bar_x + 1, 0), png.at(1, 1)) << "the bar's top is the colour of a difference over the top";
     EXPECT_EQ(png.at(bar_x + 1, 99), (std::array<int, 3>{0, 0, 0})) << "its bottom is black";
+}
+
+// diff writes its heatmap through the same writer as check, stress and run
+// --images (compare/evidence.cpp): one scale, its bar, the worst pixel boxed.
+TEST(Heatmap, DiffsHeatmapHasTheSharedScaleItsColourBarAndItsWorstPixelBoxed) {
+    const Image a = grey(40, 30, 0.5f);
+    const Image b = with_difference(with_difference(a, 20, 15, 0.25f), 3, 3, 1e-3f);
+    const auto [output, png] = diff_heatmap("worst", a, b);
+    const Png direct = heatmap_file("direct", a, with_difference(a, 3, 3, 1e-3f));
+    EXPECT_EQ(png.at(3, 3), direct.at(3, 3)) << "a 1e-3 difference has the colour it has in any other heatmap";
+    EXPECT_GT(png.pixels.spec().width, 40) << "the colour bar to the right";
+    EXPECT_EQ(png.at(15, 15), (std::array<int, 3>{0, 255, 255})) << "the box round the worst pixel";
+    EXPECT_EQ(png.metadata("litbench:worst_pixel"), "20,15");
+    EXPECT_NE(output.find("worst 0.25 at (20, 15), boxed"), std::string::npos) << output;
+}
+
+TEST(Heatmap, DiffSaysNothingIsBoxedWhereNoPixelIsOverTheFloor) {
+    const Image a = grey(20, 20, 0.5f);
+    const auto [output, png] = diff_heatmap("same", a, a);
+    EXPECT_EQ(output.find("), boxed"), std::string::npos) << "no box was drawn: " << output;
+    EXPECT_NE(output.find("none boxed"), std::string::npos) << output;
+    EXPECT_EQ(png.at(0, 0), (std::array<int, 3>{0, 0, 0}));
 }

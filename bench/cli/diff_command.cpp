@@ -65,8 +65,11 @@ Command add_diff(CLI::App& app, const CommonOptions& common) {
                 if (!o->heatmap.empty()) {
                     const Heatmap heatmap = difference_heatmap(a, b);
                     write_heatmap(o->heatmap, heatmap);
-                    fmt::print("heatmap -> {} (log scale shared by every heatmap: black <= {:g}, full colour >= {:g}; worst {:.3g} at ({}, {}), boxed)\n",
-                               o->heatmap, heatmap_floor, heatmap_top, heatmap.worst, heatmap.worst_x, heatmap.worst_y);
+                    const std::string worst = heatmap.worst_boxed()
+                                                  ? fmt::format("worst {:.3g} at ({}, {}), boxed", heatmap.worst, heatmap.worst_x, heatmap.worst_y)
+                                                  : fmt::format("no pixel over {:g}, none boxed", heatmap_floor);
+                    fmt::print("heatmap -> {} (log scale shared by every heatmap: black <= {:g}, full colour >= {:g}; {})\n", o->heatmap,
+                               heatmap_floor, heatmap_top, worst);
                 }
                 return 0;
             }};

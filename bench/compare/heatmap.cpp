@@ -70,7 +70,7 @@ void draw_decades(OIIO::ImageBuf& heat, const Heatmap& heatmap) {
 }
 
 void mark_worst_pixel(OIIO::ImageBuf& heat, const Heatmap& heatmap) {
-    if (heatmap_level(heatmap.worst) == 0) return;  // nothing over the floor to point at
+    if (!heatmap.worst_boxed()) return;
     constexpr int r = 5;
     OIIO::ImageBufAlgo::render_box(heat, heatmap.worst_x - r, heatmap.worst_y - r, heatmap.worst_x + r, heatmap.worst_y + r, worst_mark_colour, false,
                                    OIIO::ROI(0, heatmap.width, 0, heatmap.height));
@@ -105,6 +105,8 @@ Heatmap difference_heatmap(const Image& a, const Image& b) {
         }
     return heatmap;
 }
+
+bool Heatmap::worst_boxed() const { return heatmap_level(worst) > 0; }
 
 void write_heatmap(const std::filesystem::path& file, const Heatmap& heatmap) {
     std::vector<float> levels = levels_with_bar(heatmap);

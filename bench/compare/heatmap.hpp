@@ -29,6 +29,7 @@ struct Heatmap {
     std::vector<float> difference;
     double worst = 0;
     int worst_x = 0, worst_y = 0;
+    bool worst_boxed() const;  // write_heatmap boxes the worst pixel only where it is over the floor: a box round black points at nothing
 };
 
 Heatmap difference_heatmap(const Image& a, const Image& b);
