@@ -33,7 +33,8 @@ struct SweepLine {
     double fixed_ns = 0;  // at no light
     double per_light_ns = 0, per_light_low = 0, per_light_high = 0;
     // The fitted time with its 95% interval at band_points light counts from
-    // the fewest to the most measured, evenly spaced in log(1 + lights).
+    // the fewest to the most measured, evenly spaced in log(1 + lights): as
+    // on the chart's log axis, yet defined where a sweep starts at 0 lights.
     std::vector<BandPoint> band;
 };
 inline constexpr int band_points = 17;
