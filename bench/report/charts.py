@@ -32,6 +32,7 @@ import drawing
 from drawing import ChartStore, forest, load_matplotlib, plt, save_figure, sizes_text, write_text
 from cost_charts import instruction_charts
 from error_charts import error_chart
+from frame_time_charts import frame_time_charts
 from history_charts import history_charts
 from precision_charts import precision_charts
 from ratio_charts import forest_charts
@@ -54,6 +55,7 @@ def report(folder, cache=None):
     charts = forest_charts(run, charts_folder)
     charts += error_chart(run, charts_folder)
     charts += precision_charts(run, charts_folder)
+    charts += frame_time_charts(run, charts_folder)
     charts += instruction_charts(run, charts_folder)
     charts += history_charts(run, charts_folder)
     for sweep in SWEEPS:
