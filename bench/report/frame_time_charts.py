@@ -71,7 +71,11 @@ def draw_group(ax, group, members):
 def frame_time_chart(run, family, groups, folder):
     rows = math.ceil(len(groups) / PANEL_COLUMNS)
     columns = min(len(groups), PANEL_COLUMNS)
-    fig, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 2.6 * rows + 0.8), squeeze=False)
+    width, height = 4.2 * max(columns, 2), 2.6 * rows + 0.8  # two columns wide at least: the title needs it
+    fig, axes = plt.subplots(rows, columns, figsize=(width, height), squeeze=False)
+    # Fixed margins in inches, not tight_layout: measuring every panel's tick labels took half the drawing time.
+    fig.subplots_adjust(left=0.55 / width, right=1 - 0.1 / width, bottom=0.45 / height, top=1 - 0.6 / height,
+                        wspace=0.25, hspace=0.3)
     for ax, (group, members) in zip(axes.flat, groups):
         draw_group(ax, group, members)
     for ax in list(axes.flat)[len(groups):]:
@@ -81,7 +85,6 @@ def frame_time_chart(run, family, groups, folder):
     for ax in axes[:, 0]:
         ax.set_ylabel("fraction of samples at or below", fontsize=7)
     set_title(axes[0][0], run, f"{family}: distribution of sample times", [d for _, members in groups for d in members])
-    fig.tight_layout()
     marked = any(d.marks for _, members in groups for d in members)
     caption = (f"{family}: per group, each member's sample times sorted (logit scale, so the tail has room), "
                "every visit pooled; a sample is the mean of a batch of frames, so one long frame shows as its share of "
