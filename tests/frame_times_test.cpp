@@ -158,15 +158,15 @@ TEST(FrameTimes, PercentileIntervalsCoverTheTruePercentileOfALongTailedDistribut
     EXPECT_LT(p99, 0.99);
 }
 
-TEST(FrameTimes, JsonHasEachPercentileWithItsBoundsOrNull) {
-    const nlohmann::json few = sample_time_percentiles_json(case_with(ranks(40)));
+TEST(FrameTimes, JsonHasEachPercentileWithItsBoundsWhereItHasThem) {
+    const nlohmann::json few = to_json(*sample_time_percentiles(case_with(ranks(40))));
     EXPECT_DOUBLE_EQ(few.at("p50_ns").get<double>(), 20.5);
     EXPECT_TRUE(few.at("p50_low_ns").is_number());
     EXPECT_TRUE(few.at("p90_high_ns").is_number());
     EXPECT_TRUE(few.at("p99_ns").is_number());
-    EXPECT_TRUE(few.at("p99_low_ns").is_null());
-    EXPECT_TRUE(few.at("p99_high_ns").is_null());
-    EXPECT_TRUE(sample_time_percentiles_json(case_with({})).empty());
+    EXPECT_FALSE(few.contains("p99_low_ns"));
+    EXPECT_FALSE(few.contains("p99_high_ns"));
+    EXPECT_FALSE(sample_time_percentiles(case_with({})).has_value());
 }
 
 TEST(FrameTimes, ANonFiniteSampleIsAnInputErrorNamingTheCase) {

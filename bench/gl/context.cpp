@@ -6,13 +6,13 @@
 #include <mutex>
 #include <optional>
 
-#include <unistd.h>
 
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
 #include <fmt/core.h>
 
 #include "core/error.hpp"
+#include "gl/extension_words.hpp"
 
 #ifndef EGL_RENDERER_EXT
 #define EGL_RENDERER_EXT 0x335F  // EGL_EXT_device_query_name; absent from older headers
@@ -27,17 +27,6 @@ struct Version {
 // 4.5 is what the lecture's shaders target; 4.3 is the floor for SSBOs and
 // KHR_debug in core.
 constexpr Version wanted_versions[] = {{4, 5}, {4, 4}, {4, 3}};
-
-bool has_word(const char* list, std::string_view word) {
-    if (list == nullptr) return false;
-    std::string_view all(list);
-    for (std::size_t at = all.find(word); at != std::string_view::npos; at = all.find(word, at + 1)) {
-        const bool starts = at == 0 || all[at - 1] == ' ';
-        const bool ends = at + word.size() == all.size() || all[at + word.size()] == ' ';
-        if (starts && ends) return true;
-    }
-    return false;
-}
 
 bool has_client_extension(std::string_view name) {
     return has_word(eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS), name);
@@ -71,11 +60,6 @@ std::string device_extensions(EGLDeviceEXT device) {
 
 bool device_is_software(EGLDeviceEXT device) {
     return has_word(eglQueryDeviceStringEXT(device, EGL_EXTENSIONS), "EGL_MESA_device_software");
-}
-
-std::string lower(std::string text) {
-    std::ranges::transform(text, text.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return text;
 }
 
 std::string gl_string(GLenum name) {
@@ -326,46 +310,6 @@ GlContext::GlContext(const ContextOptions& options) : impl_(std::make_unique<Imp
     info_.passed_over = failures.each();
     if (options.memory_budget_bytes) info_.limits.memory_budget_bytes = *options.memory_budget_bytes;
     throw_pending_errors("context creation");
-}
-
-std::vector<int> device_try_order(const std::vector<bool>& software) {
-    std::vector<int> order;
-    for (const bool wanted : {false, true})
-        for (std::size_t i = 0; i < software.size(); ++i)
-            if (software[i] == wanted) order.push_back(static_cast<int>(i));
-    return order;
-}
-
-bool is_software_renderer(std::string_view device_extensions, std::string_view renderer) {
-    if (has_word(std::string(device_extensions).c_str(), "EGL_MESA_device_software")) return true;
-    const std::string name = lower(std::string(renderer));
-    for (const char* software : {"llvmpipe", "softpipe", "swrast", "swiftshader", "microsoft basic render"})
-        if (name.find(software) != std::string::npos) return true;
-    return false;
-}
-
-std::string software_renderer_warning(const GlInfo& info) {
-    if (!is_software_renderer(info.device_extensions, info.renderer)) return {};
-    return fmt::format(
-        "WARNING: measuring on a software renderer ({}, EGL {} '{}'): its timings are the CPU's, not a GPU's. "
-        "If this machine has a GPU, its EGL driver was not found (is its EGL vendor library installed, "
-        "e.g. /usr/share/glvnd/egl_vendor.d/10_nvidia.json?); `litbench info` lists the devices",
-        info.renderer, info.platform, info.device_name);
-}
-
-std::string hardware_refusal(const GlInfo& info) {
-    if (!is_software_renderer(info.device_extensions, info.renderer)) return {};
-    std::string passed;
-    for (const std::string& p : info.passed_over) passed += "; passed over " + p;
-    return fmt::format("--require-hardware: no hardware GPU gave an OpenGL 4.3 context: took {} '{}' ({}), a software renderer{}",
-                       info.platform, info.device_name, info.renderer,
-                       passed.empty() ? "; no other EGL device was tried (`litbench info` lists them)" : passed);
-}
-
-std::uint64_t default_memory_budget(std::uint64_t dedicated_gpu_bytes) {
-    const auto pages = ::sysconf(_SC_PHYS_PAGES), page_size = ::sysconf(_SC_PAGESIZE);
-    const std::uint64_t half = pages > 0 && page_size > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page_size) / 2 : 0;
-    return dedicated_gpu_bytes > 0 && (half == 0 || dedicated_gpu_bytes < half) ? dedicated_gpu_bytes : half;
 }
 
 GlContext GlContext::adopt_current(const std::string& platform, bool debug_output) {

@@ -111,9 +111,10 @@ BlockRatios block_ratios(const MemberSamples& member, const MemberSamples& refer
     return out;
 }
 
-GroupSampler::GroupSampler(std::vector<std::string> member_ids, std::size_t compared, std::size_t baseline, SamplingSettings settings)
-    : member_ids_(std::move(member_ids)), compared_(compared), baseline_(baseline), settings_(settings) {
-    assert(compared >= 1 && compared <= member_ids_.size() && baseline < compared);
+GroupSampler::GroupSampler(Layout layout, SamplingSettings settings)
+    : member_ids_(std::move(layout.member_ids)), compared_(member_ids_.size()), baseline_(layout.baseline), settings_(settings) {
+    assert(compared_ >= 1 && baseline_ < compared_);
+    member_ids_.push_back(std::move(layout.anchor_id));
     samples_.members.resize(member_ids_.size());
     pooled_.resize(member_ids_.size());
 }

@@ -64,8 +64,10 @@ struct MemberSamples {
 };
 
 struct GroupSamples {
-    std::vector<MemberSamples> members;
+    std::vector<MemberSamples> members;  // the group's members in their order, then the anchor
     std::vector<StopDecision> visit_decisions;
+    // The anchor workload, sampled last in every round of every group.
+    const MemberSamples& anchor() const { return members.back(); }
 };
 
 // One block's ratio of a member to a reference member, from each one's two
@@ -94,9 +96,14 @@ double checked_batch_ns(double batch_ns, TimerMode mode, const std::string& case
 
 class GroupSampler {
 public:
-    // One member per id (the ids name them in a timer failure); the first
-    // `compared` steer the rule (the group); `baseline` indexes them.
-    GroupSampler(std::vector<std::string> member_ids, std::size_t compared, std::size_t baseline, SamplingSettings settings);
+    // The group's members steer the stopping rule; the anchor, sampled
+    // after them in every round, does not. The ids name them in a timer failure.
+    struct Layout {
+        std::vector<std::string> member_ids;
+        std::size_t baseline = 0;  // indexes member_ids
+        std::string anchor_id;
+    };
+    GroupSampler(Layout layout, SamplingSettings settings);
 
     // One visit with freshly made renderers, one per member, in member order.
     void visit(const std::vector<const CaseRenderer*>& renderers, TimerMode mode);

@@ -181,14 +181,15 @@ def findings_table(run):
             f"<p class=\"legend\"><small>{e(run.analysis['findings_legend'])}</small></p>")
 
 
-GROUP_HEAD = ["variant", "ms/frame", "±CI %", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front",
+GROUP_HEAD = ["variant", "ms/frame", "±CI %", "p50 / p90 / p99 ms", "ratio [95% CI]", "vs anchor", "samples", "visits", "stop", "ref p99", "ref max", "front",
               "why"]
 
 
 def group_row(c):
     """One case as (html, is_number) cells, in GROUP_HEAD's order."""
     baseline = " <small>(baseline)</small>" if c.is_baseline else ""
-    return [(e(c.variant) + baseline, False), (num(ms(c.median_ns)), True), (num(percent(c)), True),
+    tail = " / ".join(num(ms(v)) for v in (c.p50_ns, c.p90_ns, c.p99_ns)) if c.p50_ns is not None else "–"
+    return [(e(c.variant) + baseline, False), (num(ms(c.median_ns)), True), (num(percent(c)), True), (tail, True),
             (interval(c.ratio, c.ratio_low, c.ratio_high), True), (num(c.anchor_ratio) if c.anchor_ratio else "–", True),
             (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (num(c.ref_p99_abs), True),
             (num(c.ref_max_abs), True), ("★" if c.pareto else "", False), (f"<small>{e(c.why)}</small>", False)]
@@ -222,7 +223,8 @@ def group_tables(run):
             # A CI wider than the run asked for: the row says so before its numbers are trusted.
             rows.append(f'<tr class="noisy">{cells}</tr>' if c.noisy else f"<tr>{cells}</tr>")
         parts.append(f"<h3>{e(group)}</h3><table><tr>{head}</tr>{''.join(rows)}</table>")
-    return ("".join(parts) + "<p><small>Sorted by ratio to the group's baseline. Shaded: noisier than the run's precision "
+    return ("".join(parts) + "<p><small>p50 / p90 / p99: percentiles of the case's sample times (each sample a batch of "
+            "frames), pooled over its visits. Sorted by ratio to the group's baseline. Shaded: noisier than the run's precision "
             "target (noisy). ★: on its group's Pareto front (no member both faster and more accurate). why: against the "
             "baseline, the fragment shader invocations counted and the fragment stage's static instruction mix (optimised "
             "SPIR-V).</small></p>")

@@ -49,6 +49,16 @@ class Case:
     visits: int = 1
     why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
     fragment_instructions: int = None  # of the fragment stage's static mix; None where it was not counted
+    # Its samples' percentiles with their 95% intervals (results/frame_times.hpp); None where litbench gave none.
+    p50_ns: float = None
+    p50_low_ns: float = None
+    p50_high_ns: float = None
+    p90_ns: float = None
+    p90_low_ns: float = None
+    p90_high_ns: float = None
+    p99_ns: float = None
+    p99_low_ns: float = None
+    p99_high_ns: float = None
 
     @property
     def is_baseline(self):
@@ -116,6 +126,8 @@ CASE_KEYS = {
 
 
 # Written since litbench measured in visits with an anchor; older results lack them.
+# Written by litbench since it reported frame-time tails; each bound only where its interval exists.
+PERCENTILE_KEYS = [f"p{level}_{part}ns" for level in (50, 90, 99) for part in ("", "low_", "high_")]
 PAIRED_KEYS = {"anchor_ratio": ("anchor_ratio", "number"), "visits": ("visits", "integer")}
 
 
@@ -209,6 +221,7 @@ def case_from(entry, where):
         values.update({attr: required(entry, key, kind, where) for key, (attr, kind) in PAIRED_KEYS.items()})
     if "why" in entry:
         values["why"] = required(entry, "why", "string", where)
+    values.update({key: required(entry, key, "number", where) for key in PERCENTILE_KEYS if key in entry})
     if "instruction_mix" in entry:
         mix = required(entry, "instruction_mix", "object", where)
         stage = required(mix, "fragment", "object", f"{where}: instruction_mix")

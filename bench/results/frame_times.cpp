@@ -1,5 +1,7 @@
 #include "results/frame_times.hpp"
 
+#include "results/readable.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -77,16 +79,21 @@ std::optional<SampleTimePercentiles> sample_time_percentiles(const CaseResult& c
     return result;
 }
 
-nlohmann::json sample_time_percentiles_json(const CaseResult& c) {
+nlohmann::json to_json(const SampleTimePercentiles& found) {
     nlohmann::json out = nlohmann::json::object();
-    const std::optional<SampleTimePercentiles> found = sample_time_percentiles(c);
-    if (!found) return out;
-    for (const Percentile& p : found->percentiles) {
+    for (const Percentile& p : found.percentiles) {
         out[level_key(p.level, "_ns")] = p.value_ns;
-        out[level_key(p.level, "_low_ns")] = p.ci_ns ? nlohmann::json(p.ci_ns->low) : nlohmann::json();
-        out[level_key(p.level, "_high_ns")] = p.ci_ns ? nlohmann::json(p.ci_ns->high) : nlohmann::json();
+        if (!p.ci_ns) continue;
+        out[level_key(p.level, "_low_ns")] = p.ci_ns->low;
+        out[level_key(p.level, "_high_ns")] = p.ci_ns->high;
     }
     return out;
+}
+
+std::string percentiles_ms_text(const SampleTimePercentiles& found) {
+    std::string text;
+    for (const Percentile& p : found.percentiles) text += (text.empty() ? "" : " / ") + readable(p.value_ns * 1e-6);
+    return text;
 }
 
 }  // namespace litbench

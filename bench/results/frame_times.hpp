@@ -21,11 +21,12 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "measure/statistics.hpp"
-#include "results/run_results.hpp"
+#include "results/case_result.hpp"
 
 namespace litbench {
 
@@ -61,7 +62,9 @@ struct SampleTimePercentiles {
 std::optional<SampleTimePercentiles> sample_time_percentiles(const CaseResult& c);
 
 // {"p50_ns", "p50_low_ns", "p50_high_ns", ... "p99_high_ns"}, the bounds
-// null where there is no interval; {} for a case without samples.
-nlohmann::json sample_time_percentiles_json(const CaseResult& c);
+// absent where there is no interval.
+nlohmann::json to_json(const SampleTimePercentiles& percentiles);
+// "1.23 / 1.4 / 1.9": p50 / p90 / p99 in ms, for the group tables.
+std::string percentiles_ms_text(const SampleTimePercentiles& percentiles);
 
 }  // namespace litbench

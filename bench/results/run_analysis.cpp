@@ -142,6 +142,8 @@ RunAnalysis analyse_run(const RunResults& results) {
     if (clock.sweeps > 0 || std::ranges::any_of(results.cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; }))
         a.shader_clock = clock;
     a.why = differences(results, clock.trusted);
+    for (const CaseResult& c : results.cases)
+        if (std::optional<SampleTimePercentiles> p = sample_time_percentiles(c)) a.sample_times.emplace(c.id, std::move(*p));
     a.self_test = self_test(results.cases);
     for (const Finding& f : results.findings) a.findings.push_back(finding_cells(f));
     a.findings_legend = findings_legend;

@@ -14,6 +14,7 @@
 
 #include "results/cost_model.hpp"
 #include "results/findings.hpp"
+#include "results/frame_times.hpp"
 #include "results/light_sweeps.hpp"
 
 namespace litbench {
@@ -39,6 +40,7 @@ struct RunAnalysis {
     std::vector<LightSweep> light_sweeps;
     std::optional<ShaderClockCheck> shader_clock;  // where the run clocked shaders or has a sweep to validate them on
     std::map<std::string, std::string> why;        // case id -> what differs from its baseline (cost_model.hpp)
+    std::map<std::string, SampleTimePercentiles> sample_times;  // case id -> its p50, p90, p99 (frame_times.hpp)
     SelfTest self_test;
     std::vector<FindingCells> findings;  // one per RunResults::findings, in its order
     std::string findings_legend, self_test_line;

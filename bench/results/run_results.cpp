@@ -33,6 +33,12 @@ T required(const json& e, const char* key, const std::string& where) {
     return json_fields::Coder<T>::read(e.at(key), json_fields::key_at(where, key));
 }
 
+// The analysis's per-case part sits with the case, where Google Benchmark's readers look.
+void add_case_analysis(const RunAnalysis& a, const std::string& id, json& entry) {
+    if (const auto why = a.why.find(id); why != a.why.end()) entry["why"] = why->second;
+    if (const auto times = a.sample_times.find(id); times != a.sample_times.end()) entry.update(to_json(times->second));
+}
+
 void write_analysis(const RunAnalysis& a, json& j) {
     j["analysis"] = sentences_json(a);
     j["cost_model"] = to_json(a.cost_models);
@@ -66,9 +72,7 @@ json to_json(const RunResults& results) {
     for (const CaseResult& c : results.cases) {
         for (std::size_t i = 0; i < c.samples_ns.size(); ++i) j["benchmarks"].push_back(iteration_entry(c, i));
         json entry = case_entry(c);
-        // The analysis's per-case part sits with the case, where Google Benchmark's readers look.
-        if (results.analysis)
-            if (const auto why = results.analysis->why.find(c.id); why != results.analysis->why.end()) entry["why"] = why->second;
+        if (results.analysis) add_case_analysis(*results.analysis, c.id, entry);
         j["benchmarks"].push_back(std::move(entry));
     }
     if (results.analysis) write_analysis(*results.analysis, j);

@@ -17,26 +17,33 @@ std::string counts_cells(const CaseResult& c) {
                        counted(c.overdraw, "{:.3f}"));
 }
 
-std::string group_row(const CaseResult& c) {
+// Its samples' p50 / p90 / p99 (frame_times.hpp), where the analysis has them.
+std::string tail_cell(const CaseResult& c, const RunAnalysis* a) {
+    if (!a) return "-";
+    const auto times = a->sample_times.find(c.id);
+    return times == a->sample_times.end() ? "-" : percentiles_ms_text(times->second);
+}
+
+std::string group_row(const CaseResult& c, const RunAnalysis* a) {
     const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
     // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
     const bool scored = c.ref_psnr_db != 0;
     const std::string anchor = c.anchor_ratio > 0 ? fmt::format("{:.3f}", c.anchor_ratio) : "-";
-    return fmt::format("| {}{} | {:.3f} | {:.1f}% | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
-                       c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, c.ratio, c.ratio_low, c.ratio_high,
+    return fmt::format("| {}{} | {:.3f} | {:.1f}% | {} | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
+                       c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, tail_cell(c, a), c.ratio, c.ratio_low, c.ratio_high,
                        anchor, c.samples_ns.size(), c.visits, to_string(c.stop_reason), c.reused ? " (reused)" : "",
                        scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
                        c.pareto ? "*" : "", counts_cells(c));
 }
 
 // One group's table: its members in their stored order (the baseline first).
-std::string group_table(const std::vector<const CaseResult*>& group) {
+std::string group_table(const std::vector<const CaseResult*>& group, const RunAnalysis* a) {
     const CaseResult& first = *group.front();
-    std::string md = fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front "
+    std::string md = fmt::format("\n### {}\n\n| variant | ms/frame | ±95% | p50 / p90 / p99 ms | vs {} | vs anchor | samples | visits | stop | ref max | ref p99 | front "
                                  "| ns/frag | ns/frag/light | overdraw |\n"
-                                 "|---|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|---:|---:|---:|\n",
+                                 "|---|---:|---:|---:|---:|---:|---:|---:|---|---:|---:|:-:|---:|---:|---:|\n",
                                  first.group, first.baseline.substr(0, first.baseline.find('@')));
-    for (const CaseResult* member : group) md += group_row(*member);
+    for (const CaseResult* member : group) md += group_row(*member, a);
     return md;
 }
 
@@ -76,7 +83,8 @@ std::string run_end_text(const RunResults& results) {
 
 std::string group_tables_markdown(const RunResults& results) {
     std::string md;
-    for (const std::vector<const CaseResult*>& group : groups_in_sweep_order(results.cases)) md += group_table(group);
+    const RunAnalysis* a = results.analysis ? &*results.analysis : nullptr;
+    for (const std::vector<const CaseResult*>& group : groups_in_sweep_order(results.cases)) md += group_table(group, a);
     return md;
 }
 

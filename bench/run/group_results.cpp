@@ -1,6 +1,6 @@
-// A finished group's results: its statistics per member, its ratios to the
-// baseline and the anchor (all per scene draw), Google Benchmark's times,
-// the counting frame, the score against the reference and the images.
+// A finished group's results: its numbers per member (case_result_of.hpp),
+// Google Benchmark's times, the counting frame, the score against the
+// reference and the images.
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -15,6 +15,7 @@
 #include "measure/cpu_clock.hpp"
 #include "measure/statistics.hpp"
 #include "reference/reference_cache.hpp"
+#include "run/case_result_of.hpp"
 #include "run/sweep_group.hpp"
 
 namespace litbench {
@@ -23,57 +24,6 @@ namespace {
 using steady = std::chrono::steady_clock;
 
 double seconds_since(steady::time_point start) { return std::chrono::duration<double>(steady::now() - start).count(); }
-
-// Converged only when every visit converged; otherwise why the first that did not stopped.
-StopReason combined(const std::vector<StopDecision>& visits) {
-    for (const StopDecision& d : visits)
-        if (d.reason != StopReason::converged) return d.reason;
-    return StopReason::converged;
-}
-
-Estimate clustered(const std::vector<double>& values, const std::vector<int>& visits) {
-    return clustered_median(split_by_cluster(values, visits));
-}
-
-// Times per frame of `draws` scene draws, as times per scene draw.
-MemberSamples per_scene_draw(MemberSamples m, int draws) {
-    for (double& x : m.ns_per_frame) x /= draws;
-    return m;
-}
-
-void fill_statistics(CaseResult& r, const MemberSamples& m) {
-    const Summary s = summarize(m.ns_per_frame);
-    const Estimate median = clustered(m.ns_per_frame, m.visit_of);
-    r.samples_ns = m.ns_per_frame;
-    r.sample_visits = m.visit_of;
-    r.noise_history = m.noise_history;
-    // The estimate its interval is for (one estimate per case): not the pooled median.
-    r.median_ns = median.value, r.mean_ns = s.mean, r.min_ns = s.min, r.ci_low_ns = median.ci.low, r.ci_high_ns = median.ci.high;
-    r.noise = relative_half_width(median.ci, median.value);
-    r.outliers = mad_outliers(m.ns_per_frame).size();
-    r.drift = m.ns_per_frame.size() >= 2 ? drift(m.ns_per_frame) : 0;
-    r.frames_per_sample = m.frames_per_sample;
-    r.warmup_batches = m.warmup_batches;
-    r.measuring_s = m.measuring_s;
-    r.warmup_s = m.warmup_s;
-}
-
-void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* baseline, const MemberSamples& anchor) {
-    const BlockRatios to_anchor = block_ratios(m, anchor);
-    r.anchor_blocks = to_anchor.ratios;
-    r.block_visits = to_anchor.visit_of;
-    if (!to_anchor.ratios.empty()) {
-        const Estimate a = clustered(to_anchor.ratios, to_anchor.visit_of);
-        r.anchor_ratio = a.value, r.anchor_low = a.ci.low, r.anchor_high = a.ci.high;
-    }
-    if (!baseline) return;
-    r.ratio_blocks = block_ratios(m, *baseline).ratios;
-    if (r.ratio_blocks.empty()) return;
-    const Estimate e = clustered(r.ratio_blocks, r.block_visits);
-    r.ratio = e.value, r.ratio_low = e.ci.low, r.ratio_high = e.ci.high;
-    r.ratio_noise = relative_half_width(e.ci, e.value);
-    r.ratio_log_se = e.log_se, r.ratio_df = e.df;
-}
 
 std::string now_iso8601() {
     const std::time_t t = std::time(nullptr);
@@ -162,41 +112,19 @@ void SweepRunner::wait_for_images() {
     accounting_.images_s += seconds_since(start);
 }
 
-std::vector<CaseResult> SweepRunner::finish(Group& group) {
-    const GroupSamples& samples = group.sampler->samples();
-    for (const MemberSamples& s : samples.members) {
-        accounting_.warmup_s += s.warmup_s;
-        accounting_.measured_s += s.measuring_s;
-    }
-    const std::string& baseline = group.members[group.baseline].sweep_case.id;
-    const StopReason stop = combined(samples.visit_decisions);
-    const double max_noise = settings_.sampling.stopping.max_noise;
-    std::vector<CaseResult> out;
-    for (std::size_t i = 0; i < group.members.size(); ++i) {
-        const GroupMember& m = group.members[i];
-        CaseResult r = described(m, group.id, baseline, group.plan, group.sampler->visits_done());
-        r.stop_reason = stop;
-        const MemberSamples member = per_scene_draw(samples.members[i], group.plan.draws_per_frame);
-        fill_statistics(r, member);
-        const bool is_baseline = i == group.baseline;
-        const MemberSamples baseline_member = per_scene_draw(samples.members[group.baseline], group.plan.draws_per_frame);
-        fill_ratios(r, member, is_baseline ? nullptr : &baseline_member, per_scene_draw(samples.members.back(), facts_.anchor.draws_per_frame));
-        // The statistic that steered sampling is the one held to --max-noise.
-        r.noisy = (is_baseline || group.members.size() == 1 ? r.noise : r.ratio_noise) > max_noise;
+void SweepRunner::add_cpu_clock(const Group& group, CaseResult& r, const CaseRenderer& renderer) {
+    const CpuTiming cpu = cpu_clock_->measure(r.id, renderer);
+    accounting_.measured_s += cpu.elapsed_s;
+    r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
+    r.cpu_iterations = cpu.iterations;
+    // Submission is per frame; the median is per scene draw.
+    r.cpu_bound = group.plan.submission_bound || is_cpu_bound(group.plan.clock.mode, r.submit_ns, r.median_ns * group.plan.draws_per_frame);
+}
 
-        const CpuTiming cpu = cpu_clock_->measure(r.id, *m.renderer);
-        accounting_.measured_s += cpu.elapsed_s;
-        r.cpu_wall_ns = cpu.wall_ns_per_frame, r.cpu_time_ns = cpu.cpu_ns_per_frame, r.submit_ns = cpu.submit_ns_per_frame;
-        r.cpu_iterations = cpu.iterations;
-        // Submission is per frame; the median is per scene draw.
-        r.cpu_bound = group.plan.submission_bound ||
-                      is_cpu_bound(group.plan.clock.mode, r.submit_ns, r.median_ns * group.plan.draws_per_frame);
-
-        out.push_back(std::move(r));
-    }
-    // Each member's counting frame, outside the measured batches, is also the
-    // frame its image is read from: the members share one target, RGBA32F
-    // whatever the measured frames drew into.
+// Each member's counting frame, outside the measured batches, is also the
+// frame its image is read from: the members share one target, RGBA32F
+// whatever the measured frames drew into.
+void SweepRunner::count_and_score(Group& group, std::vector<CaseResult>& out) {
     if (facts_.timing_target != ColourFormat::rgba32f) draw_into_float(group.members);
     const bool scored = settings_.reference || !settings_.images.empty();
     std::vector<Image> frames;
@@ -211,6 +139,24 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
     std::vector<CaseImages> images;
     if (scored) images = score_images(group, out, std::move(frames));
     start_writing(std::move(images));
+}
+
+// A group after its last visit: its numbers (case_result_of), the CPU clock,
+// the counts and scores, the Pareto front, and the cache.
+std::vector<CaseResult> SweepRunner::finish(Group& group) {
+    const GroupSamples& samples = group.sampler->samples();
+    for (const MemberSamples& s : samples.members) accounting_.warmup_s += s.warmup_s, accounting_.measured_s += s.measuring_s;
+    const GroupMeasurement measured{.samples = &samples, .baseline = group.baseline, .draws_per_frame = group.plan.draws_per_frame,
+                                    .anchor_draws_per_frame = facts_.anchor.draws_per_frame,
+                                    .max_noise = settings_.sampling.stopping.max_noise};
+    const std::string& baseline = group.members[group.baseline].sweep_case.id;
+    std::vector<CaseResult> out;
+    for (std::size_t i = 0; i < group.members.size(); ++i) {
+        const GroupMember& m = group.members[i];
+        out.push_back(case_result_of(described(m, group.id, baseline, group.plan, group.sampler->visits_done()), measured, i));
+        add_cpu_clock(group, out.back(), *m.renderer);
+    }
+    count_and_score(group, out);
     mark_pareto_front(out);
     if (cache_)
         for (std::size_t i = 0; i < out.size(); ++i) cache_->store(group.members[i].key, out[i]);

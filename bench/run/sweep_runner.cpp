@@ -93,13 +93,19 @@ std::optional<std::vector<CaseResult>> SweepRunner::cached_group(const std::vect
     return found;
 }
 
-void SweepRunner::decide_timer(int width, int height) {
-    const auto check_start = steady::now();
+// The anchor workload at the sweep's first size, and its hash: runs'
+// anchors compare only where their GLSL, scene file and size are the same.
+void SweepRunner::prepare_anchor(int width, int height) {
     anchor_ = std::make_unique<PreparedCase>(prepare_case(anchor_spec_.variant, anchor_spec_.scene, *paths_, context_->info().limits,
                                                           {.scene = "anchor", .width = width, .height = height}));
     std::ifstream scene(anchor_spec_.scene.file, std::ios::binary);
     anchor_hash_ = fmt::format("{:016x}", fnv1a_64(fmt::format("{}\x1f{}x{}\x1f{}", source_hash(anchor_->sources), width, height,
                                                                std::string(std::istreambuf_iterator<char>(scene), {}))));
+}
+
+// The clock every group measures with, and on a hardware GPU the anchor's work raised until it scales.
+void SweepRunner::decide_timer(int width, int height) {
+    const auto check_start = steady::now();
     // A software renderer's "GPU" is this machine's CPU, which the wall clock
     // measures; its timer queries do not bracket the frame (gpu/wall 0.006 to
     // 0.03 on llvmpipe), and under heavy load a calibration could still pass
@@ -231,7 +237,7 @@ void SweepRunner::visit(Group& group) {
     const GpuReading before = sensor_ ? sensor_->read() : GpuReading{};
     group.sampler->visit(renderers, group.plan.clock.mode);
     if (sensor_) record_visit_clocks(group, before);
-    const MemberSamples& anchor = group.sampler->samples().members.back();
+    const MemberSamples& anchor = group.sampler->samples().anchor();
     std::vector<double> visit_samples;
     for (std::size_t i = 0; i < anchor.ns_per_frame.size(); ++i)
         if (anchor.visit_of[i] == group.sampler->visits_done() - 1)
@@ -329,7 +335,10 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
     for (const SweepCase& c : sweep.cases)
         if (!done.contains(c.id)) by_group[c.group].push_back(&c);
     if (by_group.empty()) return;
-    if (!timer_decided_) decide_timer(sweep.cases.front().request.width, sweep.cases.front().request.height);
+    if (!timer_decided_) {
+        prepare_anchor(sweep.cases.front().request.width, sweep.cases.front().request.height);
+        decide_timer(sweep.cases.front().request.width, sweep.cases.front().request.height);
+    }
 
     std::vector<Group> groups;
     std::size_t reused = done.size(), total = done.size();
@@ -343,10 +352,9 @@ void SweepRunner::run(const Sweep& sweep, RunResults& results, const RunEvents& 
         }
         SamplingSettings sampling = settings_.sampling;
         sampling.seed ^= static_cast<std::uint32_t>(fnv1a_64(group_id));  // each group its own orders
-        std::vector<std::string> ids;
-        for (const GroupMember& m : g.members) ids.push_back(m.sweep_case.id);
-        ids.push_back(anchor_case_id);  // sampled last in every round
-        g.sampler = std::make_unique<GroupSampler>(std::move(ids), g.members.size(), g.baseline, sampling);
+        GroupSampler::Layout layout{.baseline = g.baseline, .anchor_id = anchor_case_id};
+        for (const GroupMember& m : g.members) layout.member_ids.push_back(m.sweep_case.id);
+        g.sampler = std::make_unique<GroupSampler>(std::move(layout), sampling);
         groups.push_back(std::move(g));
     }
     count_static_mixes(groups);

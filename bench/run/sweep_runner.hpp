@@ -97,6 +97,7 @@ private:
                            std::chrono::steady_clock::time_point start);
     std::string cache_key_of(const PreparedCase& prepared, const std::string& id) const;
     std::optional<std::vector<CaseResult>> cached_group(const std::vector<std::string>& keys) const;
+    void prepare_anchor(int width, int height);
     void decide_timer(int width, int height);
     void plan_group_measurement(Group& group);
     void keep_group_busy(Group& group);
@@ -105,6 +106,8 @@ private:
                     CaseBuffers buffers = {});
     void visit(Group& group);
     std::vector<CaseResult> finish(Group& group);
+    void add_cpu_clock(const Group& group, CaseResult& r, const CaseRenderer& renderer);
+    void count_and_score(Group& group, std::vector<CaseResult>& out);
     struct CaseImages {
         std::string id;
         Image image;
