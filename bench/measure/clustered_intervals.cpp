@@ -118,6 +118,13 @@ Interval interval_at(const Estimate& estimate, double confidence) {
     return t_interval({std::log(estimate.value), estimate.log_se, estimate.df}, confidence);
 }
 
+int visits_for_half_width(double visit_sd, double half_width, double confidence, int from, int most) {
+    check_confidence(confidence, "visits needed");
+    for (int k = std::max(from, 2); k <= most; ++k)
+        if (student_t_quantile(confidence, k - 1) * visit_sd / std::sqrt(static_cast<double>(k)) < half_width) return k;
+    return 0;
+}
+
 double clustered_ratio_p_value(const Clusters& a, const Clusters& b) {
     const LogEstimate d = checked_ratio(a, b);
     if (!std::isfinite(d.se)) return 1.0;

@@ -125,6 +125,13 @@ Estimate clustered_median(const Clusters& clusters, double confidence = 0.95);
 // The estimate's interval at `confidence`, from its log_se and df.
 Interval interval_at(const Estimate& estimate, double confidence);
 
+// The fewest visits K', from `from` to `most`, at which an estimate whose
+// visits spread by `visit_sd` on the log scale (log_se x sqrt(K) over its K
+// visits) would have a t interval at `confidence` of log half-width under
+// `half_width`: t(K' - 1) visit_sd / sqrt(K') < half_width, the spread assumed
+// to stay what was measured. 0 where no K' up to `most` would.
+int visits_for_half_width(double visit_sd, double half_width, double confidence, int from, int most);
+
 // a's estimate over b's, for two independent clustered sets (two runs, or two
 // members measured apart): the difference of their log estimates, its
 // standard error from theirs, a t interval with Welch-Satterthwaite degrees
