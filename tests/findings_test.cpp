@@ -2,14 +2,17 @@
 // fixed run (tests/data/findings-run, results.json and stress.json written by
 // hand with ratios chosen to exercise each rule) and the shipped catalogue's
 // relations.
+#include <cmath>
 #include <fstream>
 #include <random>
+#include <regex>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
 
+#include "measure/student_t.hpp"
 #include "results/recommend.hpp"
 #include "results/stress_results.hpp"
 #include "test_support.hpp"
@@ -240,4 +243,71 @@ TEST(Findings, EveryCombinationOfScenesAndTwoAxesIsOneShortPlace) {
     ASSERT_EQ(rows.size(), 1u);
     EXPECT_EQ(rows.front().where, "gouraud and perfragment, size=400x300, 1600x1200, tessellation=8, 32");
     EXPECT_EQ(rows.front().groups.size(), 8u);
+}
+
+namespace {
+
+const fs::path unsure_run = fs::path(LITBENCH_TEST_DATA) / "findings-unsure";
+
+// The fewest visits K' above `visits` with t(K' - 1) x sd / sqrt(K') under `half_width`: the
+// t model's half-width at K' visits of a spread `sd` between visits; 0 up to 100 none.
+int expected_visits(double half_width, double sd, double confidence, int visits) {
+    for (int k = visits + 1; k <= 100; ++k)
+        if (student_t_quantile(confidence, k - 1) * sd / std::sqrt(k) < half_width) return k;
+    return 0;
+}
+
+// The regex between --filter's quotes.
+std::regex filter_of(const std::string& command) {
+    const std::size_t from = command.find("--filter '") + 10;
+    return std::regex(command.substr(from, command.find('\'', from) - from));
+}
+
+}  // namespace
+
+// A fixed run (tests/data/findings-unsure, written by hand: two groups over 4
+// visits, 3 blocks each, every case 2 s of measuring) whose two members are
+// UNSURE. multilight/ubo 0.97, its visits' log medians 3.5% apart (sample
+// sd), beyond the floor: settled once its 95% interval excludes 1.
+// directional/branch 1.006, 2% apart, within the floor: settled once its 90%
+// interval fits inside it. Each finding names the visits, from that spread,
+// the measuring they cost and the command that runs them.
+TEST(Findings, AnUnsureRowSaysHowManyVisitsWouldSettleItAndHow) {
+    const RunResults run = read_results(unsure_run);
+    const auto findings = recommend(run, {.variants = &lt::catalogue().variants()});
+    const Finding ubo = rows_of(findings, "multilight").at(0);
+    EXPECT_EQ(ubo.recommended, "multilight/array");
+    EXPECT_EQ(ubo.verdict, "UNSURE");
+    EXPECT_EQ(ubo.settle_member, "multilight/ubo");
+    const int ubo_visits = expected_visits(-std::log(0.97), 0.035, 0.95, 4);
+    ASSERT_GT(ubo_visits, 4);
+    EXPECT_EQ(ubo.settle_visits, ubo_visits);
+    EXPECT_NEAR(ubo.settle_s, ubo_visits * (2 * 2.0 / 4), 1e-9) << "two members, 0.5 s a visit each";
+    EXPECT_TRUE(says(finding_line(ubo), fmt::format("to settle: about {} visits would settle multilight/ubo (this run 4)", ubo_visits)))
+        << finding_line(ubo);
+    for (const std::string part : {fmt::format(" --visits {} ", ubo_visits), std::string("--size '64x48'"), std::string("--max-noise 0.08"),
+                                   std::string("--timeout 0.3"), std::string("--axis 'lights=4'"), std::string("--force")})
+        EXPECT_TRUE(says(ubo.settle_command, part)) << part << " in " << ubo.settle_command;
+    const std::regex filter = filter_of(ubo.settle_command);
+    EXPECT_TRUE(std::regex_search("multilight/array@lightfield/lights=4", filter)) << ubo.settle_command;
+    EXPECT_TRUE(std::regex_search("multilight/ubo@lightfield/lights=4", filter)) << ubo.settle_command;
+    EXPECT_FALSE(std::regex_search("multilight/ubo@lightfield/lights=40", filter)) << ubo.settle_command;
+    EXPECT_FALSE(std::regex_search("directional/branch@directional", filter)) << ubo.settle_command;
+
+    const Finding branch = rows_of(findings, "directional").at(0);
+    EXPECT_EQ(branch.verdict, "UNSURE");
+    const double to_the_floor = std::min(std::log(1.02) - std::log(1.006), std::log(1.006) - std::log(0.98));
+    const int branch_visits = expected_visits(to_the_floor, 0.02, 0.90, 4);
+    ASSERT_GT(branch_visits, 4);
+    EXPECT_EQ(branch.settle_visits, branch_visits);
+
+    // What would settle it survives results.json.
+    RunResults written = run;
+    written.findings = findings;
+    const fs::path folder = lt::temporary_folder("findings-unsure");
+    write_results(folder, written);
+    const Finding back = rows_of(read_results(folder).findings, "multilight").at(0);
+    EXPECT_EQ(back.settle_visits, ubo_visits);
+    EXPECT_EQ(back.settle_command, ubo.settle_command);
+    EXPECT_EQ(finding_line(back), finding_line(ubo));
 }

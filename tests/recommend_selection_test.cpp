@@ -4,6 +4,7 @@
 // at 1 - 0.05/m each (Bonferroni) and shows the picked one's interval at that
 // confidence. Groups built by hand: a baseline and members whose paired
 // blocks are simulated or fixed, as a run's group_results.cpp fills them.
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include "measure/student_t.hpp"
 #include "results/recommend.hpp"
 #include "test_support.hpp"
 
@@ -33,7 +35,8 @@ RunResults group_of(const std::vector<std::vector<double>>& blocks, const std::v
         CaseResult c = member(fmt::format("f/m{}", i + 1));
         c.ratio_blocks = blocks[i], c.block_visits = visit_of;
         const Estimate e = clustered_median(split_by_cluster(c.ratio_blocks, c.block_visits));
-        c.ratio = e.value, c.ratio_low = e.ci.low, c.ratio_high = e.ci.high;
+        c.ratio = e.value, c.ratio_low = e.ci.low, c.ratio_high = e.ci.high, c.ratio_log_se = e.log_se, c.ratio_df = e.df;
+        c.visits = static_cast<int>(split_by_cluster(c.ratio_blocks, c.block_visits).size());
         run.cases.push_back(c);
     }
     return run;
@@ -178,4 +181,114 @@ TEST(RecommendSelection, ARecommendedMembersIntervalSaysItIsCorrected) {
     EXPECT_TRUE(says(f.why, "interval corrected for choosing among 4 members (98.75% each)")) << f.why;
     EXPECT_TRUE(says(finding_line(f), "f/m1 0.95 [0.93, 0.975] (98.75% CI, corrected for choosing among 4 members) vs f/base FASTER"))
         << finding_line(f);
+}
+
+namespace {
+
+// Blocks of one member: per visit three blocks about `ratio` x exp(offset),
+// so that visit's median is exactly that and the visits' log medians spread
+// as `visit_offsets` do.
+std::vector<double> visit_blocks(double ratio, const std::vector<double>& visit_offsets, double scale = 1) {
+    std::vector<double> blocks;
+    for (const double offset : visit_offsets)
+        for (const double within : {0.999, 1.0, 1.001}) blocks.push_back(ratio * std::exp(scale * offset) * within);
+    return blocks;
+}
+
+std::vector<int> three_blocks_a_visit(std::size_t visits) {
+    std::vector<int> visit_of;
+    for (std::size_t v = 0; v < visits; ++v) visit_of.insert(visit_of.end(), 3, static_cast<int>(v));
+    return visit_of;
+}
+
+const std::vector<double> eight_offsets = {-0.004, 0.004, -0.002, 0.002, 0, 0.003, -0.003, 0.001};
+
+// The t interval at `confidence` on the log medians ratio x exp(scale x offset), computed here from the definition.
+Interval expected_interval(double ratio, const std::vector<double>& offsets, double scale, double confidence) {
+    std::vector<double> logs;
+    for (const double o : offsets) logs.push_back(std::log(ratio) + scale * o);
+    const double k = static_cast<double>(logs.size());
+    double mean = 0, squares = 0;
+    for (const double x : logs) mean += x / k;
+    for (const double x : logs) squares += (x - mean) * (x - mean);
+    const double half = student_t_quantile(confidence, k - 1) * std::sqrt(squares / (k - 1)) / std::sqrt(k);
+    return {std::exp(mean - half), std::exp(mean + half)};
+}
+
+}  // namespace
+
+// Three members within half a per cent of the baseline over 8 visits: each
+// one's equivalence interval at 1 - 0.10/3 (the two one-sided tests corrected
+// for 3 members) is inside the 2% floor. The finding says SAME, names them
+// and shows the widest of those intervals, f/m3's (its visits spread twice as far).
+TEST(RecommendSelection, MembersAllEquivalentToTheBaselineAreASameFindingWithItsWidestInterval) {
+    const RunResults run = group_of({visit_blocks(0.995, eight_offsets), visit_blocks(1.0, eight_offsets), visit_blocks(1.004, eight_offsets, 2)},
+                                    three_blocks_a_visit(8));
+    const Finding f = only_finding(run, members_identical_to_base(3));
+    EXPECT_EQ(f.recommended, "f/base");
+    EXPECT_EQ(f.verdict, "SAME");
+    EXPECT_EQ(f.same_as, (std::vector<std::string>{"f/m1", "f/m2", "f/m3"}));
+    const Interval widest = expected_interval(1.004, eight_offsets, 2, 1 - 0.10 / 3);
+    EXPECT_EQ(f.same_widest, "f/m3");
+    EXPECT_NEAR(f.same_low, widest.low, 1e-12);
+    EXPECT_NEAR(f.same_high, widest.high, 1e-12);
+    EXPECT_DOUBLE_EQ(f.same_confidence, 1 - 0.10 / 3);
+    EXPECT_TRUE(f.differing.empty()) << f.differing;
+    EXPECT_TRUE(says(finding_line(f), "f/base SAME within ±2%: these 4 ways cost the same here (f/base, f/m1, f/m2, f/m3); widest f/m3 1"))
+        << finding_line(f);
+    EXPECT_TRUE(says(finding_line(f), "(96.67% CI of the equivalence test, corrected for 3 members)")) << finding_line(f);
+}
+
+// Where one member's visits spread too far to call it SAME or FASTER, the
+// finding says both: the two that are SAME, and the one that is UNSURE.
+TEST(RecommendSelection, SomeSameAndOneUnsureSaysBoth) {
+    const RunResults run = group_of({visit_blocks(0.995, eight_offsets), visit_blocks(1.0, eight_offsets), visit_blocks(1.004, eight_offsets, 8)},
+                                    three_blocks_a_visit(8));
+    const Finding f = only_finding(run, members_identical_to_base(3));
+    EXPECT_EQ(f.recommended, "f/base");
+    EXPECT_EQ(f.verdict, "UNSURE");
+    EXPECT_EQ(f.same_as, (std::vector<std::string>{"f/m1", "f/m2"}));
+    EXPECT_TRUE(says(f.differing, "f/m3 UNSURE")) << f.differing;
+    EXPECT_EQ(f.settle_member, "f/m3");
+    EXPECT_TRUE(says(finding_line(f), "these 3 ways cost the same here (f/base, f/m1, f/m2)")) << finding_line(f);
+}
+
+// A ratio judged on its interval over runs (wider than this run's) can be
+// SAME: that interval is the history's 95% prediction interval,
+// t(runs - 1) x s x sqrt(1 + 1/runs), so its equivalence interval is the same
+// spread at 90% with runs - 1 degrees of freedom.
+TEST(RecommendSelection, ARatioJudgedOverRunsCanBeSame) {
+    RunResults run = group_of({visit_blocks(1.001, eight_offsets, 0.1)}, three_blocks_a_visit(8));
+    run.cases[1].across = {.runs = 8, .ratio = 1.0, .low = 0.985, .high = 1.015};
+    const Finding f = only_finding(run, members_identical_to_base(1));
+    EXPECT_EQ(f.verdict, "SAME");
+    EXPECT_EQ(f.same_as, (std::vector<std::string>{"f/m1"}));
+    const double half_90 = student_t_quantile(0.90, 7) * std::log(1.015 / 0.985) / 2 / student_t_quantile(0.95, 7);
+    EXPECT_NEAR(f.same_low, std::exp(-half_90), 1e-12);
+    EXPECT_NEAR(f.same_high, std::exp(half_90), 1e-12);
+}
+
+// FASTER by less than twice the floor is marked as near it; by more, not.
+TEST(RecommendSelection, AFindingWithinTwiceTheFloorIsMarkedNearIt) {
+    const std::vector<double> offsets = {-0.001, 0.001, -0.001, 0.001};
+    const Finding near = only_finding(group_of({visit_blocks(0.962, offsets)}, three_blocks_a_visit(4)), members_identical_to_base(1));
+    EXPECT_EQ(near.verdict, "FASTER");
+    EXPECT_TRUE(near.near_floor);
+    EXPECT_TRUE(says(finding_line(near), "(near the 2% floor: a rerun may change it)")) << finding_line(near);
+    const Finding clear = only_finding(group_of({visit_blocks(0.958, offsets)}, three_blocks_a_visit(4)), members_identical_to_base(1));
+    EXPECT_EQ(clear.verdict, "FASTER");
+    EXPECT_FALSE(clear.near_floor);
+    EXPECT_FALSE(says(finding_line(clear), "near the")) << finding_line(clear);
+}
+
+// 0.9801 sits on the 2% floor: its equivalence interval would have to shrink
+// to a hundredth of a per cent to fit inside it, which no number of visits up
+// to run's 100 gives at this spread. The finding says so and offers no command.
+TEST(RecommendSelection, AnUnsureRatioOnTheFloorIsTooCloseToSettleByVisits) {
+    const std::vector<double> offsets = {-0.00866, 0.00866, -0.00866, 0.00866};  // sample sd 1%
+    const Finding f = only_finding(group_of({visit_blocks(0.9801, offsets)}, three_blocks_a_visit(4)), members_identical_to_base(1));
+    EXPECT_EQ(f.verdict, "UNSURE");
+    EXPECT_EQ(f.settle_visits, 0);
+    EXPECT_TRUE(f.settle_command.empty()) << f.settle_command;
+    EXPECT_TRUE(says(f.settle, "f/m1 is too close to the 2% floor to settle by visits at its spread over visits (1%): 100 would not")) << f.settle;
 }

@@ -1,8 +1,43 @@
 #include "results/findings.hpp"
 
+#include <cmath>
+#include <cstring>
+#include <utility>
+
 #include <fmt/format.h>
 
 namespace litbench {
+namespace {
+
+// "SAME within ±2%: these 3 ways cost the same here (a, b, c); widest b 0.992 [0.981, 1.004] (96.67% CI of the equivalence test, for 3 members)"
+std::string same_text(const Finding& f) {
+    std::string text = fmt::format(" SAME within ±{:.3g}%: these {} ways cost the same here ({}, {}); widest {} {:.3g} [{:.3g}, {:.3g}] ({:.4g}% CI "
+                                   "of the equivalence test",
+                                   100 * f.floor, f.same_as.size() + 1, f.against, fmt::join(f.same_as, ", "), f.same_widest, f.same_ratio,
+                                   f.same_low, f.same_high, 100 * f.same_confidence);
+    return text + (f.chosen_among > 1 ? fmt::format(", corrected for {} members)", f.chosen_among) : ")");
+}
+
+std::string shell_quoted(const std::string& text) {
+    std::string out = "'";
+    for (const char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string regex_alternatives(const std::vector<std::string>& literals) {
+    std::vector<std::string> escaped;
+    for (const std::string& literal : literals) {
+        std::string e;
+        for (const char c : literal) {
+            if (std::strchr("\\^$.|?*+()[]{}", c)) e += '\\';
+            e += c;
+        }
+        escaped.push_back(e);
+    }
+    return fmt::format("({})", fmt::join(escaped, "|"));
+}
+
+}  // namespace
 
 std::string finding_line(const Finding& f) {
     std::string line = fmt::format("{} ({}): ", f.family, f.where);
@@ -12,7 +47,11 @@ std::string finding_line(const Finding& f) {
         line += fmt::format(" {:.3g} [{:.3g}, {:.3g}]", f.ratio, f.ratio_low, f.ratio_high);
         if (f.chosen_among > 1) line += fmt::format(" ({:.4g}% CI, corrected for choosing among {} members)", 100 * f.confidence, f.chosen_among);
         line += fmt::format(" vs {} {} (floor {:.3g}%)", f.against, f.verdict, 100 * f.floor);
+    } else {
+        if (!f.same_as.empty()) line += same_text(f);
+        if (!f.differing.empty()) line += fmt::format(" ({})", f.differing);
     }
+    if (f.near_floor) line += fmt::format(" (near the {:.3g}% floor: a rerun may change it)", 100 * f.floor);
     if (f.across_runs > 0)
         line += fmt::format(", over {} runs {:.3g} [{:.3g}, {:.3g}]{}", f.across_runs, f.across_ratio, f.across_low, f.across_high,
                             f.in_machine_state ? " (this run's measured in that machine state)" : "");
@@ -20,7 +59,38 @@ std::string finding_line(const Finding& f) {
     if (f.scored) line += fmt::format("; ref p99 {:.3g}, max {:.3g}", f.ref_p99_abs, f.ref_max_abs);
     if (!f.stress.empty()) line += fmt::format("; stress {}{}", f.stress, f.stress_case.empty() ? "" : " (" + f.stress_case + ")");
     if (!f.passed_over.empty()) line += "; " + f.passed_over;
+    if (!f.settle.empty()) line += "; to settle: " + f.settle + (f.settle_command.empty() ? "" : ": " + f.settle_command);
     return line;
+}
+
+int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide_confidence, double same_confidence) {
+    if (visits < 2 || !std::isfinite(ratio.log_se) || !(ratio.value > 0)) return 0;
+    const double d = std::log(ratio.value);
+    // Beyond the floor the interval must exclude 1; within it, fit inside the floor.
+    const bool beyond = std::abs(ratio.value - 1) > floor;
+    const double half_width = beyond ? std::abs(d) : std::min(std::log1p(floor) - d, d - std::log1p(-floor));
+    if (half_width <= 0) return 0;
+    const double visit_sd = ratio.log_se * std::sqrt(static_cast<double>(visits));
+    return visits_for_half_width(visit_sd, half_width, beyond ? decide_confidence : same_confidence, visits + 1, max_settle_visits);
+}
+
+std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
+                          const nlohmann::json& context) {
+    std::string command = fmt::format("litbench run --filter {} --visits {} --force",
+                                      shell_quoted(fmt::format("^{}@{}$", regex_alternatives(variants), regex_alternatives(places))), visits);
+    if (!context.is_object()) return command;  // a snapshot or a run built in memory has no context
+    if (context.contains("size") && context["size"].is_string()) command += " --size " + shell_quoted(context["size"].get<std::string>());
+    const nlohmann::json settings = context.value("settings", nlohmann::json::object());
+    if (!settings.is_object()) return command;
+    for (const auto& [key, option] : {std::pair{"max_noise", "--max-noise"}, {"timeout_s", "--timeout"}, {"min_samples", "--min-samples"},
+                                      {"sample_ms", "--sample-ms"}, {"cpu_min_time_s", "--cpu-min-time"}, {"seed", "--seed"}})
+        if (settings.contains(key) && settings[key].is_number()) command += fmt::format(" {} {}", option, settings[key].dump());
+    for (const auto& [key, option] : {std::pair{"axes", "--axis"}, {"sets", "--set"}})
+        if (settings.contains(key) && settings[key].is_array())
+            for (const auto& value : settings[key])
+                if (value.is_string()) command += fmt::format(" {} {}", option, shell_quoted(value.get<std::string>()));
+    if (settings.value("reference", true) == false) command += " --no-reference";
+    return command;
 }
 
 }  // namespace litbench

@@ -8,6 +8,10 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "measure/statistics.hpp"
+
 namespace litbench {
 
 struct Finding {
@@ -38,10 +42,47 @@ struct Finding {
     int across_runs = 0;
     double across_ratio = 1, across_low = 1, across_high = 1;
     bool in_machine_state = false;  // this run's ratio is outside it, measured in a machine state the history does not share
+
+    // Where `against` is the answer: the allowed members it costs the same as
+    // (SAME: each one's equivalence interval inside the floor, at 1 - 0.10/m,
+    // the two one-sided tests corrected as the pick is), and the widest of
+    // those intervals, the one the claim rests on.
+    std::vector<std::string> same_as;
+    std::string same_widest;
+    double same_ratio = 1, same_low = 1, same_high = 1, same_confidence = 0.9;
+    std::string differing;  // the allowed members that are not SAME: "multilight/ssbo UNSURE 0.99 [0.96, 1.02]"
+
+    // FASTER or SLOWER by less than twice the floor: a rerun may change it.
+    bool near_floor = false;
+
+    // What would settle an UNSURE row: the visits at which its least settled
+    // member's interval would decide against the floor with the spread it
+    // measured (0: none found up to the cap; settle says why), the measuring
+    // that costs, and the command that runs it.
+    int settle_visits = 0;
+    double settle_s = 0;
+    std::string settle_member, settle, settle_command;
 };
 
 // "multilight (lightfield, lights=8, 32, 64): ssbo-culled 0.356 [0.350, 0.364] (98.33% CI, corrected for
 // choosing among 3 members) vs ssbo-attenuated FASTER ..." for the terminal and summary.md.
 std::string finding_line(const Finding& f);
+
+// The most visits a settle estimate looks at: run --visits's own limit.
+inline constexpr int max_settle_visits = 100;
+
+// The visits K' at which a ratio measured over `visits` visits would be
+// decided against `floor`, its visits' spread staying what it measured
+// (log_se x sqrt(visits)) and its estimate where it is: beyond the floor, its
+// interval at `decide_confidence` excluding 1 (FASTER or SLOWER); within it,
+// its interval at `same_confidence` inside the floor (SAME). 0 where no K' up
+// to max_settle_visits would.
+int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide_confidence, double same_confidence);
+
+// The `litbench run` that measures these variants at these places (case ids
+// variant@place) again at `visits` visits, with the settings of `context`
+// (a results.json context) that shape a measurement.
+std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
+                          const nlohmann::json& context);
 
 }  // namespace litbench

@@ -1,5 +1,7 @@
 #include "results/recommend.hpp"
 
+#include "results/recommend_rows.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -10,6 +12,7 @@
 
 #include <fmt/format.h>
 
+#include "measure/student_t.hpp"
 #include "results/stress_results.hpp"
 #include "results/sweep_order.hpp"
 
@@ -60,7 +63,6 @@ Allowance allowance(const std::vector<Edge>& edges, const std::string& member, c
     return {std::nullopt, fmt::format("no declared relation to {}", baseline)};
 }
 
-bool scored(const CaseResult& c) { return c.ref_psnr_db != 0; }  // --no-reference leaves the error fields at zero
 
 // Why `member` may not replace `base` (the group's baseline or --baseline), or "" when it may.
 std::string accuracy_refusal(const std::vector<Edge>& edges, const CaseResult& member, const CaseResult& base) {
@@ -91,22 +93,6 @@ std::string stress_refusal(const std::vector<StressScore>* scores, const std::st
     return "";
 }
 
-struct Member {
-    const CaseResult* c;
-    Ratio ratio;                     // to the member compared against, at the group's simultaneous confidence
-    std::optional<Verdict> verdict;  // on that ratio; none for the member compared against
-    bool faster_alone = false;       // FASTER on its own 95% interval, as before the pick was corrected for
-    std::string refusal;
-};
-
-struct GroupAnswer {
-    std::string family, group, scene, against;
-    std::map<std::string, std::string> axes;
-    std::size_t compared = 0;  // members compared against `against`: the m the pick is corrected for
-    double confidence = 0.95;  // simultaneous_confidence(compared)
-    std::optional<Member> recommended;
-    std::string why, passed_over;
-};
 
 const CaseResult* member_named(const std::vector<const CaseResult*>& group, const std::string& variant) {
     for (const CaseResult* c : group)
@@ -148,11 +134,27 @@ std::string withdrawn_line(const std::vector<Member>& members, const Member* cho
 // The interval a verdict uses: this run's, or the case's over earlier runs
 // where that is wider (a run is one sample of the machine's state; its own
 // interval cannot know how far the state moves the ratio). The one over runs
-// is the history's 95% prediction interval, not corrected for the pick.
-Ratio judged_ratio(const CaseResult& c, const CaseResult& against, const Ratio& this_run) {
-    if (c.across.runs == 0 || against.id != c.baseline) return this_run;
-    const bool wider = std::log(c.across.high / c.across.low) > std::log(this_run.ci.high / this_run.ci.low);
-    return wider ? Ratio{c.across.ratio, {c.across.low, c.across.high}} : this_run;
+// is the history's 95% prediction interval, not corrected for the pick:
+// t(runs - 1) x s x sqrt(1 + 1/runs) about the mean log ratio
+// (history/run_spread.cpp), so its log_se is its log half-width over
+// t(runs - 1), with runs - 1 degrees of freedom, and an equivalence test can
+// ask it for SAME as it asks this run's.
+std::optional<Ratio> ratio_over_runs(const CaseResult& c, const CaseResult& against, const Ratio& this_run) {
+    if (c.across.runs == 0 || against.id != c.baseline) return std::nullopt;
+    const double log_half = std::log(c.across.high / c.across.low) / 2;
+    if (log_half <= std::log(this_run.ci.high / this_run.ci.low) / 2) return std::nullopt;
+    const double df = c.across.runs - 1;
+    return Ratio{c.across.ratio, {c.across.low, c.across.high}, log_half / student_t_quantile(0.95, df), df};
+}
+
+// judge()'s SAME is the two one-sided tests at 5% a side. A group's members
+// are judged together, so each is tested at 5%/m a side (Bonferroni, as the
+// pick): every SAME of a group holds at once.
+Verdict group_verdict(const Ratio& r, const GroupAnswer& g, const CompareSettings& s) {
+    const Verdict v = judge(r, s);
+    if (v != Verdict::same) return v;
+    const Interval ci = interval_at(r, equivalence_confidence(g.compared));
+    return ci.low >= 1 - s.effect_floor && ci.high <= 1 + s.effect_floor ? v : Verdict::unsure;
 }
 
 // Every member's ratio to `against` at the group's simultaneous confidence,
@@ -162,9 +164,14 @@ std::vector<Member> judged_members(const std::vector<const CaseResult*>& group, 
     std::vector<Member> members;
     for (const CaseResult* c : group) {
         Member m{.c = c, .ratio = c == &against ? Ratio{1, {1, 1}} : member_ratio(*c, against, g.confidence)};
+        m.judged = m.ratio;
         if (c != &against) {
-            m.verdict = judge(judged_ratio(*c, against, m.ratio), in.settings);
-            m.faster_alone = judge(judged_ratio(*c, against, member_ratio(*c, against)), in.settings) == Verdict::faster;
+            const std::optional<Ratio> over_runs = ratio_over_runs(*c, against, m.ratio);
+            m.judged = over_runs.value_or(m.ratio), m.judged_over_runs = over_runs.has_value();
+            m.verdict = group_verdict(m.judged, g, in.settings);
+            // At m = 1 the corrected interval is the plain 95% one.
+            const Ratio alone = g.compared > 1 ? member_ratio(*c, against) : m.ratio;
+            m.faster_alone = judge(ratio_over_runs(*c, against, alone).value_or(alone), in.settings) == Verdict::faster;
         }
         m.refusal = accuracy_refusal(edges, *c, against);
         if (m.refusal.empty()) m.refusal = stress_refusal(in.stress, c->variant, against.variant);
@@ -200,6 +207,22 @@ const Member* chosen_member(const std::vector<Member>& members, GroupAnswer& g) 
     return *std::ranges::min_element(allowed, {}, by_ratio);
 }
 
+// The row's verdict: the recommended member's, or where `against` is the
+// answer, what the allowed others are: SAME where they all are, UNSURE where
+// any is (a member that may yet be FASTER), else "-".
+void describe_answer(const std::vector<Member>& members, const Member* chosen, GroupAnswer& g) {
+    if (!chosen) return;
+    if (chosen->verdict) {
+        g.verdict = chosen->verdict;
+        return;
+    }
+    for (const Member& m : members)
+        if (m.verdict && m.refusal.empty()) (m.verdict == Verdict::same ? g.same : g.differing).push_back(m);
+    const bool unsure = std::ranges::any_of(g.differing, [](const Member& m) { return m.verdict == Verdict::unsure; });
+    if (unsure) g.verdict = Verdict::unsure;
+    else if (!g.same.empty()) g.verdict = Verdict::same;
+}
+
 GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const RecommendInputs& in, const std::vector<Edge>& edges) {
     const CaseResult& first = *group.front();
     const CaseResult* base = nullptr;
@@ -217,99 +240,23 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
     const std::vector<Member> members = judged_members(group, *against, g, in, edges);
     const Member* chosen = chosen_member(members, g);
     if (chosen) g.recommended = *chosen;
+    describe_answer(members, chosen, g);
     if (const std::string withdrawn = withdrawn_line(members, chosen, g); !withdrawn.empty()) g.why += "; " + withdrawn;
     // A group that never scaled with its work measured submission, not shading (run/group_results.cpp).
     if (std::ranges::any_of(group, [](const CaseResult* c) { return c->cpu_bound; }))
         g.why += "; fixed costs dominate (submission-bound): variants look alike by construction";
     g.passed_over = passed_over_line(members, chosen);
+    for (const CaseResult* c : group) g.variants.push_back(c->variant), g.visit_s += c->measuring_s / std::max(c->visits, 1);
     return g;
-}
-
-bool groups_in_order(const GroupAnswer& a, const GroupAnswer& b) { return place_less(a.scene, a.axes, b.scene, b.axes); }
-
-std::string group_place(const GroupAnswer& g) {
-    std::string text = g.scene;
-    for (const auto& [axis, value] : g.axes) text += fmt::format(", {}={}", axis, value);
-    return text;
-}
-
-// "lightfield, lights=8, 32, 64", "gouraud and perfragment, size=400x300,
-// 800x600, tessellation=8, 16, 32": the scenes and each axis's values, when
-// the groups are every combination of them (axes with one value first);
-// else, and for scenes without axes, each group's place. (One line of the findings table, which must fit
-// the report's first screen.)
-std::string place_of(const std::vector<const GroupAnswer*>& groups) {
-    std::vector<std::string> scenes;
-    std::map<std::string, std::vector<std::string>> values;  // by axis, in sweep order
-    std::set<std::pair<std::string, std::map<std::string, std::string>>> places;
-    bool same_axes = true;
-    for (const GroupAnswer* g : groups) {
-        if (std::ranges::find(scenes, g->scene) == scenes.end()) scenes.push_back(g->scene);
-        same_axes = same_axes && std::ranges::equal(g->axes | std::views::keys, groups.front()->axes | std::views::keys);
-        for (const auto& [axis, value] : g->axes)
-            if (std::ranges::find(values[axis], value) == values[axis].end()) values[axis].push_back(value);
-        places.insert({g->scene, g->axes});
-    }
-    std::size_t combinations = scenes.size();
-    for (auto& [axis, axis_values] : values) {
-        std::ranges::sort(axis_values, axis_value_less);
-        combinations *= axis_values.size();
-    }
-    if (!same_axes || combinations != places.size() || (values.empty() && scenes.size() > 1)) {
-        std::vector<std::string> each;
-        for (const GroupAnswer* g : groups) each.push_back(group_place(*g));
-        return fmt::format("{}", fmt::join(each, "; "));
-    }
-    std::string text = fmt::format("{}", fmt::join(scenes, " and "));
-    for (const bool varying : {false, true})
-        for (const auto& [axis, axis_values] : values)
-            if ((axis_values.size() > 1) == varying) text += fmt::format(", {}={}", axis, fmt::join(axis_values, ", "));
-    return text;
-}
-
-std::string recommended_of(const GroupAnswer& g) { return g.recommended ? g.recommended->c->variant : ""; }
-
-Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendInputs& in) {
-    const GroupAnswer* shown = run.front();
-    for (const GroupAnswer* g : run)
-        if (g->recommended && g->recommended->ratio.value > shown->recommended->ratio.value) shown = g;
-    Finding f{.family = shown->family, .where = place_of(run), .against = shown->against, .recommended = recommended_of(*shown),
-              .why = shown->why, .shown_group = shown->group, .confidence = shown->confidence,
-              .chosen_among = static_cast<int>(shown->compared), .floor = in.settings.effect_floor, .passed_over = shown->passed_over};
-    for (const GroupAnswer* g : run) {
-        f.groups.push_back(g->group);
-        if (f.passed_over.empty()) f.passed_over = g->passed_over;
-    }
-    if (!shown->recommended) return f;
-    const Member& m = *shown->recommended;
-    f.ratio = m.ratio.value, f.ratio_low = m.ratio.ci.low, f.ratio_high = m.ratio.ci.high;
-    f.verdict = m.verdict ? to_string(*m.verdict) : "-";
-    f.ratio_min = f.ratio_max = f.ratio;
-    f.scored = scored(*m.c);
-    if (m.c->across.runs > 0 && shown->against == m.c->baseline.substr(0, m.c->baseline.find('@'))) {
-        f.across_runs = m.c->across.runs;
-        f.across_ratio = m.c->across.ratio, f.across_low = m.c->across.low, f.across_high = m.c->across.high;
-        f.in_machine_state = m.c->across.in_machine_state;
-    }
-    for (const GroupAnswer* g : run) {
-        const Member& r = *g->recommended;
-        f.ratio_min = std::min(f.ratio_min, r.ratio.value), f.ratio_max = std::max(f.ratio_max, r.ratio.value);
-        f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->ref_p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->ref_max_abs);
-    }
-    if (in.stress) {
-        StressReport report;
-        for (const StressScore& s : *in.stress)
-            if (s.variant == f.recommended) report.scores.push_back(s);
-        const auto summary = summarise_by_variant(report);
-        f.stress = summary.empty() ? "not stressed" : to_string(summary.front().worst);
-        if (!summary.empty() && severity(summary.front().worst) > severity(StressVerdict::robust)) f.stress_case = summary.front().worst_case;
-    }
-    return f;
 }
 
 }  // namespace
 
 double simultaneous_confidence(std::size_t compared) { return 1 - 0.05 / static_cast<double>(std::max<std::size_t>(compared, 1)); }
+
+double equivalence_confidence(std::size_t compared) {
+    return 1 - 2 * equivalence_alpha / static_cast<double>(std::max<std::size_t>(compared, 1));
+}
 
 Ratio member_ratio(const CaseResult& a, const CaseResult& b, double confidence) {
     if (b.id == a.baseline) {
@@ -349,20 +296,7 @@ std::vector<Finding> recommend(const RunResults& results, const RecommendInputs&
         if (!c.aa_copy) groups[c.group].push_back(&c);
     std::map<std::string, std::vector<GroupAnswer>> by_family;
     for (const auto& [name, members] : groups) by_family[members.front()->family].push_back(answer_group(members, in, edges));
-    std::vector<Finding> findings;
-    for (auto& [family, answers] : by_family) {
-        std::ranges::sort(answers, groups_in_order);
-        std::vector<const GroupAnswer*> run;  // consecutive groups with the same answer
-        for (std::size_t i = 0; i <= answers.size(); ++i) {
-            if (!run.empty() && (i == answers.size() || recommended_of(answers[i]) != recommended_of(*run.front()) ||
-                                 answers[i].against != run.front()->against)) {
-                findings.push_back(finding_of(run, in));
-                run.clear();
-            }
-            if (i < answers.size()) run.push_back(&answers[i]);
-        }
-    }
-    return findings;
+    return rows_of_answers(by_family, in, results.context);
 }
 
 std::vector<Finding> recommend_in_folder(const std::filesystem::path& folder, const RunResults& results, RecommendInputs inputs) {

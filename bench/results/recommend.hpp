@@ -58,5 +58,8 @@ Ratio member_ratio(const CaseResult& a, const CaseResult& b, double confidence =
 // The confidence each of `compared` members is judged at so that all their
 // intervals hold at once 95% of the time: 1 - 0.05 / compared (Bonferroni).
 double simultaneous_confidence(std::size_t compared);
+// The same for SAME, the two one-sided tests of equivalence (compare_runs.hpp)
+// at 5%/compared a side: the interval at 1 - 0.10 / compared inside the floor.
+double equivalence_confidence(std::size_t compared);
 
 }  // namespace litbench

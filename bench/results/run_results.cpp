@@ -99,6 +99,15 @@ const FindingField<double> finding_numbers[] = {
 // Written since the history; 1 in older files (with across_runs 0).
 const FindingField<double> finding_across_numbers[] = {
     {"across_ratio", &Finding::across_ratio}, {"across_low", &Finding::across_low}, {"across_high", &Finding::across_high}};
+// Written since findings said SAME, near the floor and what would settle UNSURE; absent in older files.
+const FindingField<std::string> finding_answer_strings[] = {
+    {"same_widest", &Finding::same_widest}, {"differing", &Finding::differing},         {"settle_member", &Finding::settle_member},
+    {"settle", &Finding::settle},           {"settle_command", &Finding::settle_command},
+};
+const FindingField<double> finding_answer_numbers[] = {
+    {"same_ratio", &Finding::same_ratio}, {"same_low", &Finding::same_low}, {"same_high", &Finding::same_high},
+    {"same_confidence", &Finding::same_confidence}, {"settle_s", &Finding::settle_s},
+};
 
 // JSON has no infinity: a perfect PSNR is written as null and read back as inf.
 json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
@@ -269,6 +278,9 @@ json finding_json(const Finding& f) {
     for (const auto& k : finding_numbers) e[k.key] = finite_or_null(f.*k.member);
     for (const auto& k : finding_across_numbers) e[k.key] = finite_or_null(f.*k.member);
     e["confidence"] = f.confidence, e["chosen_among"] = f.chosen_among;
+    e["same_as"] = f.same_as, e["near_floor"] = f.near_floor, e["settle_visits"] = f.settle_visits;
+    for (const auto& k : finding_answer_strings) e[k.key] = f.*k.member;
+    for (const auto& k : finding_answer_numbers) e[k.key] = finite_or_null(f.*k.member);
     return e;
 }
 
@@ -288,6 +300,13 @@ Finding finding_from(const json& e, const std::string& where) {
     if (e.contains("confidence")) {  // since the pick among members was corrected for; before, every interval was 95%
         f.confidence = field<double>(e, "confidence", where);
         f.chosen_among = field<int>(e, "chosen_among", where);
+    }
+    if (e.contains("near_floor")) {  // since findings said SAME, near the floor and what would settle UNSURE
+        f.same_as = field<std::vector<std::string>>(e, "same_as", where);
+        f.near_floor = field<bool>(e, "near_floor", where);
+        f.settle_visits = field<int>(e, "settle_visits", where);
+        for (const auto& k : finding_answer_strings) f.*k.member = field<std::string>(e, k.key, where);
+        for (const auto& k : finding_answer_numbers) f.*k.member = number_or_inf(e, k.key, where);
     }
     return f;
 }
