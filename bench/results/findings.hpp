@@ -50,7 +50,9 @@ struct Finding {
     std::vector<std::string> same_as;
     std::string same_widest;
     double same_ratio = 1, same_low = 1, same_high = 1, same_confidence = 0.9;
-    std::string differing;  // the allowed members that are not SAME: "multilight/ssbo UNSURE 0.99 [0.96, 1.02]"
+    // The allowed members that are not SAME, in the row's first group that has
+    // any: "multilight/ssbo UNSURE 0.99 [0.96, 1.02]", the interval its verdict used.
+    std::string differing;
 
     // FASTER or SLOWER by less than twice the floor: a rerun may change it.
     bool near_floor = false;
