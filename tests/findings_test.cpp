@@ -285,8 +285,9 @@ TEST(Findings, AnUnsureRowSaysHowManyVisitsWouldSettleItAndHow) {
     EXPECT_NEAR(ubo.settle_s, ubo_visits * (2 * 2.0 / 4), 1e-9) << "two members, 0.5 s a visit each";
     EXPECT_TRUE(says(finding_line(ubo), fmt::format("to settle: about {} visits would settle multilight/ubo (this run 4)", ubo_visits)))
         << finding_line(ubo);
-    for (const std::string part : {fmt::format(" --visits {} ", ubo_visits), std::string("--size '64x48'"), std::string("--max-noise 0.08"),
-                                   std::string("--timeout 0.3"), std::string("--axis 'lights=4'"), std::string("--force")})
+    const std::vector<std::string> kept = {fmt::format(" --visits {} ", ubo_visits), "--size '64x48'", "--max-noise 0.08", "--timeout 0.3",
+                                           "--axis 'lights=4'", "--force"};
+    for (const std::string& part : kept)
         EXPECT_TRUE(says(ubo.settle_command, part)) << part << " in " << ubo.settle_command;
     const std::regex filter = filter_of(ubo.settle_command);
     EXPECT_TRUE(std::regex_search("multilight/array@lightfield/lights=4", filter)) << ubo.settle_command;
