@@ -147,7 +147,14 @@ Fields<Finding> fields_of(std::type_identity<Finding>) {
         // Since the history.
         field("across_runs", &F::across_runs, since), field("across_ratio", &F::across_ratio, since),
         field("across_low", &F::across_low, since), field("across_high", &F::across_high, since),
-        field("in_machine_state", &F::in_machine_state, since)};
+        field("in_machine_state", &F::in_machine_state, since),
+        // Since findings said SAME, near the floor and what would settle UNSURE.
+        field("same_as", &F::same_as, since), field("same_widest", &F::same_widest, since), field("same_ratio", &F::same_ratio, since),
+        field("same_low", &F::same_low, since), field("same_high", &F::same_high, since),
+        field("same_confidence", &F::same_confidence, since), field("differing", &F::differing, since),
+        field("near_floor", &F::near_floor, since), field("settle_visits", &F::settle_visits, since),
+        field("settle_s", &F::settle_s, since), field("settle_member", &F::settle_member, since), field("settle", &F::settle, since),
+        field("settle_command", &F::settle_command, since)};
 }
 
 }  // namespace litbench
