@@ -133,7 +133,7 @@ TEST(FiniteNumbers, ResultsFileRefusesOverflowAndUncheckedIntegers) {
         }
         return std::string("accepted ") + key;
     };
-    EXPECT_NE(tree_error("noise_history", {{1, 2, 3}}).find("noise_history[0] must be a pair [seconds, noise]"), std::string::npos);
+    EXPECT_NE(tree_error("noise_history", {{1, 2, 3}}).find("noise_history[0] must be a pair [a, b]"), std::string::npos);
     EXPECT_NE(tree_error("noise_history", {{1, "x"}}).find("noise_history[0] has the wrong type (string)"), std::string::npos);
     EXPECT_NE(tree_error("mean", std::nan("")).find("key 'mean' must be a finite number"), std::string::npos);
     EXPECT_NE(tree_error("aggregate_name", 7).find("key 'aggregate_name' has the wrong type (number)"), std::string::npos);

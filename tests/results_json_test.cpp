@@ -54,7 +54,10 @@ Finding every_finding_field() {
             .shown_group = "f@s/lights=4", .ratio = 0.95, .ratio_low = 0.9, .ratio_high = inf, .confidence = 0.975, .chosen_among = 2,
             .ratio_min = 0.94, .ratio_max = 0.96, .verdict = "FASTER", .floor = 0.02, .scored = true, .ref_p99_abs = 1e-3,
             .ref_max_abs = 2e-3, .stress = "robust", .stress_case = "grazing", .passed_over = "f/w: SLOWER", .across_runs = 3,
-            .across_ratio = 0.97, .across_low = 0.95, .across_high = 0.99, .in_machine_state = true};
+            .across_ratio = 0.97, .across_low = 0.95, .across_high = 0.99, .in_machine_state = true, .same_as = {"f/w"},
+            .same_widest = "f/w", .same_ratio = 1.01, .same_low = 0.99, .same_high = 1.02, .same_confidence = 0.95,
+            .differing = "f/x UNSURE", .near_floor = true, .settle_visits = 9, .settle_s = 12.5, .settle_member = "f/x",
+            .settle = "about 9 visits", .settle_command = "litbench run --visits 9"};
 }
 
 RunContext every_context_field() {

@@ -26,6 +26,7 @@ TEST(WhyColumn, ResultsCarryTheDifferenceFromTheBaselineAndTheReportShowsIt) {
         c.instruction_mix = litbench::ProgramMix{};
         if (c.id == other->id) c.instruction_mix->fragment.transcendental = 1;
     }
+    run.analysis = litbench::analyse_run(run);  // what a run, merge or chart computes once before writing
     litbench::write_results(folder, run);
     const auto j = nlohmann::json::parse(lt::read_text(folder / "results.json"));
     std::string why;

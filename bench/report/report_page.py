@@ -155,6 +155,12 @@ def finding_cells(f, cells):
     ratio = e(cells["ratio"]) if cells["ratio"] else "1 (baseline)"
     ratio += "".join(f"<br><small>{e(cells[k])}</small>" for k in ("ci_note", "across_note", "groups_note") if cells[k])
     verdict = f"<strong>{e(cells['verdict'])}</strong>" if cells["verdict"] else "–"
+    if cells["same"]:
+        verdict = f"<strong>{e(cells['same'])}</strong>"
+    verdict += "".join(f"<br><small>{e(cells[k])}</small>" for k in ("differing", "near_floor") if cells[k])
+    if cells["settle"]:
+        command = f"<br><code>{e(f['settle_command'])}</code>" if f["settle_command"] else ""
+        verdict += f"<details><summary>to settle</summary><small>{e(cells['settle'])}</small>{command}</details>"
     unscored = "not scored"
     return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
             (verdict, False), (e(cells["ref_p99"] or unscored), True), (e(cells["ref_max"] or unscored), True),

@@ -144,7 +144,9 @@ FINDING_KEYS = {"family": "string", "where": "string", "groups": "array", "again
 FINDING_OPTIONAL_KEYS = {"across_runs": ("integer", 0), "across_ratio": ("number", 1.0), "across_low": ("number", 1.0),
                          "across_high": ("number", 1.0), "in_machine_state": ("boolean", False),
                          # since the pick among m members was corrected for: the interval's confidence and m
-                         "confidence": ("number", 0.95), "chosen_among": ("integer", 1)}
+                         "confidence": ("number", 0.95), "chosen_among": ("integer", 1),
+                         # since findings said what would settle an UNSURE row: the command to paste
+                         "settle_command": ("string", "")}
 
 # What context.history holds (history/run_history.hpp writes it): this run's machine state, and the trends per family.
 MACHINE_STATE_KEYS = {"runs": "integer", "deviation": "number", "differs": "boolean", "line": "string"}
@@ -275,7 +277,8 @@ def read_run(path):
 ANALYSIS_KEYS = {"findings": "array", "findings_legend": "string", "self_test": "object", "self_test_line": "string",
                  "machine_state_line": "string", "machine_state_differs": "boolean", "warnings": "array", "clock_line": "string",
                  "cost_model_title": "string", "cost_model_legend": "string", "cost_rows": "array", "cost_model_notes": "array"}
-FINDING_CELL_KEYS = {k: "string" for k in ("ratio", "ci_note", "verdict", "across_note", "groups_note", "ref_p99", "ref_max", "stress")}
+FINDING_CELL_KEYS = {k: "string" for k in ("ratio", "ci_note", "verdict", "across_note", "groups_note", "same", "differing", "near_floor",
+                                           "settle", "ref_p99", "ref_max", "stress")}
 COST_ROW_KEYS = {k: "string" for k in ("variant", "scene", "terms", "held_out", "unexplained")}
 
 

@@ -206,10 +206,11 @@ std::vector<RunDifference> run_differences(const RunResults& before, const RunRe
         differ(key, text(a.*member), text(b.*member));
     for (const auto& [scene, hash] : a.scene_files)
         if (const auto other = b.scene_files.find(scene); other != b.scene_files.end()) differ("scene file " + scene, hash, other->second);
-    const nlohmann::json a_settings = judging_settings(a), b_settings = judging_settings(b);
+    nlohmann::json a_settings = judging_settings(a), b_settings = judging_settings(b);
+    a_settings.erase("size");  // compared above
     if (a.settings && b.settings)
         for (const auto& [key, value] : a_settings.items())
-            if (key != "size" && b_settings.contains(key)) differ("setting " + key, value, b_settings[key]);
+            if (b_settings.contains(key)) differ("setting " + key, value, b_settings[key]);
     return out;
 }
 

@@ -94,21 +94,17 @@ int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide
 }
 
 std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
-                          const nlohmann::json& context) {
+                          const RunContext& context) {
     std::string command = fmt::format("litbench run --filter {} --visits {} --force",
                                       shell_quoted(fmt::format("^{}@{}$", regex_alternatives(variants), regex_alternatives(places))), visits);
-    if (!context.is_object()) return command;  // a snapshot or a run built in memory has no context
-    if (context.contains("size") && context["size"].is_string()) command += " --size " + shell_quoted(context["size"].get<std::string>());
-    const nlohmann::json settings = context.value("settings", nlohmann::json::object());
-    if (!settings.is_object()) return command;
-    for (const auto& [key, option] : {std::pair{"max_noise", "--max-noise"}, {"timeout_s", "--timeout"}, {"min_samples", "--min-samples"},
-                                      {"sample_ms", "--sample-ms"}, {"cpu_min_time_s", "--cpu-min-time"}, {"seed", "--seed"}})
-        if (settings.contains(key) && settings[key].is_number()) command += fmt::format(" {} {}", option, settings[key].dump());
-    for (const auto& [key, option] : {std::pair{"axes", "--axis"}, {"sets", "--set"}})
-        if (settings.contains(key) && settings[key].is_array())
-            for (const auto& value : settings[key])
-                if (value.is_string()) command += fmt::format(" {} {}", option, shell_quoted(value.get<std::string>()));
-    if (settings.value("reference", true) == false) command += " --no-reference";
+    if (!context.size.empty()) command += " --size " + shell_quoted(context.size);
+    if (!context.settings) return command;  // a snapshot or a run built in memory has no settings
+    const RunSettingsRecord& s = *context.settings;
+    command += fmt::format(" --max-noise {} --timeout {} --min-samples {} --sample-ms {} --cpu-min-time {} --seed {}", s.max_noise, s.timeout_s,
+                           s.min_samples, s.sample_ms, s.cpu_min_time_s, s.seed);
+    for (const std::string& axis : s.axes) command += " --axis " + shell_quoted(axis);
+    for (const std::string& set : s.sets) command += " --set " + shell_quoted(set);
+    if (!s.reference) command += " --no-reference";
     return command;
 }
 

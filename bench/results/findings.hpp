@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "results/run_context.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include "measure/statistics.hpp"
@@ -103,6 +105,6 @@ int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide
 // variant@place) again at `visits` visits, with the settings of `context`
 // (a results.json context) that shape a measurement.
 std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
-                          const nlohmann::json& context);
+                          const RunContext& context);
 
 }  // namespace litbench

@@ -33,6 +33,13 @@ using nlohmann::json;
 // "results.json: benchmarks[3]: key 'ratio'": where a value is, for messages.
 inline std::string key_at(const std::string& where, const std::string& key) { return fmt::format("{}: key '{}'", where, key); }
 
+// "results.json: benchmarks[3]: noise_history[0]": an element of the value at `what`.
+inline std::string element_at(const std::string& what, std::size_t i) {
+    const std::size_t key = what.rfind(": key '");
+    if (key == std::string::npos || what.back() != '\'') return fmt::format("{}[{}]", what, i);
+    return fmt::format("{}: {}[{}]", what.substr(0, key), what.substr(key + 7, what.size() - key - 8), i);
+}
+
 template <class T>
 struct Coder;
 
@@ -99,7 +106,7 @@ struct Coder<std::vector<T>> {
     static std::vector<T> read(const json& v, const std::string& what) {
         if (!v.is_array()) throw InputError(fmt::format("{} has the wrong type ({}), expected an array", what, v.type_name()));
         std::vector<T> out;
-        for (std::size_t i = 0; i < v.size(); ++i) out.push_back(Coder<T>::read(v[i], fmt::format("{}[{}]", what, i)));
+        for (std::size_t i = 0; i < v.size(); ++i) out.push_back(Coder<T>::read(v[i], element_at(what, i)));
         return out;
     }
 };
@@ -123,7 +130,7 @@ template <class A, class B>
 struct Coder<std::pair<A, B>> {
     static json write(const std::pair<A, B>& v) { return json::array({Coder<A>::write(v.first), Coder<B>::write(v.second)}); }
     static std::pair<A, B> read(const json& v, const std::string& what) {
-        if (!v.is_array() || v.size() != 2) throw InputError(what + " must be a pair [a, b]");
+        if (!v.is_array() || v.size() != 2) throw InputError(what + " must be a pair [a, b]");  // noise_history's [seconds, noise]
         return {Coder<A>::read(v[0], what), Coder<B>::read(v[1], what)};
     }
 };

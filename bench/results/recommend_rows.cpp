@@ -99,7 +99,7 @@ Settling settling_of(const Member& m, const GroupAnswer& g, double floor) {
 
 // What would settle an UNSURE row: the visits at which its least settled
 // member would be decided, what they cost and the command that measures them.
-void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const nlohmann::json& context) {
+void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const RunContext& context) {
     if (run.front()->verdict != Verdict::unsure) return;
     std::optional<Settling> worst;
     std::vector<std::string> variants, places;
@@ -133,7 +133,7 @@ void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const 
     }
 }
 
-Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendInputs& in, const nlohmann::json& context) {
+Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendInputs& in, const RunContext& context) {
     const GroupAnswer* shown = run.front();
     for (const GroupAnswer* g : run)
         if (g->recommended && g->recommended->ratio.value > shown->recommended->ratio.value) shown = g;
@@ -178,7 +178,7 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
 }  // namespace
 
 std::vector<Finding> rows_of_answers(std::map<std::string, std::vector<GroupAnswer>>& by_family, const RecommendInputs& in,
-                                     const nlohmann::json& context) {
+                                     const RunContext& context) {
     std::vector<Finding> findings;
     for (auto& [family, answers] : by_family) {
         std::ranges::sort(answers, groups_in_order);

@@ -43,6 +43,6 @@ inline bool scored(const CaseResult& c) { return c.ref_psnr_db != 0; }  // --no-
 // Per family its groups' answers (sorted here into sweep order), one Finding
 // per stretch with the same recommended member, `against` and verdict.
 std::vector<Finding> rows_of_answers(std::map<std::string, std::vector<GroupAnswer>>& by_family, const RecommendInputs& in,
-                                     const nlohmann::json& context);
+                                     const RunContext& context);
 
 }  // namespace litbench

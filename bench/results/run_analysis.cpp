@@ -24,8 +24,8 @@ std::string self_test_line(const SelfTest& t) {
     if (t.pairs == 0)
         return "No A/A self-test in this run (run --aa measures byte-identical copies of baselines): its false-positive rate on "
                "this machine is unknown.";
-    return fmt::format("A/A self-test, measured on this machine: {} of {} identical pairs called different (95% CI of the ratio "
-                       "excludes 1), worst |ratio - 1| {:.1f}%; at 95% confidence about 1 in 20 would be by chance.",
+    return fmt::format("A/A self-test: {} of {} identical pairs called different on this machine (95% CI of the ratio excludes 1), "
+                       "worst |ratio - 1| {:.1f}%; at 95% confidence about 1 in 20 would be by chance.",
                        t.called_different, t.pairs, 100 * t.worst);
 }
 
@@ -150,7 +150,9 @@ RunAnalysis analyse_run(const RunResults& results) {
     a.self_test_line = self_test_line(a.self_test);
     add_machine_state(results, a);
     a.warnings = warnings(results);
-    if (const auto& t = results.context.timer; t && !t->reason.empty()) a.clock_line = fmt::format("clock: {} ({})", to_string(t->mode), t->reason);
+    // A run that reused every case measured nothing, so has no clock to report.
+    const bool measured = std::ranges::any_of(results.cases, [](const CaseResult& c) { return !c.reused; });
+    if (const auto& t = results.context.timer; t && !t->reason.empty() && measured) a.clock_line = fmt::format("clock: {} ({})", to_string(t->mode), t->reason);
     add_cost_model(results, a);
     return a;
 }
@@ -159,7 +161,8 @@ json sentences_json(const RunAnalysis& a) {
     json findings = json::array();
     for (const FindingCells& c : a.findings)
         findings.push_back({{"ratio", c.ratio}, {"ci_note", c.ci_note}, {"verdict", c.verdict}, {"across_note", c.across_note},
-                            {"groups_note", c.groups_note}, {"ref_p99", c.ref_p99}, {"ref_max", c.ref_max}, {"stress", c.stress}});
+                            {"groups_note", c.groups_note}, {"same", c.same}, {"differing", c.differing}, {"near_floor", c.near_floor},
+                            {"settle", c.settle}, {"ref_p99", c.ref_p99}, {"ref_max", c.ref_max}, {"stress", c.stress}});
     json rows = json::array();
     for (const CostRow& r : a.cost_rows)
         rows.push_back({{"variant", r.variant}, {"scene", r.scene}, {"terms", r.terms}, {"held_out", r.held_out}, {"unexplained", r.unexplained}});

@@ -59,7 +59,7 @@ std::string cost_model(const RunAnalysis& a) {
 
 // What follows the findings, one sentence a line, in the terminal and in summary.md alike.
 std::vector<std::string> analysis_lines(const RunResults& results, const RunAnalysis& a) {
-    std::vector<std::string> lines = {a.findings_legend};
+    std::vector<std::string> lines = {"legend: " + a.findings_legend};
     for (const std::string& w : a.warnings) lines.push_back("warning: " + w);
     if (!a.clock_line.empty()) lines.push_back(a.clock_line);
     if (!a.machine_state_line.empty()) lines.push_back((a.machine_state_differs ? "warning: " : "") + a.machine_state_line);
