@@ -41,8 +41,10 @@ h1 { font-size: 1.3em; margin: 0 0 0.3em; }
 h2 { margin: 0.6em 0 0.4em; }
 #findings { font-size: 0.8em; line-height: 1.2; }
 #findings td, #findings th { padding: 0.1em 0.4em; }
-#findings td.num { white-space: nowrap; }
-#findings td:nth-last-child(-n+2) { max-width: 24em; }
+#findings td { white-space: nowrap; }
+#findings details { display: inline-block; vertical-align: top; }
+#findings details[open] { white-space: normal; max-width: 30em; }
+#findings summary { cursor: pointer; }
 p.legend, p.self-test, p.warning { font-size: 0.85em; margin: 0.3em 0; }
 p.warning { color: #8a4b00; }
 .grid { display: flex; flex-wrap: wrap; }
@@ -147,24 +149,41 @@ FINDINGS_HEAD = ["family", "where", "recommended", "ratio [CI]", "vs", "verdict"
                  "why", "not recommended"]
 
 
-def finding_cells(f, cells):
-    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order: its text as litbench wrote it (`cells`,
-    results.json's analysis.findings), the same words `litbench run` prints."""
-    if not f["recommended"]:
-        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(e(f["passed_over"]), False)]
-    ratio = e(cells["ratio"]) if cells["ratio"] else "1 (baseline)"
-    ratio += "".join(f"<br><small>{e(cells[k])}</small>" for k in ("ci_note", "across_note", "groups_note") if cells[k])
-    verdict = f"<strong>{e(cells['verdict'])}</strong>" if cells["verdict"] else "–"
-    if cells["same"]:
-        verdict = f"<strong>{e(cells['same'])}</strong>"
-    verdict += "".join(f"<br><small>{e(cells[k])}</small>" for k in ("differing", "near_floor") if cells[k])
+def on_demand(shown, details):
+    """One line in the table; the rest a click away."""
+    return f"<details><summary>{shown}</summary>{details}</details>" if details else shown
+
+
+def short(text, length=36):
+    return text if len(text) <= length else text[:length - 1].rstrip() + "…"
+
+
+def verdict_cell(f, cells):
+    """The verdict on one line (SAME's claim, a near-floor mark, UNSURE's visits to settle it); the why behind it on demand."""
+    same_claim, _, same_rest = cells["same"].partition(": ")
+    shown = f"<strong>{e(same_claim or cells['verdict'] or '–')}</strong>"
+    if cells["near_floor"]:
+        shown += " <small>(near the floor)</small>"
     if cells["settle"]:
-        command = f"<br><code>{e(f['settle_command'])}</code>" if f["settle_command"] else ""
-        verdict += f"<details><summary>to settle</summary><small>{e(cells['settle'])}</small>{command}</details>"
+        shown += f" <small>to settle: {f['settle_visits']} visits</small>" if f["settle_visits"] else " <small>to settle: see why</small>"
+    details = [e(t) for t in (same_rest, cells["differing"], cells["near_floor"], cells["settle"]) if t]
+    if f["settle_command"]:
+        details.append(f"<code>{e(f['settle_command'])}</code>")
+    return on_demand(shown, "<br>".join(f"<small>{d}</small>" for d in details))
+
+
+def finding_cells(f, cells):
+    """One finding as (html, is_number) cells, in FINDINGS_HEAD's order, one line each: its text as litbench wrote it
+    (`cells`, results.json's analysis.findings), the same words `litbench run` prints; notes and long text on demand."""
+    if not f["recommended"]:
+        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(on_demand(e(short(f["passed_over"])), e(f["passed_over"])), False)]
+    notes = "<br>".join(f"<small>{e(cells[k])}</small>" for k in ("ci_note", "across_note", "groups_note") if cells[k])
+    ratio = on_demand(e(cells["ratio"]) if cells["ratio"] else "1 (baseline)", notes)
     unscored = "not scored"
+    long_text = [on_demand(e(short(t)), e(t)) if len(t) > 36 else (e(t) or "–") for t in (f["why"], f["passed_over"])]
     return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
-            (verdict, False), (e(cells["ref_p99"] or unscored), True), (e(cells["ref_max"] or unscored), True),
-            (e(cells["stress"] or "not run"), False), (e(f["why"]), False), (e(f["passed_over"]) or "–", False)]
+            (verdict_cell(f, cells), False), (e(cells["ref_p99"] or unscored), True), (e(cells["ref_max"] or unscored), True),
+            (e(cells["stress"] or "not run"), False), (long_text[0], False), (long_text[1], False)]
 
 
 def findings_table(run):

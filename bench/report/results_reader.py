@@ -146,7 +146,7 @@ FINDING_OPTIONAL_KEYS = {"across_runs": ("integer", 0), "across_ratio": ("number
                          # since the pick among m members was corrected for: the interval's confidence and m
                          "confidence": ("number", 0.95), "chosen_among": ("integer", 1),
                          # since findings said what would settle an UNSURE row: the command to paste
-                         "settle_command": ("string", "")}
+                         "settle_command": ("string", ""), "settle_visits": ("integer", 0)}
 
 # What context.history holds (history/run_history.hpp writes it): this run's machine state, and the trends per family.
 MACHINE_STATE_KEYS = {"runs": "integer", "deviation": "number", "differs": "boolean", "line": "string"}
