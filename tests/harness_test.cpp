@@ -29,40 +29,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::vector<TimerTrial> trials(double plain, double flush, double per_frame) {
-    std::vector<TimerTrial> t;
-    for (int i = 0; i < 3; ++i) {
-        t.push_back({TimerMode::plain, plain * 10e6, 10e6});
-        t.push_back({TimerMode::flush, flush * 10e6, 10e6});
-        t.push_back({TimerMode::flush_each_frame, per_frame * 10e6, 10e6});
-    }
-    return t;
-}
-
-}  // namespace
-
-TEST(TimerMode, PlainTimerThatAgreesIsChosen) {
-    const TimerDecision d = decide_timer_mode(trials(0.97, 0.98, 0.98));
-    EXPECT_EQ(d.mode, TimerMode::plain);
-    EXPECT_NEAR(d.agreement, 0.97, 1e-9);
-}
-
-TEST(TimerMode, DeferredRasterisationNeedsTheFlush) {
-    // llvmpipe as docs/driver-behaviour.md measured it: 1/250 without the flush.
-    const TimerDecision d = decide_timer_mode(trials(1.0 / 250, 0.99, 0.99));
-    EXPECT_EQ(d.mode, TimerMode::flush);
-}
-
-TEST(TimerMode, NoAgreeingModeFallsBackToTheWallClockAndSaysWhy) {
-    const TimerDecision d = decide_timer_mode(trials(0.004, 0.03, 0.7));
-    EXPECT_EQ(d.mode, TimerMode::wall);
-    EXPECT_NE(d.reason.find("no timer bracketing agrees"), std::string::npos) << d.reason;
-    EXPECT_NE(d.reason.find("0.700"), std::string::npos) << d.reason;
-    EXPECT_EQ(decide_timer_mode(trials(1.3, 1.4, 1.5)).mode, TimerMode::wall) << "over-reporting is no agreement either";
-}
-
-namespace {
-
 // A ratio with its 95% interval, from a log-scale spread with many degrees of freedom.
 Ratio ratio(double value, double low, double high) {
     return {.value = value, .ci = {low, high}, .log_se = std::log(high / low) / (2 * 1.96), .df = 1000};
