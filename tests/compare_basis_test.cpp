@@ -1,6 +1,8 @@
-// compare's choice of basis and its verdicts on it, from synthetic results:
-// what two runs would hold, with the truth known.
+// compare (results/compare_runs.hpp): the verdict on one ratio, then the
+// choice of basis and its verdicts on it, from synthetic results: what two
+// runs would hold, with the truth known.
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <fmt/core.h>
@@ -46,6 +48,36 @@ const BenchmarkComparison& find(const RunComparison& cmp, const std::string& id)
 }
 
 }  // namespace
+
+namespace {
+
+// A ratio with its 95% interval, from a log-scale spread with many degrees of freedom.
+Ratio ratio(double value, double low, double high) {
+    return {.value = value, .ci = {low, high}, .log_se = std::log(high / low) / (2 * 1.96), .df = 1000};
+}
+
+}  // namespace
+
+TEST(CompareRuns, VerdictsNeedSignificanceAndAnEffect) {
+    const CompareSettings s;
+    EXPECT_EQ(judge(ratio(1.10, 1.07, 1.13), s), Verdict::slower);
+    EXPECT_EQ(judge(ratio(0.90, 0.87, 0.93), s), Verdict::faster);
+    EXPECT_EQ(judge(ratio(1.01, 1.005, 1.015), s), Verdict::same) << "significant but under the 2% floor";
+    EXPECT_EQ(judge(ratio(1.00, 0.98, 1.02), s), Verdict::same);
+    EXPECT_EQ(judge(ratio(1.10, 0.95, 1.30), s), Verdict::unsure);
+    EXPECT_EQ(judge(ratio(1.05, 1.03, 1.08), s), Verdict::slower) << "the interval decides, not the rank test";
+}
+
+// SAME is equivalence within the floor (the 90% interval inside +-2%), not
+// "the estimate within the floor and the 95% interval within twice it".
+TEST(CompareRuns, SameIsEquivalenceWithinTheFloor) {
+    const CompareSettings s;
+    EXPECT_EQ(judge(ratio(1.00, 0.965, 1.035), s), Verdict::unsure) << "its 90% interval reaches 2.9% past 1";
+    EXPECT_EQ(judge(ratio(1.015, 1.00, 1.03), s), Verdict::unsure) << "its 90% interval reaches 1.028";
+    EXPECT_EQ(judge(ratio(1.005, 0.99, 1.02), s), Verdict::same);
+    EXPECT_EQ(judge({.value = 1.0, .ci = {0.999, 1.001}}, s), Verdict::unsure) << "no spread known: no equivalence claimed";
+    EXPECT_TRUE(equivalent(ratio(1.00, 0.965, 1.035), 0.04));
+}
 
 // The machine ran 30% slower in the second run: no verdict may say so.
 TEST(CompareBasis, AMachineThatMovedIsNotACodeChange) {
