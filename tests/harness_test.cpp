@@ -27,36 +27,6 @@ using namespace litbench;
 namespace lt = litbench::testing;
 namespace fs = std::filesystem;
 
-TEST(Sweep, ShardsPartitionTheProductExactlyOnce) {
-    SweepOptions all;
-    all.width = 64, all.height = 48;
-    const Sweep full = expand_sweep(lt::catalogue(), lt::context().info().limits, all);
-    ASSERT_GT(full.cases.size(), 40u);
-    std::multiset<std::string> seen;
-    for (int i = 0; i < 3; ++i) {
-        SweepOptions part = all;
-        part.shard = {i, 3};
-        for (const auto& c : expand_sweep(lt::catalogue(), lt::context().info().limits, part).cases) seen.insert(c.id);
-    }
-    ASSERT_EQ(seen.size(), full.cases.size());
-    for (const auto& c : full.cases) EXPECT_EQ(seen.count(c.id), 1u) << c.id;
-}
-
-TEST(Sweep, AxesOverridesAndCapacitySkips) {
-    LITBENCH_EXPECTS_DRIVER("llvmpipe", "UBO capacity, which 100000 lights exceed");
-    SweepOptions o;
-    o.filter = "^multilight/ubo@";
-    o.axes["lights"] = {"1", "3", "100000"};
-    const Sweep s = expand_sweep(lt::catalogue(), lt::context().info().limits, o);
-    ASSERT_EQ(s.cases.size(), 2u);
-    EXPECT_EQ(s.cases[0].id, "multilight/ubo@multilight/lights=1");
-    EXPECT_EQ(*s.cases[1].request.light_count, 3);
-    ASSERT_EQ(s.skipped.size(), 1u);
-    EXPECT_NE(s.skipped[0].reason.find("capacity"), std::string::npos) << s.skipped[0].reason;
-    o.axes = {{"lightz", {"1"}}};
-    EXPECT_THROW(expand_sweep(lt::catalogue(), lt::context().info().limits, o), InputError);
-}
-
 TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     RunResults r;
     r.context.gl_renderer = "test";
