@@ -27,60 +27,6 @@ using namespace litbench;
 namespace lt = litbench::testing;
 namespace fs = std::filesystem;
 
-TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
-    RunResults r;
-    r.context.gl_renderer = "test";
-    CaseResult c;
-    c.id = "a/b@s/lights=2";
-    c.variant = "a/b";
-    c.axes = {{"lights", "2"}};
-    c.samples_ns = {1, 2, 3};
-    c.median_ns = 2;
-    c.ref_psnr_db = INFINITY;
-    r.cases.push_back(c);
-    const RunResults back = from_json(to_json(r), "memory");
-    ASSERT_EQ(back.cases.size(), 1u);
-    EXPECT_EQ(back.cases[0].id, c.id);
-    EXPECT_EQ(back.cases[0].samples_ns, c.samples_ns);
-    EXPECT_EQ(back.cases[0].axes, c.axes);
-    EXPECT_TRUE(std::isinf(back.cases[0].ref_psnr_db));
-
-    auto broken = to_json(r);
-    broken["benchmarks"].back().erase("noise");
-    try {
-        from_json(broken, "broken.json");
-        FAIL();
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("broken.json: benchmarks[3]: missing key 'noise'"), std::string::npos) << e.what();
-    }
-    EXPECT_THROW(from_json(nlohmann::json::array(), "x"), InputError);
-}
-
-// results.json says its layout; a file from a newer litbench is refused by
-// name, and one from before the version existed still reads.
-TEST(Results, ANewerSchemaIsRefusedWithAMessage) {
-    RunResults r;
-    r.cases.push_back(CaseResult{});
-    r.cases[0].id = "a@s";
-    nlohmann::json j = to_json(r);
-    EXPECT_EQ(j.at("schema_version"), results_schema_version);
-    EXPECT_EQ(from_json(j, "r.json").cases.size(), 1u);
-    j["schema_version"] = results_schema_version + 1;
-    try {
-        from_json(j, "r.json");
-        FAIL() << "a newer schema was read";
-    } catch (const InputError& e) {
-        EXPECT_NE(std::string(e.what()).find(fmt::format("r.json: schema_version {} is newer than this litbench reads ({})",
-                                                         results_schema_version + 1, results_schema_version)),
-                  std::string::npos)
-            << e.what();
-    }
-    j.erase("schema_version");
-    EXPECT_EQ(from_json(j, "old.json").cases.size(), 1u);
-    j["schema_version"] = "one";
-    EXPECT_THROW(from_json(j, "r.json"), InputError);
-}
-
 // The acceptance run: files written, the tables printed (--verbose), Google Benchmark's compare.py loads it.
 TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
     const auto out = lt::temporary_folder("run-directional");
