@@ -1,31 +1,15 @@
-#include <cmath>
-#include <algorithm>
-#include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
+// The result cache (results/result_cache.hpp): what its key holds, and a
+// second identical run reusing what the first measured unless --force.
+#include <string>
 
-#include <chrono>
-#include <map>
-#include <set>
-#include <thread>
-
-#include <fmt/core.h>
 #include <gtest/gtest.h>
 
-#include "compare/image_diff.hpp"
-#include "core/error.hpp"
-#include "core/file_stem.hpp"
-#include "image/image.hpp"
-#include "measure/timer_mode.hpp"
-#include "results/compare_runs.hpp"
 #include "results/result_cache.hpp"
 #include "results/run_results.hpp"
-#include "sweep/sweep.hpp"
 #include "test_support.hpp"
 
 using namespace litbench;
 namespace lt = litbench::testing;
-namespace fs = std::filesystem;
 
 TEST(ResultCache, KeysChangeWithSourceDriverSettingsAndLitbench) {
     const CacheKeyInputs base{"vertex", "fragment", "scene", "a@s/lights=2", 800, 600, "llvmpipe|4.5 Mesa 22.3.6", "0.01|10|5", "0.1.0|abc123"};
@@ -48,6 +32,8 @@ TEST(ResultCache, KeysChangeWithSourceDriverSettingsAndLitbench) {
     EXPECT_NE(cache_key(changed), key) << "another build of the measuring code";
 }
 
+// What was reused is read from results.json; the console's "N of N reused"
+// is run_end_test.cpp's.
 TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {
     const auto folder = lt::temporary_folder("cache");
     const std::string args = "run --filter '^spot/(cos|acos)@' --size 64x48 --cpu-min-time 0.01 --no-chart --cache " +
@@ -62,7 +48,6 @@ TEST(ResultCache, SecondIdenticalRunReusesAndForceMeasuresAgain) {
         EXPECT_EQ(again.cases[i].measured_at, first.cases[i].measured_at) << "a reused number keeps when it was measured";
         EXPECT_EQ(again.cases[i].samples_ns, first.cases[i].samples_ns);
     }
-    EXPECT_NE(second.output.find("2 of 2 reused"), std::string::npos) << second.output;
     ASSERT_EQ(lt::run_litbench(args + (folder / "forced").string() + " --force").exit_code, 0);
     for (const auto& c : read_results(folder / "forced").cases) EXPECT_FALSE(c.reused) << c.id;
 }
