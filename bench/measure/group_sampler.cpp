@@ -193,9 +193,10 @@ void GroupSampler::calibrate(const std::vector<const CaseRenderer*>& renderers) 
         const std::vector<double> warm = warm_up(*renderers[i], settings_);
         out.warmup_s += seconds_since(start);
         out.warmup_batches += static_cast<int>(warm.size());
-        if (i < compared_) fastest.push_back(*std::ranges::min_element(warm));
+        if (i < compared_ && !warm.empty()) fastest.push_back(*std::ranges::min_element(warm));
     }
-    const int frames = frames_per_batch(settings_.sample_target_s * 1e9, median(fastest));
+    // Caps of zero (a library caller's; the CLI refuses them) warm nothing: one frame a batch.
+    const int frames = fastest.empty() ? 1 : frames_per_batch(settings_.sample_target_s * 1e9, median(fastest));
     for (MemberSamples& m : samples_.members) m.frames_per_sample = frames;
 }
 

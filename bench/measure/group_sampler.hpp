@@ -122,9 +122,11 @@ private:
 };
 
 // Warm-up until first-use effects are gone: single frames, fenced by
-// glFinish, until the last two are within 15% of the fastest seen (at least
-// three frames, two for frames over 100 ms; or the caps are hit). Returns the
-// wall times, ns.
+// glFinish, until the last two are each within 15% of the fastest seen (at
+// least two frames of any length: the caller drew the first, with its
+// compile), or a cap is hit: warmup_max_batches frames, or warmup_max_s but
+// at most a quarter of the visit's timeout, checked before each frame.
+// Returns the wall times, ns (tests/warm_up_test.cpp).
 std::vector<double> warm_up(const CaseRenderer& renderer, const SamplingSettings& settings);
 bool warmed_up(const std::vector<double>& frame_ns);
 
