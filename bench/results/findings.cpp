@@ -55,6 +55,9 @@ FindingCells finding_cells(const Finding& f) {
     if (f.groups.size() > 1 && f.ratio_min != f.ratio_max)
         c.groups_note = fmt::format("{:.3g} to {:.3g} over {} groups", f.ratio_min, f.ratio_max, f.groups.size());
     if (f.recommended == f.against && !f.same_as.empty()) c.same = same_text(f);
+    // Where `against` is the answer and nothing is SAME, the family's answer is still its verdict (UNSURE).
+    if (f.recommended == f.against && c.same.empty() && !f.verdict.empty() && f.verdict != "-")
+        c.verdict = fmt::format("{} (floor {:.3g}%)", f.verdict, 100 * f.floor);
     c.differing = f.differing;
     if (f.near_floor) c.near_floor = fmt::format("near the {:.3g}% floor: a rerun may change it", 100 * f.floor);
     c.settle = f.settle;
@@ -70,6 +73,7 @@ std::string finding_line(const Finding& f) {
     line += f.recommended;
     if (!c.ratio.empty())
         line += fmt::format(" {}{} vs {} {}", c.ratio, c.ci_note.empty() ? "" : " (" + c.ci_note + ")", f.against, c.verdict);
+    if (c.ratio.empty() && !c.verdict.empty()) line += " " + c.verdict;
     if (!c.same.empty()) line += " " + c.same;
     if (!c.differing.empty()) line += " (" + c.differing + ")";
     if (!c.near_floor.empty()) line += " (" + c.near_floor + ")";
