@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <sstream>
 
 #include <OpenImageIO/imageio.h>
@@ -93,6 +94,9 @@ TEST(Report, ChartsOfEveryKindAsPngAndSvgAndTheReportShowsThem) {
 namespace {
 
 // Headless Chromium on `page` in a 1400x900 window: `flag` is --dump-dom (with `to` the file it prints into) or --screenshot=FILE.
+// What the report's script says of the findings table's box (report_page.py's IMAGE_CHECK).
+const std::regex layout_check(R"(findings table from (\d+) to (\d+) px, right edge at (\d+) px, of a (\d+)x(\d+) window; (\d+) families)");
+
 lt::CommandResult chromium(const fs::path& page, const std::string& flag, const fs::path& to = {}) {
     const fs::path profile = page.parent_path().parent_path() / "chromium-profile";
     return lt::run_shell(
@@ -139,13 +143,13 @@ TEST(Report, TheFindingsTableIsTheFirstScreenOneRowPerFamily) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::smatch m;
     const std::string page = read_text(dom);
-    ASSERT_TRUE(std::regex_search(page, m, std::regex(R"(findings table from (\d+) to (\d+) px of a (\d+)x(\d+) window; (\d+) families)")))
-        << page.substr(0, 3000);
-    EXPECT_EQ(m[3], "1400");
-    // The fold is the 900 px the screenshot below shows (headless Chromium's own window height is less, m[4]).
-    EXPECT_LT(std::stoi(m[2]), 900) << "the findings table's bottom is above the fold; window height " << m[4];
+    ASSERT_TRUE(std::regex_search(page, m, layout_check)) << page.substr(0, 3000);
+    EXPECT_EQ(m[4], "1400");
+    // The fold is the 900 px the screenshot below shows (headless Chromium's own window height is less, m[5]).
+    EXPECT_LT(std::stoi(m[2]), 900) << "the findings table's bottom is above the fold; window height " << m[5];
+    EXPECT_LE(std::stoi(m[3]), 1400) << "and its right edge inside the window";
     // small-run measured four families: interpolation, multilight, point and spot.
-    EXPECT_EQ(std::stoi(m[5]), 4);
+    EXPECT_EQ(std::stoi(m[6]), 4);
     for (const char* family : {"interpolation", "multilight", "point", "spot"})
         EXPECT_NE(page.find(std::string("<th class=\"family\">") + family + "</th>"), std::string::npos) << family;
     // And the screenshot a reader would see: 1400x900, as the window was.
@@ -155,6 +159,32 @@ TEST(Report, TheFindingsTableIsTheFirstScreenOneRowPerFamily) {
     ASSERT_TRUE(input) << png;
     EXPECT_EQ(input->spec().width, 1400);
     EXPECT_EQ(input->spec().height, 900);
+}
+
+// The same on a run the size of the main job (tests/data/main-job-run: the
+// main job's results.json, its samples left out): 15 rows of 11 families,
+// each one line but where its place wraps, the notes a click away.
+TEST(Report, AMainJobSizedFindingsTableFitsTheFirstScreen) {
+    LITBENCH_NEEDS_CHROMIUM();
+    const fs::path folder = lt::temporary_folder("main-job-screen") / "run";
+    fs::create_directories(folder);
+    fs::copy(fs::path(LITBENCH_TEST_DATA) / "main-job-run" / "results.json", folder / "results.json");
+    // Its findings and analysis as the main job wrote them: drawn, not computed again.
+    const lt::CommandResult drawn = lt::run_shell("/usr/bin/python3 " + (fs::path(LITBENCH_DATA_DIR) / "bench/report/charts.py").string() + " " +
+                                                  folder.string());
+    ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
+    const nlohmann::json results = nlohmann::json::parse(read_text(folder / "results.json"));
+    std::set<std::string> families;
+    for (const auto& f : results["findings"]) families.insert(f["family"].get<std::string>());
+    ASSERT_GE(results["findings"].size(), 15u) << "a main job's findings";
+    const fs::path dom = folder.parent_path() / "dom.html";
+    ASSERT_EQ(chromium(folder / "report.html", "--dump-dom", dom).exit_code, 0);
+    std::smatch m;
+    const std::string page = read_text(dom);
+    ASSERT_TRUE(std::regex_search(page, m, layout_check)) << page.substr(0, 3000);
+    EXPECT_LT(std::stoi(m[2]), 900) << "the whole findings table above the fold";
+    EXPECT_LE(std::stoi(m[3]), 1400) << "and inside the window's width";
+    EXPECT_EQ(std::stoul(m[6]), families.size());
 }
 
 TEST(Report, EveryNumberInTheReportIsFormatted) {

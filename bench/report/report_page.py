@@ -42,6 +42,7 @@ h2 { margin: 0.6em 0 0.4em; }
 #findings { font-size: 0.8em; line-height: 1.2; }
 #findings td, #findings th { padding: 0.1em 0.4em; }
 #findings td { white-space: nowrap; }
+#findings td.where { white-space: normal; min-width: 9em; max-width: 15em; }
 #findings details { display: inline-block; vertical-align: top; }
 #findings details[open] { white-space: normal; max-width: 30em; }
 #findings summary { cursor: pointer; }
@@ -59,7 +60,8 @@ window.addEventListener("load", function () {
   if (findings) {
     var box = findings.getBoundingClientRect();
     document.getElementById("layout-check").textContent = "findings table from " + Math.round(box.top + window.scrollY) +
-      " to " + Math.round(box.bottom + window.scrollY) + " px of a " + window.innerWidth + "x" + window.innerHeight +
+      " to " + Math.round(box.bottom + window.scrollY) + " px, right edge at " + Math.round(box.right) + " px, of a " +
+      window.innerWidth + "x" + window.innerHeight +
       " window; " + findings.querySelectorAll("th.family").length + " families";
   }
   var images = Array.prototype.slice.call(document.images);
@@ -145,8 +147,7 @@ def percent(c):
     return 100 * c.noise  # the relative half-width of the median's CI, as litbench computed it
 
 
-FINDINGS_HEAD = ["family", "where", "recommended", "ratio [CI]", "vs", "verdict", "ref p99", "ref max", "stress",
-                 "why", "not recommended"]
+FINDINGS_HEAD = ["family", "where", "recommended", "ratio [CI] vs", "verdict", "ref p99 / max", "stress", "why"]
 
 
 def on_demand(shown, details):
@@ -154,7 +155,7 @@ def on_demand(shown, details):
     return f"<details><summary>{shown}</summary>{details}</details>" if details else shown
 
 
-def short(text, length=36):
+def short(text, length=28):
     return text if len(text) <= length else text[:length - 1].rstrip() + "…"
 
 
@@ -165,25 +166,33 @@ def verdict_cell(f, cells):
     if cells["near_floor"]:
         shown += " <small>(near the floor)</small>"
     if cells["settle"]:
-        shown += f" <small>to settle: {f['settle_visits']} visits</small>" if f["settle_visits"] else " <small>to settle: see why</small>"
+        shown += f" <small>to settle: {f['settle_visits']} visits</small>" if f["settle_visits"] else " <small>not by visits</small>"
     details = [e(t) for t in (same_rest, cells["differing"], cells["near_floor"], cells["settle"]) if t]
     if f["settle_command"]:
         details.append(f"<code>{e(f['settle_command'])}</code>")
     return on_demand(shown, "<br>".join(f"<small>{d}</small>" for d in details))
 
 
+def member(family, variant):
+    """A variant id without its family's prefix, which the row's family cell already says."""
+    return variant[len(family) + 1:] if variant.startswith(family + "/") else variant
+
+
 def finding_cells(f, cells):
     """One finding as (html, is_number) cells, in FINDINGS_HEAD's order, one line each: its text as litbench wrote it
     (`cells`, results.json's analysis.findings), the same words `litbench run` prints; notes and long text on demand."""
+    why = "<br>".join(e(t) for t in (f["why"], f["passed_over"]) if t)
+    why_cell = on_demand(e(short(f["why"] or f["passed_over"])), why) if why else "–"
     if not f["recommended"]:
-        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 7 + [(on_demand(e(short(f["passed_over"])), e(f["passed_over"])), False)]
+        return [(e(f["where"]), False), ("none", False)] + [("–", False)] * 5 + [(why_cell, False)]
     notes = "<br>".join(f"<small>{e(cells[k])}</small>" for k in ("ci_note", "across_note", "groups_note") if cells[k])
-    ratio = on_demand(e(cells["ratio"]) if cells["ratio"] else "1 (baseline)", notes)
-    unscored = "not scored"
-    long_text = [on_demand(e(short(t)), e(t)) if len(t) > 36 else (e(t) or "–") for t in (f["why"], f["passed_over"])]
-    return [(e(f["where"]), False), (f"<strong>{e(f['recommended'])}</strong>", False), (ratio, True), (e(f["against"]), False),
-            (verdict_cell(f, cells), False), (e(cells["ref_p99"] or unscored), True), (e(cells["ref_max"] or unscored), True),
-            (e(cells["stress"] or "not run"), False), (long_text[0], False), (long_text[1], False)]
+    shown = f"{e(cells['ratio'])} <small>vs {e(member(f['family'], f['against']))}</small>" if cells["ratio"] else "1 (baseline)"
+    ratio = on_demand(shown, notes)
+    errors = f"{e(cells['ref_p99'])} / {e(cells['ref_max'])}" if cells["ref_p99"] else "not scored"
+    stress_verdict, _, _ = cells["stress"].partition(" (")
+    stress = on_demand(e(stress_verdict), e(cells["stress"])) if cells["stress"] != stress_verdict else e(cells["stress"] or "not run")
+    return [(e(f["where"]), False), (f"<strong>{e(member(f['family'], f['recommended']))}</strong>", False), (ratio, True),
+            (verdict_cell(f, cells), False), (errors, True), (stress, False), (why_cell, False)]
 
 
 def findings_table(run):
@@ -198,7 +207,8 @@ def findings_table(run):
         # One row per family: a family whose answer changes along an axis spans several lines of that row.
         span = f' rowspan="{len(findings)}"' if len(findings) > 1 else ""
         for i, (f, cells) in enumerate(findings):
-            row = "".join(f'<td class="num">{t}</td>' if n else f"<td>{t}</td>" for t, n in finding_cells(f, cells))
+            kinds = ["where"] + [""] * (len(FINDINGS_HEAD) - 1)  # the place may wrap; every other cell is one line
+            row = "".join(f'<td class="{"num" if n else k}">{t}</td>' for (t, n), k in zip(finding_cells(f, cells), kinds))
             head = f'<th class="family"{span}>{e(family)}</th>' if i == 0 else ""
             rows.append(f"<tr>{head}{row}</tr>")
     head = "".join(f"<th>{e(h)}</th>" for h in FINDINGS_HEAD)
