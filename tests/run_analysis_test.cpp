@@ -19,13 +19,6 @@ using namespace litbench;
 
 namespace {
 
-std::string read_text(const fs::path& file) {
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 // As Python's html.escape writes it.
 std::string escaped(const std::string& text) {
     std::string out;
@@ -53,7 +46,7 @@ Charted charted_small_run() {
     fs::copy(fs::path(LITBENCH_TEST_DATA) / "small-run", folder, fs::copy_options::recursive);
     const lt::CommandResult r = lt::run_litbench("chart " + folder.string());
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    Charted c{.folder = folder, .results = read_results(folder), .summary = read_text(folder / "summary.md"), .report = read_text(folder / "report.html")};
+    Charted c{.folder = folder, .results = read_results(folder), .summary = lt::read_text(folder / "summary.md"), .report = lt::read_text(folder / "report.html")};
     c.results.analysis = analyse_run(c.results);
     return c;
 }
@@ -93,7 +86,7 @@ TEST(RunAnalysis, TheTerminalTheSummaryAndTheReportSayTheSameThings) {
 // written once, from the same numbers.
 TEST(RunAnalysis, TheWrittenAnalysisIsTheAnalysisOfTheFilesCases) {
     const Charted c = charted_small_run();
-    const nlohmann::json written = nlohmann::json::parse(read_text(c.folder / "results.json")).at("analysis");
+    const nlohmann::json written = nlohmann::json::parse(lt::read_text(c.folder / "results.json")).at("analysis");
     EXPECT_EQ(written, sentences_json(*c.results.analysis));
     EXPECT_EQ(written.at("findings").size(), c.results.findings.size());
 }

@@ -4,6 +4,7 @@
 
 #include <fmt/core.h>
 
+#include "results/json_fields.hpp"
 #include "results/readable.hpp"
 #include "results/run_results.hpp"
 
@@ -157,27 +158,36 @@ RunAnalysis analyse_run(const RunResults& results) {
     return a;
 }
 
+using json_fields::field;
+using json_fields::Fields;
+
+Fields<FindingCells> fields_of(std::type_identity<FindingCells>) {
+    using C = FindingCells;
+    return {field("ratio", &C::ratio),           field("ci_note", &C::ci_note),       field("verdict", &C::verdict),
+            field("across_note", &C::across_note), field("groups_note", &C::groups_note), field("same", &C::same),
+            field("differing", &C::differing),   field("near_floor", &C::near_floor), field("settle", &C::settle),
+            field("ref_p99", &C::ref_p99),       field("ref_max", &C::ref_max),       field("stress", &C::stress)};
+}
+
+Fields<CostRow> fields_of(std::type_identity<CostRow>) {
+    return {field("variant", &CostRow::variant), field("scene", &CostRow::scene), field("terms", &CostRow::terms),
+            field("held_out", &CostRow::held_out), field("unexplained", &CostRow::unexplained)};
+}
+
+Fields<SelfTest> fields_of(std::type_identity<SelfTest>) {
+    return {field("pairs", &SelfTest::pairs), field("called_different", &SelfTest::called_different), field("worst", &SelfTest::worst)};
+}
+
 json sentences_json(const RunAnalysis& a) {
-    json findings = json::array();
-    for (const FindingCells& c : a.findings)
-        findings.push_back({{"ratio", c.ratio}, {"ci_note", c.ci_note}, {"verdict", c.verdict}, {"across_note", c.across_note},
-                            {"groups_note", c.groups_note}, {"same", c.same}, {"differing", c.differing}, {"near_floor", c.near_floor},
-                            {"settle", c.settle}, {"ref_p99", c.ref_p99}, {"ref_max", c.ref_max}, {"stress", c.stress}});
-    json rows = json::array();
-    for (const CostRow& r : a.cost_rows)
-        rows.push_back({{"variant", r.variant}, {"scene", r.scene}, {"terms", r.terms}, {"held_out", r.held_out}, {"unexplained", r.unexplained}});
-    return {{"findings", findings},
-            {"findings_legend", a.findings_legend},
-            {"self_test", {{"pairs", a.self_test.pairs}, {"called_different", a.self_test.called_different}, {"worst", a.self_test.worst}}},
-            {"self_test_line", a.self_test_line},
-            {"machine_state_line", a.machine_state_line},
-            {"machine_state_differs", a.machine_state_differs},
-            {"warnings", a.warnings},
-            {"clock_line", a.clock_line},
-            {"cost_model_title", a.cost_model_title},
-            {"cost_model_legend", a.cost_model_legend},
-            {"cost_rows", rows},
-            {"cost_model_notes", a.cost_model_notes}};
+    using A = RunAnalysis;
+    static const Fields<A> sentences = {
+        field("findings", &A::findings),         field("findings_legend", &A::findings_legend),
+        field("self_test", &A::self_test),       field("self_test_line", &A::self_test_line),
+        field("machine_state_line", &A::machine_state_line), field("machine_state_differs", &A::machine_state_differs),
+        field("warnings", &A::warnings),         field("clock_line", &A::clock_line),
+        field("cost_model_title", &A::cost_model_title), field("cost_model_legend", &A::cost_model_legend),
+        field("cost_rows", &A::cost_rows),       field("cost_model_notes", &A::cost_model_notes)};
+    return json_fields::write_fields(a, sentences);
 }
 
 }  // namespace litbench
