@@ -43,7 +43,8 @@ TEST(CaseResultOf, RatiosAndTimesPerSceneDrawComeFromTheSamplesAlone) {
     EXPECT_LT(member.ratio_low, 0.8 * 1.002);
     EXPECT_GT(member.ratio_high, 0.8 * 0.998);
     EXPECT_EQ(member.ratio_df, 2) << "three visits, two degrees of freedom";
-    EXPECT_NEAR(member.anchor_ratio, (6.4e6 / 4) / 4e6, 0.01) << "the anchor's own draws per frame";
+    ASSERT_TRUE(member.anchor);
+    EXPECT_NEAR(member.anchor->ratio, (6.4e6 / 4) / 4e6, 0.01) << "the anchor's own draws per frame";
     EXPECT_EQ(member.samples_ns.size(), 60u);
     EXPECT_EQ(member.stop_reason, StopReason::converged);
     EXPECT_FALSE(member.noisy);

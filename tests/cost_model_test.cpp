@@ -82,8 +82,8 @@ TEST(CostModel, TheAnchorCancelsTheDriftBetweenTheGroupsOfALightSweep) {
     for (int r = 0; r < runs; ++r) {
         std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
         for (CaseResult& c : cases) {
-            c.anchor_ratio = c.median_ns / anchor_ns;
-            c.anchor_low = c.anchor_ratio * 0.98, c.anchor_high = c.anchor_ratio * 1.02;
+            const double ratio = c.median_ns / anchor_ns;
+            c.anchor = AnchorRatio{.ratio = ratio, .low = ratio * 0.98, .high = ratio * 1.02};
             const double d = drift(random);
             c.median_ns *= d, c.ci_low_ns *= d, c.ci_high_ns *= d;
         }
@@ -101,9 +101,9 @@ TEST(CostModel, TheAnchorCancelsTheDriftBetweenTheGroupsOfALightSweep) {
     EXPECT_LT(time_within_10, anchor_within_10 - runs / 4) << "the drift the anchor cancels is what a fit of times sees";
     // One case without an anchor ratio (an older file merged in) puts the whole fit on its times.
     std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
-    for (CaseResult& c : cases) c.anchor_ratio = c.median_ns / anchor_ns, c.anchor_low = c.anchor_high = INFINITY;
+    for (CaseResult& c : cases) c.anchor = AnchorRatio{.ratio = c.median_ns / anchor_ns, .low = INFINITY, .high = INFINITY};
     EXPECT_EQ(fit_cost_models(cases, anchor_ns)[0].basis, CostBasis::anchor) << "no interval: the time's relative one";
-    cases[2].anchor_ratio = 0;
+    cases[2].anchor.reset();
     EXPECT_EQ(fit_cost_models(cases, anchor_ns)[0].basis, CostBasis::time);
 }
 

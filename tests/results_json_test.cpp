@@ -38,7 +38,8 @@ CaseResult every_case_field() {
     c.ratio = 0.95, c.ratio_low = 0.9, c.ratio_high = 1.01, c.ratio_noise = 0.05;
     c.ratio_log_se = inf, c.ratio_df = 2;  // no spread known: written as null
     c.visits = 3, c.sample_visits = {0, 1, 2}, c.ratio_blocks = {0.9, 1.0}, c.anchor_blocks = {2.0, 2.1}, c.block_visits = {0, 2};
-    c.anchor_ratio = 2.05, c.anchor_low = 2.0, c.anchor_high = 2.1, c.source_hash = "abc", c.aa_copy = true, c.cpu_bound = true;
+    c.anchor = AnchorRatio{.ratio = 2.05, .low = 2.0, .high = 2.1};
+    c.source_hash = "abc", c.aa_copy = true, c.cpu_bound = true;
     c.draws_per_frame = 8;
     c.ref_max_abs = 0.5, c.ref_p99_abs = 0.25, c.ref_mean_abs = 0.125, c.ref_psnr_db = inf;  // a perfect match
     c.pareto = true;
@@ -122,6 +123,7 @@ TEST(ResultsJson, AbsentValuesStayAbsent) {
     CaseResult uncounted = every_case_field();
     const CaseResult fresh;
     uncounted.instruction_mix.reset();
+    uncounted.anchor.reset();
     uncounted.across = {};
     for (auto member : {&CaseResult::vertex_invocations, &CaseResult::fragment_invocations, &CaseResult::clipping_input_primitives,
                         &CaseResult::clipping_output_primitives, &CaseResult::covered_pixels, &CaseResult::lights,
@@ -132,7 +134,7 @@ TEST(ResultsJson, AbsentValuesStayAbsent) {
         uncounted.*member = 0;
     uncounted.light_culling = fresh.light_culling, uncounted.light_count_in_code = fresh.light_count_in_code;
     const json entry = case_entry(uncounted);
-    for (const char* key : {"instruction_mix", "fragment_invocations", "light_fragments", "across_runs"})
+    for (const char* key : {"instruction_mix", "anchor_ratio", "anchor_low", "anchor_high", "fragment_invocations", "light_fragments", "across_runs"})
         EXPECT_FALSE(entry.contains(key)) << key;
     RunContext snapshot;  // written while the run goes: no settings, timer or anchor yet
     const json context = to_json(snapshot);

@@ -93,9 +93,10 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
         EXPECT_EQ(c.sample_visits, r.cases.front().sample_visits);
         EXPECT_EQ(*std::max_element(c.sample_visits.begin(), c.sample_visits.end()), 2);
         EXPECT_EQ(c.anchor_blocks.size(), c.block_visits.size());
-        EXPECT_GT(c.anchor_ratio, 0);
-        EXPECT_LE(c.anchor_low, c.anchor_ratio);
-        EXPECT_GE(c.anchor_high, c.anchor_ratio);
+        ASSERT_TRUE(c.anchor);
+        EXPECT_GT(c.anchor->ratio, 0);
+        EXPECT_LE(c.anchor->low, c.anchor->ratio);
+        EXPECT_GE(c.anchor->high, c.anchor->ratio);
         if (c.id != c.baseline) {
             EXPECT_EQ(c.ratio_blocks.size(), c.block_visits.size());
             EXPECT_LE(c.ratio_low, c.ratio);

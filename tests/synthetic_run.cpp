@@ -30,7 +30,7 @@ RunResults synthetic_run(const SyntheticRun& s) {
         }
         c.median_ns = s.anchor_ns * anchor_ratio;
         c.ratio = ratio, c.ratio_low = ratio * 0.99, c.ratio_high = ratio * 1.01;
-        c.anchor_ratio = anchor_ratio, c.anchor_low = anchor_ratio * 0.99, c.anchor_high = anchor_ratio * 1.01;
+        c.anchor = AnchorRatio{.ratio = anchor_ratio, .low = anchor_ratio * 0.99, .high = anchor_ratio * 1.01};
         r.cases.push_back(c);
     }
     return r;

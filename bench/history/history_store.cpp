@@ -108,8 +108,9 @@ bool HistoryStore::append(const RunResults& run, const std::string& source) {
         const auto baseline = std::ranges::find(run.cases, c.baseline, &CaseResult::id);
         insert_case.bind(1, run_id).bind(2, c.id).bind(3, c.family).bind(4, c.variant).bind(5, c.baseline).bind(6, c.source_hash);
         insert_case.bind(7, baseline == run.cases.end() ? std::string() : baseline->source_hash).bind(8, c.median_ns);
-        insert_case.bind(9, visit_medians(c)).bind(10, c.ratio).bind(11, c.ratio_low).bind(12, c.ratio_high).bind(13, c.anchor_ratio);
-        insert_case.bind(14, c.anchor_low).bind(15, c.anchor_high).step();
+        insert_case.bind(9, visit_medians(c)).bind(10, c.ratio).bind(11, c.ratio_low).bind(12, c.ratio_high).bind(13, c.anchor ? c.anchor->ratio : 0.0);
+        // The store keeps 0 for no anchor, as its older rows have it.
+        insert_case.bind(14, c.anchor ? c.anchor->low : 0.0).bind(15, c.anchor ? c.anchor->high : 0.0).step();
         insert_case.reset();
     }
     transaction.commit();

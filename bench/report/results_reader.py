@@ -45,7 +45,7 @@ class Case:
     ref_p99_abs: float
     pareto: bool
     samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
-    anchor_ratio: float = 0.0  # time relative to the anchor workload (0: results older than the anchor)
+    anchor_ratio: float = None  # time relative to the anchor workload; None where the case had none
     visits: int = 1
     why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
     fragment_instructions: int = None  # of the fragment stage's static mix; None where it was not counted
@@ -128,7 +128,7 @@ CASE_KEYS = {
 # Written since litbench measured in visits with an anchor; older results lack them.
 # Written by litbench since it reported frame-time tails; each bound only where its interval exists.
 PERCENTILE_KEYS = [f"p{level}_{part}ns" for level in (50, 90, 99) for part in ("", "low_", "high_")]
-PAIRED_KEYS = {"anchor_ratio": ("anchor_ratio", "number"), "visits": ("visits", "integer")}
+PAIRED_KEYS = {"visits": ("visits", "integer")}
 
 
 CONTEXT_KEYS = ("gl_renderer", "gl_version", "size")  # every chart title needs them
@@ -224,6 +224,8 @@ def case_from(entry, where):
     if "why" in entry:
         values["why"] = required(entry, "why", "string", where)
     values.update({key: required(entry, key, "number", where) for key in PERCENTILE_KEYS if key in entry})
+    if "anchor_ratio" in entry:  # absent where the case had no anchor
+        values["anchor_ratio"] = required(entry, "anchor_ratio", "number", where)
     if "instruction_mix" in entry:
         mix = required(entry, "instruction_mix", "object", where)
         stage = required(mix, "fragment", "object", f"{where}: instruction_mix")

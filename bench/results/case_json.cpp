@@ -71,8 +71,7 @@ Fields<CaseResult> visit_fields() {
     const auto since = Presence::since;
     return {field("visits", &C::visits, since), field("draws_per_frame", &C::draws_per_frame, since),
             field("source_hash", &C::source_hash, since), field("ratio_noise", &C::ratio_noise, since),
-            field("anchor_ratio", &C::anchor_ratio, since), field("anchor_low", &C::anchor_low, since),
-            field("anchor_high", &C::anchor_high, since), field("ratio_log_se", &C::ratio_log_se, since),
+            field("ratio_log_se", &C::ratio_log_se, since),
             field("ratio_df", &C::ratio_df, since), field("ratio_blocks", &C::ratio_blocks, since),
             field("anchor_blocks", &C::anchor_blocks, since), field("sample_visits", &C::sample_visits, since),
             field("block_visits", &C::block_visits, since), field("aa_copy", &C::aa_copy, since),
@@ -101,9 +100,27 @@ Fields<CaseResult> counted_fields() {
     return out;
 }
 
+// The anchor ratio's three keys, flat in the entry as Google Benchmark's
+// readers and older litbench files have them, all absent where there is none.
+Fields<CaseResult> anchor_fields() {
+    Fields<CaseResult> out;
+    for (const auto& [key, part] : {std::pair{"anchor_ratio", &AnchorRatio::ratio}, {"anchor_low", &AnchorRatio::low}, {"anchor_high", &AnchorRatio::high}})
+        out.push_back({key,
+                       [key, part](const CaseResult& c, json& j) {
+                           if (c.anchor) j[key] = json_fields::Coder<double>::write((*c.anchor).*part);
+                       },
+                       [key, part](CaseResult& c, const json& j, const std::string& where) {
+                           if (!j.contains(key)) return;
+                           if (!c.anchor) c.anchor.emplace();
+                           (*c.anchor).*part = json_fields::Coder<double>::read(j.at(key), json_fields::key_at(where, key));
+                       }});
+    return out;
+}
+
 Fields<CaseResult> all_case_fields() {
     Fields<CaseResult> out = benchmark_schema_fields();
-    for (Fields<CaseResult> part : {measured_fields(), visit_fields(), counted_fields()}) out.insert(out.end(), part.begin(), part.end());
+    for (Fields<CaseResult> part : {measured_fields(), visit_fields(), anchor_fields(), counted_fields()})
+        out.insert(out.end(), part.begin(), part.end());
     out.push_back(field("instruction_mix", &CaseResult::instruction_mix));
     // Written where the history had at least 3 earlier runs of the case.
     out.push_back(field("across_runs", &CaseResult::across, Presence::since));

@@ -29,6 +29,11 @@ struct AcrossRuns {
     bool operator==(const AcrossRuns&) const = default;
 };
 
+struct AnchorRatio {
+    double ratio = 0, low = 0, high = 0;
+    bool operator==(const AnchorRatio&) const = default;
+};
+
 struct CaseResult {
     std::string id, variant, family, scene, group, baseline;
     std::map<std::string, std::string> axes;
@@ -65,8 +70,10 @@ struct CaseResult {
     // to the group's baseline (empty for the baseline) and to the anchor.
     std::vector<double> ratio_blocks, anchor_blocks;
     std::vector<int> block_visits;
-    // Time relative to the anchor workload measured in the same rounds.
-    double anchor_ratio = 0, anchor_low = 0, anchor_high = 0;
+    // Time relative to the anchor workload measured in the same rounds, with
+    // its 95% interval; none where the case had no anchor (older results, a
+    // hand-made file).
+    std::optional<AnchorRatio> anchor;
     std::string source_hash;  // of the assembled GLSL: tells compare whether a baseline changed
     bool aa_copy = false;     // a byte-identical copy of the group's baseline (run --aa)
     bool cpu_bound = false;   // submitting a frame costs most of its timed frame, or its group never scaled with its work

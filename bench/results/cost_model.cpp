@@ -53,10 +53,10 @@ struct Observation {
 // cancels in their ratio. Its interval is the anchor ratio's, or the time's
 // relative one where the ratio has none.
 std::optional<Observation> on_anchor(const CaseResult& c, double anchor_ns) {
-    if (anchor_ns <= 0 || c.anchor_ratio <= 0) return std::nullopt;
-    const double ns = c.anchor_ratio * anchor_ns;
-    if (std::isfinite(c.anchor_low) && std::isfinite(c.anchor_high) && c.anchor_high > c.anchor_low)
-        return Observation{&c, ns, c.anchor_low * anchor_ns, c.anchor_high * anchor_ns};
+    if (anchor_ns <= 0 || !c.anchor || c.anchor->ratio <= 0) return std::nullopt;
+    const AnchorRatio& a = *c.anchor;
+    const double ns = a.ratio * anchor_ns;
+    if (std::isfinite(a.low) && std::isfinite(a.high) && a.high > a.low) return Observation{&c, ns, a.low * anchor_ns, a.high * anchor_ns};
     return Observation{&c, ns, ns * c.ci_low_ns / c.median_ns, ns * c.ci_high_ns / c.median_ns};
 }
 

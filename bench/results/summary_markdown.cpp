@@ -28,7 +28,7 @@ std::string group_row(const CaseResult& c, const RunAnalysis* a) {
     const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
     // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
     const bool scored = c.ref_psnr_db != 0;
-    const std::string anchor = c.anchor_ratio > 0 ? fmt::format("{:.3f}", c.anchor_ratio) : "-";
+    const std::string anchor = c.anchor ? fmt::format("{:.3f}", c.anchor->ratio) : "-";
     return fmt::format("| {}{} | {:.3f} | {:.1f}% | {} | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
                        c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, tail_cell(c, a), c.ratio, c.ratio_low, c.ratio_high,
                        anchor, c.samples_ns.size(), c.visits, to_string(c.stop_reason), c.reused ? " (reused)" : "",

@@ -45,7 +45,7 @@ void fill_ratios(CaseResult& r, const MemberSamples& m, const MemberSamples* bas
     r.block_visits = to_anchor.visit_of;
     if (!to_anchor.ratios.empty()) {
         const Estimate a = clustered(to_anchor.ratios, to_anchor.visit_of);
-        r.anchor_ratio = a.value, r.anchor_low = a.ci.low, r.anchor_high = a.ci.high;
+        r.anchor = AnchorRatio{.ratio = a.value, .low = a.ci.low, .high = a.ci.high};
     }
     if (!baseline) return;
     r.ratio_blocks = block_ratios(m, *baseline).ratios;
