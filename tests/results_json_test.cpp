@@ -41,7 +41,7 @@ CaseResult every_case_field() {
     c.anchor = AnchorRatio{.ratio = 2.05, .low = 2.0, .high = 2.1};
     c.source_hash = "abc", c.aa_copy = true, c.cpu_bound = true;
     c.draws_per_frame = 8;
-    c.ref_max_abs = 0.5, c.ref_p99_abs = 0.25, c.ref_mean_abs = 0.125, c.ref_psnr_db = inf;  // a perfect match
+    c.reference = ReferenceScore{.max_abs = 0.5, .p99_abs = 0.25, .mean_abs = 0.125, .psnr_db = inf};  // a perfect PSNR
     c.pareto = true;
     c.vertex_invocations = 10, c.fragment_invocations = 20, c.clipping_input_primitives = 30, c.clipping_output_primitives = 40;
     c.covered_pixels = 50, c.lights = 4, c.light_fragments = 60, c.light_culling = LightCulling::budget, c.light_count_in_code = true;
@@ -107,7 +107,7 @@ TEST(ResultsJson, EveryFieldRoundTripsThroughItsTable) {
     EXPECT_TRUE(back.cases[0] == r.cases[0]) << case_entry(back.cases[0]).dump(1);
     ASSERT_EQ(back.findings.size(), 1u);
     EXPECT_TRUE(back.findings[0] == r.findings[0]);
-    EXPECT_TRUE(std::isinf(back.cases[0].ref_psnr_db) && std::isinf(back.cases[0].ratio_log_se)) << "infinity is written as null";
+    EXPECT_TRUE(std::isinf(back.cases[0].reference->psnr_db) && std::isinf(back.cases[0].ratio_log_se)) << "infinity is written as null";
 }
 
 // What the case's entry holds is what its table writes, nothing beside it.
@@ -124,6 +124,7 @@ TEST(ResultsJson, AbsentValuesStayAbsent) {
     const CaseResult fresh;
     uncounted.instruction_mix.reset();
     uncounted.anchor.reset();
+    uncounted.reference.reset();
     uncounted.across = {};
     for (auto member : {&CaseResult::vertex_invocations, &CaseResult::fragment_invocations, &CaseResult::clipping_input_primitives,
                         &CaseResult::clipping_output_primitives, &CaseResult::covered_pixels, &CaseResult::lights,
@@ -134,7 +135,7 @@ TEST(ResultsJson, AbsentValuesStayAbsent) {
         uncounted.*member = 0;
     uncounted.light_culling = fresh.light_culling, uncounted.light_count_in_code = fresh.light_count_in_code;
     const json entry = case_entry(uncounted);
-    for (const char* key : {"instruction_mix", "anchor_ratio", "anchor_low", "anchor_high", "fragment_invocations", "light_fragments", "across_runs"})
+    for (const char* key : {"instruction_mix", "ref_max_abs", "ref_psnr_db", "anchor_ratio", "anchor_low", "anchor_high", "fragment_invocations", "light_fragments", "across_runs"})
         EXPECT_FALSE(entry.contains(key)) << key;
     RunContext snapshot;  // written while the run goes: no settings, timer or anchor yet
     const json context = to_json(snapshot);
@@ -180,14 +181,15 @@ TEST(Results, JsonRoundTripsAndMalformedFilesNameTheKey) {
     c.axes = {{"lights", "2"}};
     c.samples_ns = {1, 2, 3};
     c.median_ns = 2;
-    c.ref_psnr_db = INFINITY;
+    c.reference = ReferenceScore{.psnr_db = INFINITY};
     r.cases.push_back(c);
     const RunResults back = from_json(to_json(r), "memory");
     ASSERT_EQ(back.cases.size(), 1u);
     EXPECT_EQ(back.cases[0].id, c.id);
     EXPECT_EQ(back.cases[0].samples_ns, c.samples_ns);
     EXPECT_EQ(back.cases[0].axes, c.axes);
-    EXPECT_TRUE(std::isinf(back.cases[0].ref_psnr_db));
+    ASSERT_TRUE(back.cases[0].reference);
+    EXPECT_TRUE(std::isinf(back.cases[0].reference->psnr_db));
 
     auto broken = to_json(r);
     broken["benchmarks"].back().erase("noise");

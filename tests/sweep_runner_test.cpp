@@ -56,7 +56,8 @@ TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
         EXPECT_LE(c.ci_low_ns, c.median_ns);
         EXPECT_GE(c.ci_high_ns, c.median_ns);
         EXPECT_GT(c.cpu_wall_ns, 0);
-        EXPECT_LT(c.ref_max_abs, 1e-3);
+        ASSERT_TRUE(c.reference);
+        EXPECT_LT(c.reference->max_abs, 1e-3);
     }
     if (!fs::exists("/usr/share/benchmark/compare.py")) GTEST_SKIP() << "libbenchmark-tools not installed";
     const auto cmp = lt::run_shell("/usr/bin/python3 /usr/share/benchmark/compare.py benchmarks " + (out / "results.json").string() + " " +
@@ -150,8 +151,8 @@ TEST(Run, MembersSharingATargetAreEachScoredOnTheirOwnFrame) {
     std::map<std::string, const CaseResult*> by_variant;
     for (const auto& c : r.cases) by_variant[c.variant] = &c;
     ASSERT_TRUE(by_variant.contains("interpolation/gouraud") && by_variant.contains("interpolation/perfragment"));
-    EXPECT_LT(by_variant["interpolation/perfragment"]->ref_max_abs, 1e-3);
-    EXPECT_GT(by_variant["interpolation/gouraud"]->ref_max_abs, 0.05);
+    EXPECT_LT(by_variant["interpolation/perfragment"]->reference.value().max_abs, 1e-3);
+    EXPECT_GT(by_variant["interpolation/gouraud"]->reference.value().max_abs, 0.05);
     const auto image = [&](const CaseResult& c) { return read_image(out / "images" / (case_file_stem(c.id) + ".exr")); };
     EXPECT_GT(diff_images(image(*by_variant["interpolation/gouraud"]), image(*by_variant["interpolation/perfragment"]), 0).max_abs, 0.05);
 }

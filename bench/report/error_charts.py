@@ -31,7 +31,7 @@ def error_chart(run, folder):
     if run.settings.get("reference") is False:
         print("skipped the time-against-error chart: the run was not scored against the reference")
         return []
-    scored = [c for c in run.cases if math.isfinite(c.ref_max_abs)]
+    scored = [c for c in run.cases if c.ref_max_abs is not None and math.isfinite(c.ref_max_abs)]
     if not scored:
         print("skipped the time-against-error chart: no case has a finite ref_max_abs")
         return []

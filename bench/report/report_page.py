@@ -220,14 +220,18 @@ GROUP_HEAD = ["variant", "ms/frame", "±CI %", "p50 / p90 / p99 ms", "ratio [95%
               "why"]
 
 
+def scored(error):
+    return "not scored" if error is None else num(error)
+
+
 def group_row(c):
     """One case as (html, is_number) cells, in GROUP_HEAD's order."""
     baseline = " <small>(baseline)</small>" if c.is_baseline else ""
     tail = " / ".join(num(ms(v)) for v in (c.p50_ns, c.p90_ns, c.p99_ns)) if c.p50_ns is not None else "–"
     return [(e(c.variant) + baseline, False), (num(ms(c.median_ns)), True), (num(percent(c)), True), (tail, True),
             (interval(c.ratio, c.ratio_low, c.ratio_high), True), (num(c.anchor_ratio) if c.anchor_ratio is not None else "–", True),
-            (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (num(c.ref_p99_abs), True),
-            (num(c.ref_max_abs), True), ("★" if c.pareto else "", False), (f"<small>{e(c.why)}</small>", False)]
+            (str(c.sample_count), True), (str(c.visits), True), (e(c.stop_reason), False), (scored(c.ref_p99_abs), True),
+            (scored(c.ref_max_abs), True), ("★" if c.pareto else "", False), (f"<small>{e(c.why)}</small>", False)]
 
 
 COST_HEAD = ["variant", "scene", "terms (95% CI)", "held-out max error", "unexplained cases"]

@@ -41,14 +41,15 @@ class Case:
     ratio: float
     ratio_low: float
     ratio_high: float
-    ref_max_abs: float
-    ref_p99_abs: float
     pareto: bool
     samples_ns: list = field(default_factory=list)  # the "iteration" entries, in order
     anchor_ratio: float = None  # time relative to the anchor workload; None where the case had none
     visits: int = 1
     why: str = ""  # what differs from the baseline in counted fragments and instruction mix (litbench writes it)
     fragment_instructions: int = None  # of the fragment stage's static mix; None where it was not counted
+    # Its error against the float64 reference; None where the run did not score (--no-reference).
+    ref_max_abs: float = None
+    ref_p99_abs: float = None
     # Its samples' percentiles with their 95% intervals (results/frame_times.hpp); None where litbench gave none.
     p50_ns: float = None
     p50_low_ns: float = None
@@ -119,8 +120,6 @@ CASE_KEYS = {
     "ratio": ("ratio", "number"),
     "ratio_low": ("ratio_low", "number"),
     "ratio_high": ("ratio_high", "number"),
-    "ref_max_abs": ("ref_max_abs", "number"),
-    "ref_p99_abs": ("ref_p99_abs", "number"),
     "pareto": ("pareto", "boolean"),
 }
 
@@ -224,6 +223,9 @@ def case_from(entry, where):
     if "why" in entry:
         values["why"] = required(entry, "why", "string", where)
     values.update({key: required(entry, key, "number", where) for key in PERCENTILE_KEYS if key in entry})
+    # Absent where the run did not score; older files wrote zeros there, with a PSNR of 0.
+    if "ref_max_abs" in entry and entry.get("ref_psnr_db") != 0:
+        values.update({key: required(entry, key, "number", where) for key in ("ref_max_abs", "ref_p99_abs")})
     if "anchor_ratio" in entry:  # absent where the case had no anchor
         values["anchor_ratio"] = required(entry, "anchor_ratio", "number", where)
     if "instruction_mix" in entry:

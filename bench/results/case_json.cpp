@@ -56,8 +56,7 @@ Fields<CaseResult> measured_fields() {
             field("ci_low", &C::ci_low_ns), field("ci_high", &C::ci_high_ns), field("noise", &C::noise), field("drift", &C::drift),
             field("measuring_s", &C::measuring_s), field("warmup_s", &C::warmup_s), field("compile_s", &C::compile_s),
             field("cpu_wall_time", &C::cpu_wall_ns), field("submit_time", &C::submit_ns), field("ratio", &C::ratio),
-            field("ratio_low", &C::ratio_low), field("ratio_high", &C::ratio_high), field("ref_max_abs", &C::ref_max_abs),
-            field("ref_p99_abs", &C::ref_p99_abs), field("ref_mean_abs", &C::ref_mean_abs), field("ref_psnr_db", &C::ref_psnr_db),
+            field("ratio_low", &C::ratio_low), field("ratio_high", &C::ratio_high),
             field("width", &C::width), field("height", &C::height), field("frames_per_sample", &C::frames_per_sample),
             field("warmup_batches", &C::warmup_batches), field("noisy", &C::noisy), field("pareto", &C::pareto),
             field("reused", &C::reused)};
@@ -100,26 +99,36 @@ Fields<CaseResult> counted_fields() {
     return out;
 }
 
-// The anchor ratio's three keys, flat in the entry as Google Benchmark's
-// readers and older litbench files have them, all absent where there is none.
-Fields<CaseResult> anchor_fields() {
+// An optional record's keys flat in the entry, as Google Benchmark's readers
+// and older litbench files have them, all absent where there is none.
+template <class Record>
+Fields<CaseResult> flat_optional(std::optional<Record> CaseResult::*member, std::vector<std::pair<const char*, double Record::*>> parts) {
     Fields<CaseResult> out;
-    for (const auto& [key, part] : {std::pair{"anchor_ratio", &AnchorRatio::ratio}, {"anchor_low", &AnchorRatio::low}, {"anchor_high", &AnchorRatio::high}})
+    for (const auto& [key, part] : parts)
         out.push_back({key,
-                       [key, part](const CaseResult& c, json& j) {
-                           if (c.anchor) j[key] = json_fields::Coder<double>::write((*c.anchor).*part);
+                       [key, part, member](const CaseResult& c, json& j) {
+                           if (c.*member) j[key] = json_fields::Coder<double>::write(*(c.*member).*part);
                        },
-                       [key, part](CaseResult& c, const json& j, const std::string& where) {
+                       [key, part, member](CaseResult& c, const json& j, const std::string& where) {
                            if (!j.contains(key)) return;
-                           if (!c.anchor) c.anchor.emplace();
-                           (*c.anchor).*part = json_fields::Coder<double>::read(j.at(key), json_fields::key_at(where, key));
+                           if (!(c.*member)) (c.*member).emplace();
+                           *(c.*member).*part = json_fields::Coder<double>::read(j.at(key), json_fields::key_at(where, key));
                        }});
     return out;
 }
 
+Fields<CaseResult> anchor_fields() {
+    return flat_optional(&CaseResult::anchor, {{"anchor_ratio", &AnchorRatio::ratio}, {"anchor_low", &AnchorRatio::low}, {"anchor_high", &AnchorRatio::high}});
+}
+
+Fields<CaseResult> reference_fields() {
+    return flat_optional(&CaseResult::reference, {{"ref_max_abs", &ReferenceScore::max_abs}, {"ref_p99_abs", &ReferenceScore::p99_abs},
+                                                  {"ref_mean_abs", &ReferenceScore::mean_abs}, {"ref_psnr_db", &ReferenceScore::psnr_db}});
+}
+
 Fields<CaseResult> all_case_fields() {
     Fields<CaseResult> out = benchmark_schema_fields();
-    for (Fields<CaseResult> part : {measured_fields(), visit_fields(), anchor_fields(), counted_fields()})
+    for (Fields<CaseResult> part : {measured_fields(), reference_fields(), visit_fields(), anchor_fields(), counted_fields()})
         out.insert(out.end(), part.begin(), part.end());
     out.push_back(field("instruction_mix", &CaseResult::instruction_mix));
     // Written where the history had at least 3 earlier runs of the case.
@@ -143,6 +152,8 @@ json case_entry(const CaseResult& c) { return json_fields::write_fields(c, case_
 CaseResult case_from(const json& entry, const std::string& where) {
     CaseResult c;
     json_fields::read_fields(c, entry, case_fields(), where);
+    // Before the score was optional, an unscored case wrote zeros, and a PSNR of 0 dB is no score a frame gets.
+    if (c.reference && c.reference->psnr_db == 0) c.reference.reset();
     // Before draws were counted apart, every draw shaded every light drawn.
     if (c.fragment_invocations > 0 && !entry.contains("light_fragments")) c.light_fragments = c.fragment_invocations * c.lights;
     return c;

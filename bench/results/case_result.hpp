@@ -29,6 +29,12 @@ struct AcrossRuns {
     bool operator==(const AcrossRuns&) const = default;
 };
 
+struct ReferenceScore {
+    double max_abs = 0, p99_abs = 0, mean_abs = 0;
+    double psnr_db = 0;  // infinite for a perfect match
+    bool operator==(const ReferenceScore&) const = default;
+};
+
 struct AnchorRatio {
     double ratio = 0, low = 0, high = 0;
     bool operator==(const AnchorRatio&) const = default;
@@ -79,8 +85,8 @@ struct CaseResult {
     bool cpu_bound = false;   // submitting a frame costs most of its timed frame, or its group never scaled with its work
     int draws_per_frame = 1;  // each mesh drawn this many times per frame to make the GPU's work dominate; times are per draw
 
-    // Against the float64 reference.
-    double ref_max_abs = 0, ref_p99_abs = 0, ref_mean_abs = 0, ref_psnr_db = 0;
+    // Against the float64 reference; none where the run did not score (--no-reference).
+    std::optional<ReferenceScore> reference;
     bool pareto = false;  // no other variant of the family on this scene is both faster and more accurate
 
     // Pipeline statistics of one frame counted outside the measured batches,

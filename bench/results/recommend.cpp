@@ -68,9 +68,9 @@ Allowance allowance(const std::vector<Edge>& edges, const std::string& member, c
 std::string accuracy_refusal(const std::vector<Edge>& edges, const CaseResult& member, const CaseResult& base) {
     const Allowance a = allowance(edges, member.variant, base.variant);
     if (!a.max_abs) return a.refusal;
-    if (scored(member) && scored(base) && member.ref_max_abs > base.ref_max_abs + *a.max_abs)
-        return fmt::format("max error {:.3g} is over the {:.3g} its relations to {} allow", member.ref_max_abs,
-                           base.ref_max_abs + *a.max_abs, base.variant);
+    if (scored(member) && scored(base) && member.reference->max_abs > base.reference->max_abs + *a.max_abs)
+        return fmt::format("max error {:.3g} is over the {:.3g} its relations to {} allow", member.reference->max_abs,
+                           base.reference->max_abs + *a.max_abs, base.variant);
     return "";
 }
 

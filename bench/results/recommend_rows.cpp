@@ -160,7 +160,8 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
     for (const GroupAnswer* g : run) {
         const Member& r = *g->recommended;
         f.ratio_min = std::min(f.ratio_min, r.ratio.value), f.ratio_max = std::max(f.ratio_max, r.ratio.value);
-        f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->ref_p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->ref_max_abs);
+        if (r.c->reference)
+            f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->reference->p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->reference->max_abs);
     }
     add_equivalences(run, f);
     add_settling(run, f, context);

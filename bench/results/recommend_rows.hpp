@@ -38,7 +38,7 @@ struct GroupAnswer {
     std::string why, passed_over;
 };
 
-inline bool scored(const CaseResult& c) { return c.ref_psnr_db != 0; }  // --no-reference leaves the error fields at zero
+inline bool scored(const CaseResult& c) { return c.reference.has_value(); }
 
 // Per family its groups' answers (sorted here into sweep order), one Finding
 // per stretch with the same recommended member, `against` and verdict.

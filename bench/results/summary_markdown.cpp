@@ -26,13 +26,12 @@ std::string tail_cell(const CaseResult& c, const RunAnalysis* a) {
 
 std::string group_row(const CaseResult& c, const RunAnalysis* a) {
     const double half = (c.ci_high_ns - c.ci_low_ns) / 2;
-    // A run with --no-reference leaves the error fields at zero; a real perfect match has an infinite PSNR.
-    const bool scored = c.ref_psnr_db != 0;
+    const std::optional<ReferenceScore>& scored = c.reference;
     const std::string anchor = c.anchor ? fmt::format("{:.3f}", c.anchor->ratio) : "-";
     return fmt::format("| {}{} | {:.3f} | {:.1f}% | {} | {:.3f} [{:.3f}, {:.3f}] | {} | {} | {} | {}{} | {} | {} | {} | {} |\n", c.variant,
                        c.aa_copy ? " (A/A copy)" : "", c.median_ns * 1e-6, 100 * half / c.median_ns, tail_cell(c, a), c.ratio, c.ratio_low, c.ratio_high,
                        anchor, c.samples_ns.size(), c.visits, to_string(c.stop_reason), c.reused ? " (reused)" : "",
-                       scored ? fmt::format("{:.2e}", c.ref_max_abs) : "-", scored ? fmt::format("{:.2e}", c.ref_p99_abs) : "-",
+                       scored ? fmt::format("{:.2e}", scored->max_abs) : "-", scored ? fmt::format("{:.2e}", scored->p99_abs) : "-",
                        c.pareto ? "*" : "", counts_cells(c));
 }
 

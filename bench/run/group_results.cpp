@@ -77,7 +77,7 @@ std::vector<SweepRunner::CaseImages> SweepRunner::score_images(const Group& grou
         if (!images[i].reference) return;
         const ReferenceError e = reference_error(images[i].image, *images[i].reference);
         CaseResult& r = out[i];
-        r.ref_max_abs = e.max_abs, r.ref_p99_abs = e.p99_abs, r.ref_mean_abs = e.mean_abs, r.ref_psnr_db = e.psnr_db;
+        r.reference = ReferenceScore{.max_abs = e.max_abs, .p99_abs = e.p99_abs, .mean_abs = e.mean_abs, .psnr_db = e.psnr_db};
     });
     accounting_.reference_s += seconds_since(start);
     std::vector<CaseImages> to_write;
@@ -163,12 +163,19 @@ std::vector<CaseResult> SweepRunner::finish(Group& group) {
     return out;
 }
 
+namespace {
+
+// Unscored cases compare on time alone.
+double max_error(const CaseResult& c) { return c.reference ? c.reference->max_abs : 0; }
+
+}  // namespace
+
 void mark_pareto_front(std::vector<CaseResult>& cases) {
     for (CaseResult& a : cases) {
         a.pareto = true;
         for (const CaseResult& b : cases) {
-            const bool no_worse = b.median_ns <= a.median_ns && b.ref_max_abs <= a.ref_max_abs;
-            const bool better = b.median_ns < a.median_ns || b.ref_max_abs < a.ref_max_abs;
+            const bool no_worse = b.median_ns <= a.median_ns && max_error(b) <= max_error(a);
+            const bool better = b.median_ns < a.median_ns || max_error(b) < max_error(a);
             if (&a != &b && no_worse && better) a.pareto = false;
         }
     }
