@@ -12,7 +12,7 @@ from pathlib import Path
 
 
 # results_schema_version in bench/results/run_results.hpp; a file without one is version 1.
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 
 class ResultsError(Exception):

@@ -33,7 +33,9 @@ struct RunResults {
 // Raised when a key changes meaning or goes; a file without it is version 1.
 // 2: instruction_mix's uniform_loads no longer count SSBO loads, which
 // storage_loads counts (a version 1 mix reads with storage_loads 0).
-inline constexpr int results_schema_version = 2;
+// 3: a case's ref_* and anchor_* keys are absent where it was not scored or
+// had no anchor (before, zeros), and context.self_test moved to analysis.
+inline constexpr int results_schema_version = 3;
 
 nlohmann::json to_json(const RunResults& results);
 // InputError naming the file and the entry for anything malformed, and for
