@@ -170,8 +170,8 @@ TEST(Report, AMainJobSizedFindingsTableFitsTheFirstScreen) {
     fs::create_directories(folder);
     fs::copy(fs::path(LITBENCH_TEST_DATA) / "main-job-run" / "results.json", folder / "results.json");
     // Its findings and analysis as the main job wrote them: drawn, not computed again.
-    const lt::CommandResult drawn = lt::run_shell("/usr/bin/python3 " + (fs::path(LITBENCH_DATA_DIR) / "bench/report/charts.py").string() + " " +
-                                                  folder.string());
+    // The script as a user runs it: its #! line keeps bytecode out of the source tree.
+    const lt::CommandResult drawn = lt::run_shell((fs::path(LITBENCH_DATA_DIR) / "bench/report/charts.py").string() + " " + folder.string());
     ASSERT_EQ(drawn.exit_code, 0) << drawn.output;
     const nlohmann::json results = nlohmann::json::parse(read_text(folder / "results.json"));
     std::set<std::string> families;

@@ -66,7 +66,9 @@ TEST(RunAnalysis, TheTerminalTheSummaryAndTheReportSayTheSameThings) {
     for (const FindingCells& cells : a.findings)
         for (const std::string& cell : {cells.ratio, cells.ci_note, cells.verdict, cells.across_note, cells.groups_note, cells.same,
                                         cells.differing, cells.near_floor, cells.settle, cells.ref_p99, cells.ref_max, cells.stress})
-            if (!cell.empty()) EXPECT_NE(c.report.find(escaped(cell)), std::string::npos) << cell;
+            if (!cell.empty()) {
+                EXPECT_NE(c.report.find(escaped(cell)), std::string::npos) << cell;
+            }
     std::vector<std::string> sentences = {a.findings_legend, a.self_test_line};
     sentences.insert(sentences.end(), a.warnings.begin(), a.warnings.end());
     for (const std::string& s : sentences) {
