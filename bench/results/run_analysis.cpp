@@ -17,7 +17,7 @@ constexpr const char* findings_legend =
     "ratio: time over the one in \"vs\" (the baseline's, or --baseline's), the estimate of paired blocks over visits with its 95% "
     "CI, or, chosen among m members, the 1 - 5%/m CI that all m hold at once (Bonferroni: picking the fastest cannot break it). "
     "FASTER or SLOWER: the CI excludes 1 and the change is over the floor; SAME: equivalent within the floor (its 90% CI inside "
-    "it); UNSURE: neither. Recommended: the fastest member whose image the family's declared relations allow and that no stress "
+    "it, at 1 - 10%/m for m members); UNSURE: neither. Recommended: the fastest member whose image the family's declared relations allow and that no stress "
     "case found worse than the baseline. ref p99 and max: its error against the float64 reference. stress: its worst verdict in "
     "`litbench stress`.";
 
@@ -28,6 +28,11 @@ std::string self_test_line(const SelfTest& t) {
     return fmt::format("A/A self-test: {} of {} identical pairs called different on this machine (95% CI of the ratio excludes 1), "
                        "worst |ratio - 1| {:.1f}%; at 95% confidence about 1 in 20 would be by chance.",
                        t.called_different, t.pairs, 100 * t.worst);
+}
+
+// The run clocked shaders (run --shader-clock) on some case.
+bool any_clocked(const std::vector<CaseResult>& cases) {
+    return std::ranges::any_of(cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; });
 }
 
 std::map<std::string, std::string> differences(const RunResults& results, bool clock_trusted) {
@@ -102,7 +107,7 @@ void add_cost_model(const RunResults& results, RunAnalysis& a) {
                                      "is a different program, which the driver may compile differently (unrolling short loops, not "
                                      "long ones); its held-out error measures that, not the model, which takes one code with a fixed "
                                      "cost per light.");
-    if (a.shader_clock && std::ranges::any_of(results.cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; }))
+    if (a.shader_clock && any_clocked(results.cases))
         a.cost_model_notes.push_back(fmt::format("shader clock {} on this device: {}.", a.shader_clock->trusted ? "trusted" : "NOT trusted",
                                                  a.shader_clock->reason));
     for (const PerLightAgreement& p : same_code_agreement(a.cost_models, results.cases))
@@ -140,7 +145,7 @@ RunAnalysis analyse_run(const RunResults& results) {
     a.cost_models = fit_cost_models(results.cases, anchor_median_ns(results.context));
     a.light_sweeps = light_sweeps(a.cost_models, results.cases);
     const ShaderClockCheck clock = validate_shader_clock(a.cost_models, results.cases);
-    if (clock.sweeps > 0 || std::ranges::any_of(results.cases, [](const CaseResult& c) { return c.clock_ticks_per_fragment > 0; }))
+    if (clock.sweeps > 0 || any_clocked(results.cases))
         a.shader_clock = clock;
     a.why = differences(results, clock.trusted);
     for (const CaseResult& c : results.cases)
