@@ -15,6 +15,7 @@
 #include <string>
 #include <thread>
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -111,7 +112,16 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     EXPECT_FALSE(r.context.anchor->hash.empty());
     EXPECT_GT(r.context.anchor->median_ns, 0);
     EXPECT_EQ(self_test(r.cases).pairs, 1u);
-    EXPECT_EQ(read_json(out / "results.json").at("analysis").at("self_test").at("pairs"), 1) << "and results.json records it";
+    const nlohmann::json recorded = read_json(out / "results.json").at("analysis").at("self_test");
+    EXPECT_EQ(recorded.at("pairs"), 1) << "and results.json records it";
+    // scripts/gpu-check reads it back from there, and fails when over one pair in ten was called different.
+    const int called = recorded.at("called_different").get<int>();
+    const auto summary = lt::run_shell((fs::path(LITBENCH_DATA_DIR) / "scripts/gpu-check-summary").string() + " " + (out / "results.json").string());
+    EXPECT_EQ(summary.exit_code, called > 0 ? 1 : 0) << summary.output;
+    EXPECT_NE(summary.output.find(fmt::format("A/A: {} of 1 identical pairs called different", called)), std::string::npos) << summary.output;
+    if (r.context.timer) {
+        EXPECT_NE(summary.output.find(std::string("clock: ") + to_string(r.context.timer->mode)), std::string::npos) << summary.output;
+    }
     // A software renderer's "GPU" is the CPU, so the wall clock, decided
     // without a calibration that heavy load could tip from one run to the
     // next; a GPU's clock is whichever its calibration validated.
