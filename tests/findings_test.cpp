@@ -6,6 +6,8 @@
 #include <fstream>
 #include <random>
 #include <regex>
+#include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -311,4 +313,35 @@ TEST(Findings, AnUnsureRowSaysHowManyVisitsWouldSettleItAndHow) {
     EXPECT_EQ(back.settle_visits, ubo_visits);
     EXPECT_EQ(back.settle_command, ubo.settle_command);
     EXPECT_EQ(finding_line(back), finding_line(ubo));
+}
+
+// The settle command runs as printed: against a run of a data folder of its
+// own with an extra variants folder, on a chosen device, with the family's
+// findings taken against --baseline, it names them all, and `litbench` parses
+// it and lists exactly the cases it would measure.
+TEST(Findings, TheSettleCommandRunsAsPrintedWithTheRunsDataAndBaseline) {
+    const fs::path data = lt::temporary_folder("settle-data");
+    for (const char* part : {"shaders", "variants"})
+        fs::copy(fs::path(LITBENCH_DATA_DIR) / part, data / part, fs::copy_options::recursive);
+    RunResults run = read_results(unsure_run);
+    const fs::path more = lt::temporary_folder("settle-more-variants");
+    run.context.settings->data = data.string();
+    run.context.settings->variant_folders = {more.string()};
+    run.context.settings->device = "0";
+    const auto findings = recommend(run, {.variants = &lt::catalogue().variants(), .baselines = {{"directional", "directional/branch"}}});
+    const Finding branch = rows_of(findings, "directional").at(0);
+    ASSERT_EQ(branch.verdict, "UNSURE");
+    const std::string& command = branch.settle_command;
+    ASSERT_TRUE(command.starts_with("litbench --data '" + data.string() + "' --variants")) << command;
+    for (const std::string& part : {" --variants '" + more.string() + "'", std::string(" --device '0' run "), std::string(" --baseline 'directional/branch'")})
+        EXPECT_TRUE(says(command, part)) << part << " in " << command;
+    EXPECT_FALSE(says(rows_of(findings, "multilight").at(0).settle_command, "--baseline")) << "only the family that chose one";
+
+    const lt::CommandResult listed = lt::run_litbench(command.substr(std::string("litbench ").size()) + " --list");
+    ASSERT_EQ(listed.exit_code, 0) << command << "\n" << listed.output;
+    std::set<std::string> ids;
+    std::istringstream lines(listed.output);
+    for (std::string line; std::getline(lines, line);)
+        if (line.find(' ') == std::string::npos) ids.insert(line);  // the ids; the count line has spaces
+    EXPECT_EQ(ids, (std::set<std::string>{"directional/branch@directional", "directional/wmul@directional"})) << listed.output;
 }

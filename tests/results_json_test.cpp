@@ -71,7 +71,8 @@ RunContext every_context_field() {
                  .cpu_model = "cpu", .num_cpus = 2, .size = "64x48", .shard_source = "--shard"};
     c.settings = RunSettingsRecord{.max_noise = 0.02, .timeout_s = 0.7, .sample_ms = 1, .cpu_min_time_s = 0.05, .min_samples = 10,
                                    .seed = 3, .visits = 3, .filter = "x", .family = "f", .aa = "^f/", .shard = "1/2",
-                                   .axes = {"lights=1,4"}, .sets = {"tessellation=8"}, .reference = false};
+                                   .axes = {"lights=1,4"}, .sets = {"tessellation=8"}, .reference = false, .data = "/data/lit",
+                                   .variant_folders = {"/data/more"}, .device = "1"};
     c.machine = {.start = LoadRecord{.load_average = {1, 2, 3}, .cpu_mhz = 2400}, .end = LoadRecord{.load_average = {4, 5, 6}}};
     c.skipped = {{.id = "f/v@s/lights=9999", .reason = "over the light capacity"}};
     c.scene_files = {{"s", "0123"}};

@@ -80,7 +80,10 @@ TEST(Run, DirectionalSweepWritesResultsThatCompareLoads) {
 // baseline's byte for byte, and the run records its anchor and self-test.
 TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     const auto out = lt::temporary_folder("run-aa");
-    const auto result = lt::run_litbench("run --filter '^specular/(blinn|phong)@' --max-noise 0.02 --size 160x120 --visits 3 --aa . "
+    const auto data = lt::temporary_folder("run-aa-data");  // a data folder of the user's own, which the run records
+    for (const char* part : {"shaders", "variants"})
+        fs::copy(fs::path(LITBENCH_DATA_DIR) / part, data / part, fs::copy_options::recursive);
+    const auto result = lt::run_litbench("--data " + data.string() + " run --filter '^specular/(blinn|phong)@' --max-noise 0.02 --size 160x120 --visits 3 --aa . "
                                          "--timeout 0.6 --cpu-min-time 0.01 --no-chart --no-reference --cache '' --out " + out.string());
     ASSERT_EQ(result.exit_code, 0) << result.output;
     const RunResults r = read_results(out);
@@ -111,6 +114,8 @@ TEST(Run, VisitsAndTheAaCopyArePairedRoundForRound) {
     ASSERT_TRUE(r.context.anchor);
     EXPECT_FALSE(r.context.anchor->hash.empty());
     EXPECT_GT(r.context.anchor->median_ns, 0);
+    ASSERT_TRUE(r.context.settings);
+    EXPECT_EQ(r.context.settings->data, fs::weakly_canonical(data).string()) << "for the commands its findings print";
     EXPECT_EQ(self_test(r.cases).pairs, 1u);
     const nlohmann::json recorded = read_json(out / "results.json").at("analysis").at("self_test");
     EXPECT_EQ(recorded.at("pairs"), 1) << "and results.json records it";

@@ -84,7 +84,13 @@ int list_cases(const Catalogue& catalogue, const SweepOptions& sweep_opts, const
     return 0;
 }
 
-RunContext run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard) {
+std::vector<std::string> absolute_paths(const std::vector<std::string>& folders) {
+    std::vector<std::string> out;
+    for (const std::string& f : folders) out.push_back(std::filesystem::weakly_canonical(std::filesystem::absolute(f)).string());
+    return out;
+}
+
+RunContext run_context(const GlInfo& info, const RunOptions& o, const ScheduledShard& shard, const CommonOptions& common) {
     char host[256] = {};
     ::gethostname(host, sizeof host - 1);
     RunContext c = device_context(info);
@@ -95,7 +101,9 @@ RunContext run_context(const GlInfo& info, const RunOptions& o, const ScheduledS
     c.settings = RunSettingsRecord{.max_noise = o.max_noise, .timeout_s = o.timeout_s, .sample_ms = o.sample_ms,
                                    .cpu_min_time_s = o.cpu_min_time_s, .min_samples = o.min_samples, .seed = o.seed,
                                    .visits = o.visits, .filter = o.filter, .family = o.family, .aa = o.aa,
-                                   .shard = to_string(shard.shard), .axes = o.axes, .sets = o.sets, .reference = !o.no_reference};
+                                   .shard = to_string(shard.shard), .axes = o.axes, .sets = o.sets, .reference = !o.no_reference,
+                                   .data = data_option(data_paths(common.data_root)),
+                                   .variant_folders = absolute_paths(common.variant_dirs), .device = common.device};
     c.shard_source = shard.source;
     c.machine.start = load_record(machine_load());
     return c;
@@ -275,7 +283,7 @@ int run(const CommonOptions& common, RunOptions o) {
     const FileLock folder_lock = lock_results_folder(out, o.wait);
     const FileLock device_lock = lock_device(context.info().renderer + " on " + context.info().device_name);
     RunResults results = start_results(o, out, context.info());
-    results.context = run_context(context.info(), o, shard);
+    results.context = run_context(context.info(), o, shard, common);
     results.context.skipped = sweep.skipped;
     results.context.scene_files = scene_file_hashes(in.catalogue, sweep);
     results.context.measuring = measuring_json(context.info(), driver_threads);

@@ -39,6 +39,15 @@ std::string regex_alternatives(const std::vector<std::string>& literals) {
     return fmt::format("({})", fmt::join(escaped, "|"));
 }
 
+// litbench's own options that say where the run's data and device came from.
+std::string sources_of(const RunSettingsRecord& s) {
+    std::string options;
+    if (!s.data.empty()) options += fmt::format(" --data {}", shell_quoted(s.data));
+    for (const std::string& folder : s.variant_folders) options += fmt::format(" --variants {}", shell_quoted(folder));
+    if (!s.device.empty()) options += fmt::format(" --device {}", shell_quoted(s.device));
+    return options;
+}
+
 }  // namespace
 
 FindingCells finding_cells(const Finding& f) {
@@ -98,9 +107,10 @@ int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide
 }
 
 std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
-                          const RunContext& context) {
-    std::string command = fmt::format("litbench run --filter {} --visits {} --force",
+                          const RunContext& context, const std::string& baseline) {
+    std::string command = fmt::format("litbench{} run --filter {} --visits {} --force", context.settings ? sources_of(*context.settings) : "",
                                       shell_quoted(fmt::format("^{}@{}$", regex_alternatives(variants), regex_alternatives(places))), visits);
+    if (!baseline.empty()) command += fmt::format(" --baseline {}", shell_quoted(baseline));
     if (!context.size.empty()) command += " --size " + shell_quoted(context.size);
     if (!context.settings) return command;  // a snapshot or a run built in memory has no settings
     const RunSettingsRecord& s = *context.settings;

@@ -103,8 +103,9 @@ int visits_to_settle(const Ratio& ratio, int visits, double floor, double decide
 
 // The `litbench run` that measures these variants at these places (case ids
 // variant@place) again at `visits` visits, with the settings of `context`
-// (a results.json context) that shape a measurement.
+// (a results.json context) that shape a measurement, its data folder, and
+// `baseline` (run --baseline; empty: the group's) for the findings.
 std::string rerun_command(const std::vector<std::string>& variants, const std::vector<std::string>& places, int visits,
-                          const RunContext& context);
+                          const RunContext& context, const std::string& baseline);
 
 }  // namespace litbench

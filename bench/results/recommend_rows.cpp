@@ -99,7 +99,7 @@ Settling settling_of(const Member& m, const GroupAnswer& g, double floor) {
 
 // What would settle an UNSURE row: the visits at which its least settled
 // member would be decided, what they cost and the command that measures them.
-void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const RunContext& context) {
+void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const RunContext& context, const std::string& baseline) {
     if (run.front()->verdict != Verdict::unsure) return;
     std::optional<Settling> worst;
     std::vector<std::string> variants, places;
@@ -125,11 +125,11 @@ void add_settling(const std::vector<const GroupAnswer*>& run, Finding& f, const 
         f.settle_s = worst->visits * visit_s;
         f.settle = fmt::format("about {} visits would settle {} (this run {}), about {:.0f} s of measuring", worst->visits, f.settle_member,
                                this_run, f.settle_s);
-        f.settle_command = rerun_command(variants, places, worst->visits, context);
+        f.settle_command = rerun_command(variants, places, worst->visits, context, baseline);
     } else {
         f.settle = fmt::format("{} {}", f.settle_member, worst->why);
         // One visit cannot show the spread between visits; three can.
-        if (this_run < 2 && !worst->member->judged_over_runs) f.settle_command = rerun_command(variants, places, 3, context);
+        if (this_run < 2 && !worst->member->judged_over_runs) f.settle_command = rerun_command(variants, places, 3, context, baseline);
     }
 }
 
@@ -164,7 +164,8 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
             f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->reference->p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->reference->max_abs);
     }
     add_equivalences(run, f);
-    add_settling(run, f, context);
+    const auto chosen = in.baselines.find(f.family);
+    add_settling(run, f, context, chosen == in.baselines.end() ? "" : chosen->second);
     if (in.stress) {
         StressReport report;
         for (const StressScore& s : *in.stress)

@@ -27,7 +27,8 @@ Fields<RunSettingsRecord> fields_of(std::type_identity<RunSettingsRecord>) {
             field("cpu_min_time_s", &S::cpu_min_time_s, since), field("seed", &S::seed, since), field("filter", &S::filter, since),
             field("family", &S::family, since), field("visits", &S::visits, since), field("aa", &S::aa, since),
             field("axes", &S::axes, since), field("sets", &S::sets, since), field("shard", &S::shard, since),
-            field("reference", &S::reference, since)};
+            field("reference", &S::reference, since), field("data", &S::data, since),
+            field("variant_folders", &S::variant_folders, since), field("device", &S::device, since)};
 }
 Fields<TimerRecord> fields_of(std::type_identity<TimerRecord>) {
     return {named_field("mode", &TimerRecord::mode, timer_mode_names), field("agreement", &TimerRecord::agreement, Presence::since),
@@ -81,8 +82,10 @@ const Fields<RunContext>& the_context_fields() {
     return fields;
 }
 
-// The settings that choose cases rather than how they are measured.
-const char* const selecting_settings[] = {"filter", "family", "shard", "axes", "sets", "aa"};
+// The settings that choose what is measured rather than how (a data folder's
+// shaders and scenes are told apart by their hashes, not by where they lie;
+// a device by its name in the context).
+const char* const selecting_settings[] = {"filter", "family", "shard", "axes", "sets", "aa", "data", "variant_folders", "device"};
 
 }  // namespace
 

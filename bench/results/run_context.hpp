@@ -40,6 +40,13 @@ struct RunSettingsRecord {
     std::string filter, family, aa, shard = "1/1";
     std::vector<std::string> axes, sets;
     bool reference = true;
+    // Where the data and the device came from, for the commands the findings
+    // print: --data or $LITBENCH_DATA, absolute (empty: the source tree
+    // litbench was built from), the --variants folders, absolute, and --device
+    // as given (empty: EGL's first choice).
+    std::string data;
+    std::vector<std::string> variant_folders;
+    std::string device;
     bool operator==(const RunSettingsRecord&) const = default;
 };
 

@@ -49,6 +49,11 @@ DataPaths data_paths(const std::string& override_root) {
     return {LITBENCH_DATA_DIR};
 }
 
+std::string data_option(const DataPaths& paths) {
+    const fs::path root = fs::weakly_canonical(fs::absolute(paths.root));
+    return root == fs::weakly_canonical(LITBENCH_DATA_DIR) ? "" : root.string();
+}
+
 Catalogue::Catalogue(std::vector<VariantSpec> variants, std::vector<SceneSpec> scenes)
     : variants_(std::move(variants)), scenes_(std::move(scenes)) {}
 

@@ -23,6 +23,10 @@ struct DataPaths {
 // --data, else $LITBENCH_DATA, else the source tree litbench was built from.
 DataPaths data_paths(const std::string& override_root = {});
 
+// The root as a command line names it to `--data`, absolute: empty for the
+// source tree litbench was built from, which needs no option.
+std::string data_option(const DataPaths& paths);
+
 class Catalogue {
 public:
     Catalogue(std::vector<VariantSpec> variants, std::vector<SceneSpec> scenes);
