@@ -41,16 +41,47 @@ def load_matplotlib():
     mpl.rcParams["svg.hashsalt"] = "litbench"  # no timestamp, fixed element ids
 
 
+def under_a_decade(axis):
+    """Whether a log axis spans less than a factor of ten (6 to 16 ms, say), where a log
+    locator marks only 10 and its minor ticks stop at 9: such an axis gets round ticks."""
+    low, high = sorted(axis.get_view_interval())
+    return low > 0 and high / low < 10
+
+
 @functools.cache
 def plain_log_formatter_class():
     class PlainLog(ticker.LogFormatter):
         """Log ticks labelled 0.1, 2, 50 rather than 1e-01 or 5x10^1: times and percentages read as numbers.
-        LogFormatter still decides which minor ticks get a label (all on short axes, none on long ones)."""
+        LogFormatter still decides which minor ticks get a label (all on short axes, none on long ones);
+        every tick on an axis under a decade."""
+
+        def __call__(self, x, pos=None):
+            return self._num_to_string(x, 0, 0) if under_a_decade(self.axis) else super().__call__(x, pos)
 
         def _num_to_string(self, x, vmin, vmax):
             return f"{x:.4g}"
 
     return PlainLog
+
+
+@functools.cache
+def decade_or_round_locator_class():
+    class DecadeOrRound(ticker.Locator):
+        """matplotlib's log ticks (decades, and minor ticks between them), but about eight
+        round, evenly spaced ones and no minor ticks on an axis under a decade."""
+
+        def __init__(self, minor):
+            self.minor = minor
+
+        def __call__(self):
+            if under_a_decade(self.axis):
+                low, high = sorted(self.axis.get_view_interval())
+                return [] if self.minor else ticker.MaxNLocator(nbins=8, steps=[1, 2, 2.5, 5, 10]).tick_values(low, high)
+            decades = ticker.LogLocator(subs="auto" if self.minor else (1.0,))
+            decades.set_axis(self.axis)
+            return decades()
+
+    return DecadeOrRound
 
 
 @functools.cache
@@ -168,6 +199,8 @@ def log_axes(ax, x=True, y=True):
     for on, axis, set_scale in ((x, ax.xaxis, ax.set_xscale), (y, ax.yaxis, ax.set_yscale)):
         if on:
             set_scale("log")
+            axis.set_major_locator(decade_or_round_locator_class()(minor=False))
+            axis.set_minor_locator(decade_or_round_locator_class()(minor=True))
             axis.set_major_formatter(plain_log_formatter_class()())
             axis.set_minor_formatter(plain_log_formatter_class()(labelOnlyBase=False, minor_thresholds=(2, 0.5)))
 

@@ -61,7 +61,7 @@ def draw_group(ax, group, members):
     ax.set_yticks(Y_TICKS, [f"{y:g}" for y in Y_TICKS])
     ax.yaxis.set_minor_locator(ticker.NullLocator())
     log_axes(ax, y=False)
-    ax.tick_params(labelsize=6)
+    ax.tick_params(which="both", labelsize=6)
     ax.grid(True, which="major", alpha=0.3)
     # The group's place names the panel in its legend: a panel title would run into the figure's.
     ax.legend(fontsize=5, title=group.split("@", 1)[-1], title_fontsize=6, loc="lower right")
