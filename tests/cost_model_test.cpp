@@ -26,7 +26,8 @@ std::vector<CaseResult> simulated_sweep(std::mt19937& random, double noise) {
         const std::string variant = "f/v", family = "f", scene = "s";  // copies, not literals: GCC 12's -Wrestrict misfires on those
         c.id = variant + "@" + scene + "/lights=" + std::to_string(lights);
         c.variant = variant, c.family = family, c.scene = scene;
-        c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights), c.light_fragments = fragments * c.lights;
+        c.lights = static_cast<std::uint64_t>(lights);
+        c.counts = FrameCounts{.fragment_invocations = fragments, .light_fragments = fragments * c.lights};
         const double truth = fixed_ns + per_light_ns * static_cast<double>(fragments) * lights;
         c.median_ns = truth * (1 + relative(random));
         c.ci_low_ns = c.median_ns * (1 - 2 * noise), c.ci_high_ns = c.median_ns * (1 + 2 * noise);
@@ -121,10 +122,9 @@ TEST(CostModel, FitsFragmentsWhereTheyVaryAndNothingWithoutASlope) {
     std::mt19937 random(3);
     std::vector<CaseResult> cases = simulated_sweep(random, 0.0);
     for (std::size_t i = 0; i < cases.size(); ++i) {
-        cases[i].fragment_invocations = fragments * (1 + i % 3);
-        cases[i].light_fragments = cases[i].fragment_invocations * cases[i].lights;
-        cases[i].median_ns = fixed_ns + 0.5 * static_cast<double>(cases[i].fragment_invocations) +
-                             per_light_ns * static_cast<double>(cases[i].fragment_invocations * cases[i].lights);
+        const std::uint64_t counted = fragments * (1 + i % 3);
+        cases[i].counts = FrameCounts{.fragment_invocations = counted, .light_fragments = counted * cases[i].lights};
+        cases[i].median_ns = fixed_ns + 0.5 * static_cast<double>(counted) + per_light_ns * static_cast<double>(counted * cases[i].lights);
         cases[i].ci_low_ns = cases[i].ci_high_ns = cases[i].median_ns;
     }
     const auto fits = fit_cost_models(cases);
@@ -136,7 +136,7 @@ TEST(CostModel, FitsFragmentsWhereTheyVaryAndNothingWithoutASlope) {
     // One case per variant (a family without axes): no slope, no fit.
     EXPECT_TRUE(fit_cost_models({cases[0]}).empty());
     // Cases without counts (a driver without pipeline statistics) are not fitted.
-    for (CaseResult& c : cases) c.fragment_invocations = 0;
+    for (CaseResult& c : cases) c.counts.reset();
     EXPECT_TRUE(fit_cost_models(cases).empty());
 }
 
@@ -173,10 +173,10 @@ std::vector<CaseResult> sweep_of(const SweepOf& sweep, std::mt19937& random) {
         const std::string family = "f", scene = "s";
         c.variant = sweep.variant, c.family = family, c.scene = scene;
         c.id = sweep.variant + "@" + scene + "/lights=" + std::to_string(lights);
-        c.fragment_invocations = fragments, c.lights = static_cast<std::uint64_t>(lights);
+        c.lights = static_cast<std::uint64_t>(lights);
         c.light_culling = sweep.culling, c.light_count_in_code = sweep.light_count_in_code;
-        c.light_fragments = fragments * lights_shaded(sweep, lights);
-        c.median_ns = (fixed_ns + sweep.per_light * static_cast<double>(c.light_fragments)) * (1 + relative(random));
+        c.counts = FrameCounts{.fragment_invocations = fragments, .light_fragments = fragments * lights_shaded(sweep, lights)};
+        c.median_ns = (fixed_ns + sweep.per_light * static_cast<double>(c.counts->light_fragments)) * (1 + relative(random));
         c.ci_low_ns = c.median_ns * 0.98, c.ci_high_ns = c.median_ns * 1.02;
         ProgramMix mix;
         mix.fragment = sweep.code;
@@ -269,8 +269,8 @@ TEST(CostModel, ANearlyCollinearDesignIsNoFit) {
     std::mt19937 random(3);
     std::vector<CaseResult> cases = simulated_sweep(random, 0.01);
     for (std::size_t i = 0; i < cases.size(); ++i) {
-        cases[i].fragment_invocations = 1'000'000'000 + i;
-        cases[i].light_fragments = cases[i].fragment_invocations * cases[i].lights;
+        const std::uint64_t counted = 1'000'000'000 + i;
+        cases[i].counts = FrameCounts{.fragment_invocations = counted, .light_fragments = counted * cases[i].lights};
     }
     const auto fits = fit_cost_models(cases);
     EXPECT_TRUE(fits.empty()) << "a = " << fits.at(0).term(CostTermKind::fixed)->value
@@ -329,7 +329,7 @@ TEST(CostModel, CasesWithoutAnIntervalDoNotCountInTheDegreesOfFreedom) {
     }
     EXPECT_EQ(with[0].cases.size(), with_unweighted.size()) << "every case is still predicted";
     // Fragments that vary only on a case of weight 0 are no term of the fit.
-    with_unweighted.back().fragment_invocations *= 2, with_unweighted.back().light_fragments *= 2;
+    with_unweighted.back().counts->fragment_invocations *= 2, with_unweighted.back().counts->light_fragments *= 2;
     const auto varied = fit_cost_models(with_unweighted);
     ASSERT_EQ(varied.size(), 1u);
     EXPECT_EQ(varied[0].term(CostTermKind::per_fragment), nullptr);

@@ -27,8 +27,8 @@ CaseResult case_at(const Truth& truth, int lights, const std::string& tessellati
     c.variant = truth.variant, c.family = family, c.scene = scene;
     c.axes = {{"lights", std::to_string(lights)}, {"tessellation", tessellation}};
     c.id = c.variant + "@" + scene + "/lights=" + c.axes["lights"] + "/tessellation=" + tessellation;
-    c.fragment_invocations = static_cast<std::uint64_t>(fragments), c.lights = static_cast<std::uint64_t>(lights);
-    c.light_fragments = c.fragment_invocations * c.lights;
+    c.lights = static_cast<std::uint64_t>(lights);
+    c.counts = FrameCounts{.fragment_invocations = static_cast<std::uint64_t>(fragments), .light_fragments = static_cast<std::uint64_t>(fragments) * c.lights};
     c.median_ns = ns;
     if (ci_half == 0) ci_half = 0.01 * ns;
     c.ci_low_ns = ns - ci_half, c.ci_high_ns = ns + ci_half;

@@ -117,16 +117,20 @@ TEST(PipelineStatistics, OverlappingMeshesDrawnBackToFrontShadeEveryRasterisedFr
 TEST(PipelineStatistics, DerivedCostsDivideTheMeasuredTimeByTheCounts) {
     const GBuffer g{2, 1, {0, 0, 0, 0, 0, 0, 0, -1}, {}};  // one pixel covered, one background
     CaseResult r;
-    r.median_ns = 1e6, r.fragment_invocations = 4, r.lights = 8, r.light_fragments = 32, r.covered_pixels = g.covered_pixels();
-    ASSERT_EQ(r.covered_pixels, 1u);
+    r.median_ns = 1e6, r.lights = 8;
+    r.counts = FrameCounts{.fragment_invocations = 4, .covered_pixels = g.covered_pixels(), .light_fragments = 32};
+    ASSERT_EQ(r.counts->covered_pixels, 1u);
     derive_invocation_costs(r);
-    EXPECT_DOUBLE_EQ(r.ns_per_fragment, 250000);
-    EXPECT_DOUBLE_EQ(r.ns_per_fragment_light, 31250);
-    EXPECT_DOUBLE_EQ(r.overdraw, 4);
-    r.lights = 0, r.light_fragments = 0, r.covered_pixels = 0;
+    EXPECT_DOUBLE_EQ(r.counts->ns_per_fragment, 250000);
+    EXPECT_DOUBLE_EQ(r.counts->ns_per_fragment_light, 31250);
+    EXPECT_DOUBLE_EQ(r.counts->overdraw, 4);
+    r.lights = 0, r.counts->light_fragments = 0, r.counts->covered_pixels = 0;
     derive_invocation_costs(r);
-    EXPECT_EQ(r.ns_per_fragment_light, 0);
-    EXPECT_EQ(r.overdraw, 0);
+    EXPECT_EQ(r.counts->ns_per_fragment_light, 0);
+    EXPECT_EQ(r.counts->overdraw, 0);
+    r.counts.reset();
+    derive_invocation_costs(r);
+    EXPECT_FALSE(r.counts) << "nothing counted, nothing derived";
 }
 
 // Each draw counted apart: the draws sum to the frame, and where lights are

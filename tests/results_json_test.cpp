@@ -43,9 +43,10 @@ CaseResult every_case_field() {
     c.draws_per_frame = 8;
     c.reference = ReferenceScore{.max_abs = 0.5, .p99_abs = 0.25, .mean_abs = 0.125, .psnr_db = inf};  // a perfect PSNR
     c.pareto = true;
-    c.vertex_invocations = 10, c.fragment_invocations = 20, c.clipping_input_primitives = 30, c.clipping_output_primitives = 40;
-    c.covered_pixels = 50, c.lights = 4, c.light_fragments = 60, c.light_culling = LightCulling::budget, c.light_count_in_code = true;
-    c.ns_per_fragment = 0.5, c.ns_per_fragment_light = 0.25, c.overdraw = 1.5, c.clock_ticks_per_fragment = 12;
+    c.counts = FrameCounts{.vertex_invocations = 10, .fragment_invocations = 20, .clipping_input_primitives = 30,
+                           .clipping_output_primitives = 40, .covered_pixels = 50, .light_fragments = 60,
+                           .ns_per_fragment = 0.5, .ns_per_fragment_light = 0.25, .overdraw = 1.5};
+    c.lights = 4, c.light_culling = LightCulling::budget, c.light_count_in_code = true, c.clock_ticks_per_fragment = 12;
     c.instruction_mix = ProgramMix{.vertex = {1, 2, 3, 4, 5, 6, 7}, .fragment = {8, 9, 10, 11, 12, 13, 14}};
     c.across = {.runs = 4, .ratio = 0.96, .low = 0.93, .high = 0.99, .in_machine_state = true};
     c.reused = true, c.measured_at = "2026-12-24T10:00:00";
@@ -114,7 +115,7 @@ TEST(ResultsJson, EveryFieldRoundTripsThroughItsTable) {
 // What the case's entry holds is what its table writes, nothing beside it.
 TEST(ResultsJson, ACaseEntryHoldsTheKeysOfItsTableAndNoOther) {
     std::set<std::string> table;
-    for (const auto& f : case_fields()) table.insert(f.key);
+    for (const auto& f : case_fields()) table.insert(f.keys.begin(), f.keys.end());
     EXPECT_EQ(keys_of(case_entry(every_case_field())), table);
 }
 
@@ -127,13 +128,8 @@ TEST(ResultsJson, AbsentValuesStayAbsent) {
     uncounted.anchor.reset();
     uncounted.reference.reset();
     uncounted.across = {};
-    for (auto member : {&CaseResult::vertex_invocations, &CaseResult::fragment_invocations, &CaseResult::clipping_input_primitives,
-                        &CaseResult::clipping_output_primitives, &CaseResult::covered_pixels, &CaseResult::lights,
-                        &CaseResult::light_fragments})
-        uncounted.*member = 0;
-    for (auto member : {&CaseResult::ns_per_fragment, &CaseResult::ns_per_fragment_light, &CaseResult::overdraw,
-                        &CaseResult::clock_ticks_per_fragment})
-        uncounted.*member = 0;
+    uncounted.counts.reset();
+    uncounted.lights = 0, uncounted.clock_ticks_per_fragment = 0;  // written with the counts
     uncounted.light_culling = fresh.light_culling, uncounted.light_count_in_code = fresh.light_count_in_code;
     const json entry = case_entry(uncounted);
     for (const char* key : {"instruction_mix", "ref_max_abs", "ref_psnr_db", "anchor_ratio", "anchor_low", "anchor_high", "fragment_invocations", "light_fragments", "across_runs"})

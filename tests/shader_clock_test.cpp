@@ -23,7 +23,8 @@ std::vector<CaseResult> clocked_sweeps(double rate_a, double rate_b) {
             c.id = variant + "@s/lights=" + std::to_string(lights);
             const std::string family = "f", scene = "s";  // copies, not literals: GCC 12's -Wrestrict misfires on those
             c.variant = variant, c.family = family, c.scene = scene;
-            c.fragment_invocations = 1000, c.lights = static_cast<std::uint64_t>(lights), c.light_fragments = 1000 * c.lights;
+            c.lights = static_cast<std::uint64_t>(lights);
+            c.counts = FrameCounts{.fragment_invocations = 1000, .light_fragments = 1000 * c.lights};
             c.median_ns = 1e5 + per_light * 1000 * lights * (1 + 0.001 * (lights % 3));
             c.ci_low_ns = c.median_ns * 0.99, c.ci_high_ns = c.median_ns * 1.01;
             c.clock_ticks_per_fragment = 40 + rate * per_light * lights;

@@ -21,8 +21,8 @@ TEST(WhyColumn, ResultsCarryTheDifferenceFromTheBaselineAndTheReportShowsIt) {
         if (c.id != c.baseline && !other) other = &c;
     ASSERT_NE(other, nullptr);
     for (auto& c : run.cases) {
-        c.fragment_invocations = c.id == other->id ? 1500 : 1000;
-        c.covered_pixels = 900, c.lights = 1;
+        c.counts = litbench::FrameCounts{.fragment_invocations = c.id == other->id ? 1500u : 1000u, .covered_pixels = 900};
+        c.lights = 1;
         c.instruction_mix = litbench::ProgramMix{};
         if (c.id == other->id) c.instruction_mix->fragment.transcendental = 1;
     }

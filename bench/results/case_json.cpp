@@ -5,6 +5,7 @@ namespace litbench {
 using json_fields::derived_field;
 using json_fields::Field;
 using json_fields::field;
+using json_fields::flat_record;
 using json_fields::Fields;
 using json_fields::named_field;
 using json_fields::Presence;
@@ -77,53 +78,48 @@ Fields<CaseResult> visit_fields() {
             field("cpu_bound", &C::cpu_bound, since)};
 }
 
-// Written only where the driver counted (fragment_invocations > 0).
+// Written only where the driver counted; present where fragment_invocations
+// is. Each key was added in its own version: older files keep 0.
+Fields<FrameCounts> frame_count_fields() {
+    using F = FrameCounts;
+    const auto since = Presence::since;
+    return {field("fragment_invocations", &F::fragment_invocations), field("vertex_invocations", &F::vertex_invocations, since),
+            field("clipping_input_primitives", &F::clipping_input_primitives, since),
+            field("clipping_output_primitives", &F::clipping_output_primitives, since),
+            field("covered_pixels", &F::covered_pixels, since), field("light_fragments", &F::light_fragments, since),
+            field("ns_per_fragment", &F::ns_per_fragment, since), field("ns_per_fragment_light", &F::ns_per_fragment_light, since),
+            field("overdraw", &F::overdraw, since)};
+}
+
+// The case's lights and the costs measured beside the counts, written with them.
 Fields<CaseResult> counted_fields() {
     using C = CaseResult;
     const auto since = Presence::since;
-    Fields<C> out = {field("vertex_invocations", &C::vertex_invocations, since),
-                     field("fragment_invocations", &C::fragment_invocations, since),
-                     field("clipping_input_primitives", &C::clipping_input_primitives, since),
-                     field("clipping_output_primitives", &C::clipping_output_primitives, since),
-                     field("covered_pixels", &C::covered_pixels, since), field("lights", &C::lights, since),
-                     field("ns_per_fragment", &C::ns_per_fragment, since),
-                     field("ns_per_fragment_light", &C::ns_per_fragment_light, since), field("overdraw", &C::overdraw, since),
-                     field("clock_ticks_per_fragment", &C::clock_ticks_per_fragment, since),
+    Fields<C> out = {field("lights", &C::lights, since), field("clock_ticks_per_fragment", &C::clock_ticks_per_fragment, since),
                      named_field("light_culling", &C::light_culling, light_culling_names, since),
-                     field("light_count_in_code", &C::light_count_in_code, since),
-                     field("light_fragments", &C::light_fragments, since)};
+                     field("light_count_in_code", &C::light_count_in_code, since)};
     for (auto& f : out)
         f.write = [write = f.write](const C& c, json& j) {
-            if (c.fragment_invocations > 0) write(c, j);
+            if (c.counts) write(c, j);
         };
+    out.push_back(flat_record(&C::counts, frame_count_fields()));
     return out;
 }
 
-// An optional record's keys flat in the entry, as Google Benchmark's readers
-// and older litbench files have them, all absent where there is none.
-template <class Record>
-Fields<CaseResult> flat_optional(std::optional<Record> CaseResult::*member, std::vector<std::pair<const char*, double Record::*>> parts) {
-    Fields<CaseResult> out;
-    for (const auto& [key, part] : parts)
-        out.push_back({key,
-                       [key, part, member](const CaseResult& c, json& j) {
-                           if (c.*member) j[key] = json_fields::Coder<double>::write(*(c.*member).*part);
-                       },
-                       [key, part, member](CaseResult& c, const json& j, const std::string& where) {
-                           if (!j.contains(key)) return;
-                           if (!(c.*member)) (c.*member).emplace();
-                           *(c.*member).*part = json_fields::Coder<double>::read(j.at(key), json_fields::key_at(where, key));
-                       }});
-    return out;
-}
-
+// Flat, as Google Benchmark's readers and older files have them; present
+// where the first key is.
 Fields<CaseResult> anchor_fields() {
-    return flat_optional(&CaseResult::anchor, {{"anchor_ratio", &AnchorRatio::ratio}, {"anchor_low", &AnchorRatio::low}, {"anchor_high", &AnchorRatio::high}});
+    using A = AnchorRatio;
+    const auto since = Presence::since;
+    return {flat_record(&CaseResult::anchor, Fields<A>{field("anchor_ratio", &A::ratio), field("anchor_low", &A::low, since),
+                                                       field("anchor_high", &A::high, since)})};
 }
 
 Fields<CaseResult> reference_fields() {
-    return flat_optional(&CaseResult::reference, {{"ref_max_abs", &ReferenceScore::max_abs}, {"ref_p99_abs", &ReferenceScore::p99_abs},
-                                                  {"ref_mean_abs", &ReferenceScore::mean_abs}, {"ref_psnr_db", &ReferenceScore::psnr_db}});
+    using R = ReferenceScore;
+    const auto since = Presence::since;
+    return {flat_record(&CaseResult::reference, Fields<R>{field("ref_max_abs", &R::max_abs), field("ref_p99_abs", &R::p99_abs, since),
+                                                          field("ref_mean_abs", &R::mean_abs, since), field("ref_psnr_db", &R::psnr_db, since)})};
 }
 
 Fields<CaseResult> all_case_fields() {
@@ -155,7 +151,7 @@ CaseResult case_from(const json& entry, const std::string& where) {
     // Before the score was optional, an unscored case wrote zeros, and a PSNR of 0 dB is no score a frame gets.
     if (c.reference && c.reference->psnr_db == 0) c.reference.reset();
     // Before draws were counted apart, every draw shaded every light drawn.
-    if (c.fragment_invocations > 0 && !entry.contains("light_fragments")) c.light_fragments = c.fragment_invocations * c.lights;
+    if (c.counts && !entry.contains("light_fragments")) c.counts->light_fragments = c.counts->fragment_invocations * c.lights;
     return c;
 }
 

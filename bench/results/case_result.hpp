@@ -40,6 +40,22 @@ struct AnchorRatio {
     bool operator==(const AnchorRatio&) const = default;
 };
 
+// Pipeline statistics of one frame counted outside the measured batches, each
+// mesh drawn once, and the costs derived from them and the case's median.
+struct FrameCounts {
+    std::uint64_t vertex_invocations = 0, fragment_invocations = 0;
+    std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
+    std::uint64_t covered_pixels = 0;  // of the G-buffer: pixels some mesh covers
+    // Fragment invocations times the lights each one's draw loops over, summed
+    // over the draws (PipelineCounts::light_fragments): fragments * lights
+    // unless lights are culled per draw.
+    std::uint64_t light_fragments = 0;
+    // 0 where a count needed is 0 (no lights, nothing covered).
+    double ns_per_fragment = 0, ns_per_fragment_light = 0;
+    double overdraw = 0;  // fragment invocations per covered pixel
+    bool operator==(const FrameCounts&) const = default;
+};
+
 struct CaseResult {
     std::string id, variant, family, scene, group, baseline;
     std::map<std::string, std::string> axes;
@@ -89,25 +105,16 @@ struct CaseResult {
     std::optional<ReferenceScore> reference;
     bool pareto = false;  // no other variant of the family on this scene is both faster and more accurate
 
-    // Pipeline statistics of one frame counted outside the measured batches,
-    // each mesh drawn once; all 0 where the driver has no such queries.
-    std::uint64_t vertex_invocations = 0, fragment_invocations = 0;
-    std::uint64_t clipping_input_primitives = 0, clipping_output_primitives = 0;
-    std::uint64_t covered_pixels = 0;  // of the G-buffer: pixels some mesh covers
-    std::uint64_t lights = 0;          // drawn in the case
-    // Fragment invocations times the lights each one's draw loops over, summed
-    // over the draws (PipelineCounts::light_fragments): fragments * lights
-    // unless lights are culled per draw.
-    std::uint64_t light_fragments = 0;
+    // None where the driver has no pipeline statistics queries, or counted
+    // no fragments.
+    std::optional<FrameCounts> counts;
+    std::uint64_t lights = 0;  // drawn in the case
     // The variant's per-draw light lists: a culled case shades fewer lights
     // per fragment than it draws (light_fragments counts those it shades).
     LightCulling light_culling = LightCulling::none;
     // Its variant's light count is compiled into the fragment code
     // (draw/variant_mix.hpp): each count of a light sweep is its own code.
     bool light_count_in_code = false;
-    // Derived from them and median_ns; 0 where a count needed is 0.
-    double ns_per_fragment = 0, ns_per_fragment_light = 0;
-    double overdraw = 0;  // fragment invocations per covered pixel
     // GL_ARB_shader_clock around the lighting code of an instrumented build
     // of the same program (run --shader-clock): clock ticks per fragment
     // invocation, 0 where not clocked. Trust it only where the run's

@@ -25,8 +25,9 @@ double regressor(CostTermKind kind, double fragments, double light_fragments) {
     return 0;
 }
 
+// Of a counted case: only those are fitted (fit_cost_models).
 double regressor(CostTermKind kind, const CaseResult& c) {
-    return regressor(kind, static_cast<double>(c.fragment_invocations), static_cast<double>(c.light_fragments));
+    return regressor(kind, static_cast<double>(c.counts->fragment_invocations), static_cast<double>(c.counts->light_fragments));
 }
 
 // The terms whose regressor varies over the cases: a constant one is the intercept's.
@@ -35,7 +36,7 @@ std::vector<CostTermKind> terms_for(const std::vector<const CaseResult*>& cases)
     const auto varies = [&](auto value) {
         return std::ranges::any_of(cases, [&](const CaseResult* c) { return value(*c) != value(*cases.front()); });
     };
-    if (varies([](const CaseResult& c) { return c.fragment_invocations; })) terms.push_back(CostTermKind::per_fragment);
+    if (varies([](const CaseResult& c) { return c.counts->fragment_invocations; })) terms.push_back(CostTermKind::per_fragment);
     if (varies([](const CaseResult& c) { return c.lights; })) terms.push_back(CostTermKind::per_fragment_light);
     return terms;
 }
@@ -211,7 +212,7 @@ std::vector<CostFit> fit_cost_models(const std::vector<CaseResult>& cases, doubl
     // trip, submission spread over more draws), not by the code.
     std::map<std::tuple<std::string, std::string, TimerMode, int>, std::vector<const CaseResult*>> by_variant;
     for (const CaseResult& c : cases)
-        if (!c.aa_copy && c.fragment_invocations > 0) by_variant[{c.variant, c.scene, c.clock, c.draws_per_frame}].push_back(&c);
+        if (!c.aa_copy && c.counts) by_variant[{c.variant, c.scene, c.clock, c.draws_per_frame}].push_back(&c);
     std::vector<CostFit> fits;
     for (const auto& [key, members] : by_variant)
         if (auto fit = fit_one(members, anchor_ns)) fits.push_back(std::move(*fit));
@@ -318,9 +319,10 @@ nlohmann::json to_json(const std::vector<CostFit>& fits) {
 std::string difference_from_baseline(const CaseResult& c, const CaseResult& baseline, bool clock_trusted) {
     if (c.id == baseline.id) return {};
     std::vector<std::string> parts;
-    if (c.fragment_invocations > 0 && baseline.fragment_invocations > 0) {
-        const double ratio = static_cast<double>(c.fragment_invocations) / static_cast<double>(baseline.fragment_invocations);
-        parts.push_back(c.fragment_invocations == baseline.fragment_invocations ? "same fragments" : fmt::format("fragments x{:.3f}", ratio));
+    if (c.counts && baseline.counts) {
+        const std::uint64_t fragments = c.counts->fragment_invocations, baseline_fragments = baseline.counts->fragment_invocations;
+        const double ratio = static_cast<double>(fragments) / static_cast<double>(baseline_fragments);
+        parts.push_back(fragments == baseline_fragments ? "same fragments" : fmt::format("fragments x{:.3f}", ratio));
     }
     if (c.instruction_mix && baseline.instruction_mix) {
         const InstructionMix &a = c.instruction_mix->fragment, &b = baseline.instruction_mix->fragment;

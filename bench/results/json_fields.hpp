@@ -137,7 +137,7 @@ struct Coder<std::pair<A, B>> {
 
 template <class Owner>
 struct Field {
-    std::string key;
+    std::vector<std::string> keys;  // what it writes: its key, or each of a flat record's
     std::function<void(const Owner&, json&)> write;
     std::function<void(Owner&, const json&, const std::string&)> read;  // given the object that holds the key
 };
@@ -195,7 +195,7 @@ Field<Owner> field(const char* key, T Owner::*member, Presence presence = Presen
         if constexpr (is_optional<T>::value) o.*member = Coder<typename T::value_type>::read(j.at(key), key_at(where, key));
         else o.*member = Coder<T>::read(j.at(key), key_at(where, key));
     };
-    return {key, write, read};
+    return {{key}, write, read};
 }
 
 // A closed set's name, read through its table.
@@ -213,14 +213,34 @@ Field<Owner> named_field(const char* key, Value Owner::*member, const NamedValue
         if (!value) throw InputError(fmt::format("{} is '{}', expected one of: {}", key_at(where, key), name, names_of(names)));
         o.*member = *value;
     };
-    return {key, write, read};
+    return {{key}, write, read};
+}
+
+// An optional record's fields flat in its owner's object, not nested (as
+// Google Benchmark's readers and older files have them): all absent where
+// there is none, and one there where the first field's key is.
+template <class Owner, class Part>
+Field<Owner> flat_record(std::optional<Part> Owner::*member, Fields<Part> parts) {
+    const std::string marker = parts.at(0).keys.at(0);
+    const auto write = [member, parts](const Owner& o, json& j) {
+        if (o.*member) j.update(write_fields(*(o.*member), parts));
+    };
+    const auto read = [member, parts, marker](Owner& o, const json& j, const std::string& where) {
+        if (!j.contains(marker)) return;
+        Part part{};
+        read_fields(part, j, parts, where);
+        o.*member = part;
+    };
+    std::vector<std::string> keys;
+    for (const Field<Part>& p : parts) keys.insert(keys.end(), p.keys.begin(), p.keys.end());
+    return {keys, write, read};
 }
 
 // Written for other tools (Google Benchmark's schema) from what the table
 // already holds, so never read back.
 template <class Owner>
 Field<Owner> derived_field(const char* key, std::function<json(const Owner&)> value) {
-    return {key, [key, value](const Owner& o, json& j) { j[key] = value(o); }, [](Owner&, const json&, const std::string&) {}};
+    return {{key}, [key, value](const Owner& o, json& j) { j[key] = value(o); }, [](Owner&, const json&, const std::string&) {}};
 }
 
 }  // namespace litbench::json_fields

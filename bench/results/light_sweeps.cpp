@@ -102,8 +102,8 @@ std::vector<LightSweep> light_sweeps(const std::vector<CostFit>& fits, const std
         std::vector<FittedLine> lines;
         for (const CostFit& fit : fits) {
             const auto member = std::ranges::find(members, fit.variant, &CaseResult::variant);
-            if (fit.family != sweep.family || fit.scene != sweep.scene || member == members.end()) continue;
-            const auto fragments = static_cast<double>((*member)->fragment_invocations);
+            if (fit.family != sweep.family || fit.scene != sweep.scene || member == members.end() || !(*member)->counts) continue;
+            const auto fragments = static_cast<double>((*member)->counts->fragment_invocations);
             if (auto line = line_of(fit, fragments, sweep.fewest_lights, sweep.most_lights)) lines.push_back(std::move(*line));
         }
         find_crossovers(sweep, lines);

@@ -9,12 +9,13 @@
 namespace litbench {
 namespace {
 
-// A zero derived figure was not counted (no pipeline statistics, or no lights).
+// A zero derived figure had a zero divisor (no lights, nothing covered).
 std::string counted(double value, const char* format) { return value > 0 ? fmt::format(fmt::runtime(format), value) : "-"; }
 
 std::string counts_cells(const CaseResult& c) {
-    return fmt::format("{} | {} | {}", counted(c.ns_per_fragment, "{:.3g}"), counted(c.ns_per_fragment_light, "{:.3g}"),
-                       counted(c.overdraw, "{:.3f}"));
+    if (!c.counts) return "- | - | -";
+    return fmt::format("{} | {} | {}", counted(c.counts->ns_per_fragment, "{:.3g}"), counted(c.counts->ns_per_fragment_light, "{:.3g}"),
+                       counted(c.counts->overdraw, "{:.3f}"));
 }
 
 // Its samples' p50 / p90 / p99 (frame_times.hpp), where the analysis has them.

@@ -21,21 +21,23 @@ void timed(double& seconds, Work work) {
 void record_pipeline_counts(GlContext& context, CaseRenderer& renderer, const GBuffer& coverage, CaseResult& r) {
     const std::optional<PipelineCounts> counts = count_pipeline(context, renderer);
     if (!counts || counts->fragment_invocations == 0) return;
-    r.vertex_invocations = counts->vertex_invocations, r.fragment_invocations = counts->fragment_invocations;
-    r.clipping_input_primitives = counts->clipping_input_primitives;
-    r.clipping_output_primitives = counts->clipping_output_primitives;
-    r.covered_pixels = coverage.covered_pixels();
+    r.counts = FrameCounts{.vertex_invocations = counts->vertex_invocations, .fragment_invocations = counts->fragment_invocations,
+                           .clipping_input_primitives = counts->clipping_input_primitives,
+                           .clipping_output_primitives = counts->clipping_output_primitives,
+                           .covered_pixels = coverage.covered_pixels(),
+                           .light_fragments = counts->light_fragments(renderer.lights_per_draw())};
     r.lights = renderer.prepared().scene.lights.size();
-    r.light_fragments = counts->light_fragments(renderer.lights_per_draw());
     r.light_culling = renderer.prepared().variant->cull_lights;
     derive_invocation_costs(r);
 }
 
 void derive_invocation_costs(CaseResult& r) {
-    const auto fragments = static_cast<double>(r.fragment_invocations);
-    r.ns_per_fragment = fragments > 0 ? r.median_ns / fragments : 0;
-    r.ns_per_fragment_light = r.light_fragments > 0 ? r.median_ns / static_cast<double>(r.light_fragments) : 0;
-    r.overdraw = r.covered_pixels > 0 ? fragments / static_cast<double>(r.covered_pixels) : 0;
+    if (!r.counts) return;
+    FrameCounts& n = *r.counts;
+    const auto fragments = static_cast<double>(n.fragment_invocations);
+    n.ns_per_fragment = fragments > 0 ? r.median_ns / fragments : 0;
+    n.ns_per_fragment_light = n.light_fragments > 0 ? r.median_ns / static_cast<double>(n.light_fragments) : 0;
+    n.overdraw = n.covered_pixels > 0 ? fragments / static_cast<double>(n.covered_pixels) : 0;
 }
 
 CostCounters::CostCounters(GlContext& context, const Catalogue& catalogue, const DataPaths& paths, bool shader_clock)
