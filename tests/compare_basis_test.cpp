@@ -272,6 +272,24 @@ TEST(CompareBasis, AMachineEventBeyondTheHistorysSpreadBecomesNoVerdict) {
     }
     EXPECT_EQ(find(cmp, "f/member@s").caveat, cmp.machine_event);
     EXPECT_FALSE(gate_fails(cmp, Gate::case_by_case));
+    EXPECT_TRUE(cmp.machine_warning.empty()) << "the history has said it";
+}
+
+// With no history of the machine, anchors further apart than the machine
+// floor are no event (identical runs drift that far here) but a warning
+// beside the verdicts; within the floor, not even that.
+TEST(CompareBasis, WithoutAHistoryAnAnchorBeyondTheMachineFloorIsAWarning) {
+    const RunResults before = lt::synthetic_run({.index = 1, .seed = 1});
+    const RunResults moved = lt::synthetic_run({.index = 2, .anchor_ns = 7.5e6, .member_ratio = 0.9, .seed = 2});
+    const RunComparison far = compare_runs(before, moved, {});
+    EXPECT_TRUE(far.machine_event.empty());
+    EXPECT_NE(far.machine_warning.find("machine: x1.500 is beyond the 10% machine floor, and no history"), std::string::npos)
+        << far.machine_warning;
+    EXPECT_NE(far.machine_warning.find("--history"), std::string::npos) << far.machine_warning;
+    EXPECT_EQ(find(far, "f/member@s").verdict, Verdict::slower) << "the warning changes no verdict";
+    EXPECT_TRUE(compare_runs(before, moved, {.machine_floor = 0.6}).machine_warning.empty()) << "x1.5 is within a 60% floor";
+    const RunResults drifted = lt::synthetic_run({.index = 2, .anchor_ns = 5.25e6, .member_ratio = 0.9, .seed = 2});
+    EXPECT_TRUE(compare_runs(before, drifted, {}).machine_warning.empty());
 }
 
 namespace {

@@ -76,6 +76,7 @@ void print_machine_movement(const RunComparison& cmp, const HistorySpreads& hist
     fmt::print("machine: the anchor took {:.3f} ms before and {:.3f} ms after (x{:.3f}){}\n", cmp.anchor_before_ns * 1e-6,
                cmp.anchor_after_ns * 1e-6, cmp.anchor_after_ns / cmp.anchor_before_ns,
                cmp.anchors_match ? "" : "; the anchors differ, so no verdict used them");
+    if (!cmp.machine_warning.empty()) fmt::print("{}\n", cmp.machine_warning);
 }
 
 // Why the exit status is what it is: the 95% calls, and which of them hold for the comparison as a whole.
@@ -113,7 +114,8 @@ void write_comparison_json(const std::string& path, const RunComparison& cmp, co
                               {"only_before", cmp.only_before},
                               {"only_after", cmp.only_after},
                               {"anchor", {{"before_ns", cmp.anchor_before_ns}, {"after_ns", cmp.anchor_after_ns}, {"match", cmp.anchors_match}}},
-                              {"machine_event", cmp.machine_event}};
+                              {"machine_event", cmp.machine_event},
+                              {"machine_warning", cmp.machine_warning}};
     if (path == "-") {
         fmt::print("{}\n", j.dump(1));
         return;

@@ -150,6 +150,24 @@ std::string machine_event(const RunComparison& cmp, const HistorySpreads& histor
                        moved, 100 * std::expm1(history.machine_threshold), history.machine_runs);
 }
 
+// With no history of the machine, anchors further apart than the machine
+// floor. Measured: a CPU-bound process beside one of two runs of one build
+// (anchor x1.8, 2-core llvmpipe) moved per-vertex against per-fragment
+// shading 8% on the ratio to the baseline, far outside either run's
+// interval, and the gate failed.
+std::string machine_warning(const RunComparison& cmp, const CompareSettings& settings) {
+    if (settings.history.machine_threshold > 0 || !cmp.machine_event.empty() || !cmp.anchors_match || cmp.anchor_before_ns <= 0 ||
+        cmp.anchor_after_ns <= 0)
+        return "";
+    const double moved = cmp.anchor_after_ns / cmp.anchor_before_ns;
+    if (std::abs(std::log(moved)) <= std::log1p(settings.machine_floor)) return "";
+    return fmt::format("machine: x{:.3f} is beyond the {:.0f}% machine floor, and no history of this machine says whether that is its "
+                       "usual drift or a machine event, which moves shaders of unlike cost apart (per-vertex against per-fragment 8% "
+                       "at x1.8 on llvmpipe): a verdict between them may be the machine's; compare with a history of 3 or more runs "
+                       "of this device (--history) to tell them apart",
+                       moved, 100 * settings.machine_floor);
+}
+
 constexpr double family_alpha = 0.05;
 
 struct SeriesPair {
@@ -225,6 +243,7 @@ RunComparison compare_runs(const RunResults& before, const RunResults& after, co
     out.machine_event = machine_event(out, settings.history);
     for (const auto& [run, which] : {std::pair{&after, "after"}, std::pair{&before, "before"}})
         if (out.machine_event.empty()) out.machine_event = recorded_state(*run, which);
+    out.machine_warning = machine_warning(out, settings);
     for (const auto& c : after.cases) {
         const CaseResult* b = earlier.find(c.id);
         if (!b) {

@@ -104,6 +104,11 @@ struct RunComparison {
     // from its history (its anchor, or its ratios outside their intervals over
     // runs): the machine changed between the runs, so no case gets a verdict.
     std::string machine_event;
+    // Set where no history of the machine can say whether the anchors'
+    // distance beyond the machine floor is a machine event: the verdicts
+    // stand, since the machine drifts that far between identical runs here,
+    // but one between unlike shaders may be the machine's.
+    std::string machine_warning;
 };
 
 // A case's series on `basis`, split by visit (one cluster for older results
