@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -141,13 +142,19 @@ std::string recorded_state(const RunResults& r, const char* which) {
                        which, state.value("line", ""));
 }
 
+// The anchor's time after over before; none where the two runs' anchors are
+// not one workload or a run has none.
+std::optional<double> anchor_moved(const RunComparison& cmp) {
+    if (!cmp.anchors_match || cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) return std::nullopt;
+    return cmp.anchor_after_ns / cmp.anchor_before_ns;
+}
+
 std::string machine_event(const RunComparison& cmp, const HistorySpreads& history) {
-    if (history.machine_threshold <= 0 || !cmp.anchors_match || cmp.anchor_before_ns <= 0 || cmp.anchor_after_ns <= 0) return "";
-    const double moved = cmp.anchor_after_ns / cmp.anchor_before_ns;
-    if (std::abs(std::log(moved)) <= history.machine_threshold) return "";
+    const std::optional<double> moved = anchor_moved(cmp);
+    if (history.machine_threshold <= 0 || !moved || std::abs(std::log(*moved)) <= history.machine_threshold) return "";
     return fmt::format("machine event: the anchor took x{:.3f} the time in the after run, beyond the {:.1f}% its {} runs in the history "
                        "move; each case moves with the machine by its own amount",
-                       moved, 100 * std::expm1(history.machine_threshold), history.machine_runs);
+                       *moved, 100 * std::expm1(history.machine_threshold), history.machine_runs);
 }
 
 // With no history of the machine, anchors further apart than the machine
@@ -156,16 +163,15 @@ std::string machine_event(const RunComparison& cmp, const HistorySpreads& histor
 // shading 8% on the ratio to the baseline, far outside either run's
 // interval, and the gate failed.
 std::string machine_warning(const RunComparison& cmp, const CompareSettings& settings) {
-    if (settings.history.machine_threshold > 0 || !cmp.machine_event.empty() || !cmp.anchors_match || cmp.anchor_before_ns <= 0 ||
-        cmp.anchor_after_ns <= 0)
+    const std::optional<double> moved = anchor_moved(cmp);
+    if (settings.history.machine_threshold > 0 || !cmp.machine_event.empty() || !moved ||
+        std::abs(std::log(*moved)) <= std::log1p(settings.machine_floor))
         return "";
-    const double moved = cmp.anchor_after_ns / cmp.anchor_before_ns;
-    if (std::abs(std::log(moved)) <= std::log1p(settings.machine_floor)) return "";
     return fmt::format("machine: x{:.3f} is beyond the {:.0f}% machine floor, and no history of this machine says whether that is its "
                        "usual drift or a machine event, which moves shaders of unlike cost apart (per-vertex against per-fragment 8% "
                        "at x1.8 on llvmpipe): a verdict between them may be the machine's; compare with a history of 3 or more runs "
                        "of this device (--history) to tell them apart",
-                       moved, 100 * settings.machine_floor);
+                       *moved, 100 * settings.machine_floor);
 }
 
 constexpr double family_alpha = 0.05;
