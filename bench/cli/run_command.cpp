@@ -86,7 +86,7 @@ int list_cases(const Catalogue& catalogue, const SweepOptions& sweep_opts, const
 
 std::vector<std::string> absolute_paths(const std::vector<std::string>& folders) {
     std::vector<std::string> out;
-    for (const std::string& f : folders) out.push_back(std::filesystem::weakly_canonical(std::filesystem::absolute(f)).string());
+    for (const std::string& f : folders) out.push_back(absolute_folder(f).string());
     return out;
 }
 

@@ -49,9 +49,11 @@ DataPaths data_paths(const std::string& override_root) {
     return {LITBENCH_DATA_DIR};
 }
 
+fs::path absolute_folder(const fs::path& folder) { return fs::weakly_canonical(fs::absolute(folder)); }
+
 std::string data_option(const DataPaths& paths) {
-    const fs::path root = fs::weakly_canonical(fs::absolute(paths.root));
-    return root == fs::weakly_canonical(LITBENCH_DATA_DIR) ? "" : root.string();
+    const fs::path root = absolute_folder(paths.root);
+    return root == absolute_folder(LITBENCH_DATA_DIR) ? "" : root.string();
 }
 
 Catalogue::Catalogue(std::vector<VariantSpec> variants, std::vector<SceneSpec> scenes)

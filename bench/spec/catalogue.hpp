@@ -23,8 +23,12 @@ struct DataPaths {
 // --data, else $LITBENCH_DATA, else the source tree litbench was built from.
 DataPaths data_paths(const std::string& override_root = {});
 
-// The root as a command line names it to `--data`, absolute: empty for the
-// source tree litbench was built from, which needs no option.
+// A folder as a command line run from any directory names it: absolute,
+// without `.`, `..` or links.
+std::filesystem::path absolute_folder(const std::filesystem::path& folder);
+
+// The root as a command line names it to `--data` (absolute_folder): empty
+// for the source tree litbench was built from, which needs no option.
 std::string data_option(const DataPaths& paths);
 
 class Catalogue {
