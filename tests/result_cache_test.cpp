@@ -1,6 +1,8 @@
 // The result cache (results/result_cache.hpp): what its key holds, and a
 // second identical run reusing what the first measured unless --force.
+#include <functional>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -15,21 +17,17 @@ TEST(ResultCache, KeysChangeWithSourceDriverSettingsAndLitbench) {
     const CacheKeyInputs base{"vertex", "fragment", "scene", "a@s/lights=2", 800, 600, "llvmpipe|4.5 Mesa 22.3.6", "0.01|10|5", "0.1.0|abc123"};
     const std::string key = cache_key(base);
     EXPECT_EQ(key, cache_key(base));
-    auto changed = base;
-    changed.fragment_source += " ";
-    EXPECT_NE(cache_key(changed), key) << "shader source";
-    changed = base;
-    changed.device = "llvmpipe|4.5 Mesa 23.0.0";
-    EXPECT_NE(cache_key(changed), key) << "driver";
-    changed = base;
-    changed.settings = "0.02|10|5";
-    EXPECT_NE(cache_key(changed), key) << "setting";
-    changed = base;
-    changed.scene_text = "scene ";
-    EXPECT_NE(cache_key(changed), key) << "scene file";
-    changed = base;
-    changed.litbench = "0.1.0|def456";
-    EXPECT_NE(cache_key(changed), key) << "another build of the measuring code";
+    const std::pair<std::function<void(CacheKeyInputs&)>, const char*> changes[] = {
+        {[](CacheKeyInputs& k) { k.fragment_source += " "; }, "shader source"},
+        {[](CacheKeyInputs& k) { k.device = "llvmpipe|4.5 Mesa 23.0.0"; }, "driver"},
+        {[](CacheKeyInputs& k) { k.settings = "0.02|10|5"; }, "setting"},
+        {[](CacheKeyInputs& k) { k.scene_text = "scene "; }, "scene file"},
+        {[](CacheKeyInputs& k) { k.litbench = "0.1.0|def456"; }, "another build of the measuring code"}};
+    for (const auto& [change, what] : changes) {
+        CacheKeyInputs changed = base;
+        change(changed);
+        EXPECT_NE(cache_key(changed), key) << what;
+    }
 }
 
 // What was reused is read from results.json; the console's "N of N reused"
