@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include <fmt/core.h>
+#include <fmt/format.h>
 
 #include "results/json_fields.hpp"
 #include "results/readable.hpp"
@@ -123,9 +123,10 @@ CostRow cost_row(const CostFit& f) {
         row.terms += fmt::format("{}{} [{}, {}] {}{}", row.terms.empty() ? "" : "; ", readable(t.value), readable(t.low), readable(t.high),
                                  to_string(t.kind), t.determined() ? "" : " (undetermined: its interval holds 0)");
     row.held_out = fmt::format("{:.1f}%{}", 100 * f.held_out_max_error, f.light_count_in_code ? " (a code per light count)" : "");
+    std::vector<std::string> unexplained;
     for (const CaseFit& c : f.cases)
-        if (c.unexplained) row.unexplained += fmt::format("{}{} ({:+.0f}%)", row.unexplained.empty() ? "" : ", ", c.id, 100 * c.residual);
-    if (row.unexplained.empty()) row.unexplained = "-";
+        if (c.unexplained) unexplained.push_back(fmt::format("{} ({:+.0f}%)", c.id, 100 * c.residual));
+    row.unexplained = unexplained.empty() ? "-" : fmt::format("{}", fmt::join(unexplained, ", "));
     return row;
 }
 
