@@ -93,7 +93,6 @@ std::string stress_refusal(const std::vector<StressScore>* scores, const std::st
     return "";
 }
 
-
 const CaseResult* member_named(const std::vector<const CaseResult*>& group, const std::string& variant) {
     for (const CaseResult* c : group)
         if (c->variant == variant) return c;
@@ -230,8 +229,8 @@ GroupAnswer answer_group(const std::vector<const CaseResult*>& group, const Reco
         if (c->id == first.baseline) base = c;
     GroupAnswer g{.family = first.family, .group = first.group, .scene = first.scene, .axes = first.axes};
     if (!base) return g;  // a filtered or merged run without the baseline: no ratio means anything
-    const auto chosen_baseline = in.baselines.find(first.family);
-    const CaseResult* against = chosen_baseline == in.baselines.end() ? nullptr : member_named(group, chosen_baseline->second);
+    const std::string requested = in.baseline_for(first.family);
+    const CaseResult* against = requested.empty() ? nullptr : member_named(group, requested);
     if (!against) against = base;
     g.against = against->variant;
     // Judged together so that picking the fastest cannot break the picked one's interval (recommend.hpp).
@@ -286,6 +285,11 @@ Ratio member_ratio(const CaseResult& a, const CaseResult& b, double confidence) 
     for (std::size_t k = 0; k < x.size(); ++k)
         for (std::size_t i = 0; i < x[k].size(); ++i) quotient[k][i] = x[k][i] / y[k][i];
     return clustered_median(quotient, confidence);
+}
+
+std::string RecommendInputs::baseline_for(const std::string& family) const {
+    const auto chosen = baselines.find(family);
+    return chosen == baselines.end() ? "" : chosen->second;
 }
 
 std::vector<Finding> recommend(const RunResults& results, const RecommendInputs& in) {

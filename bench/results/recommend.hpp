@@ -40,6 +40,9 @@ struct RecommendInputs {
     // the unculled one but not to the baseline.
     std::map<std::string, std::string> baselines;
     CompareSettings settings;  // the floor of the verdicts (baseline basis: effect_floor)
+
+    // The family's entry in `baselines`; empty where none was asked for.
+    std::string baseline_for(const std::string& family) const;
 };
 
 std::vector<Finding> recommend(const RunResults& results, const RecommendInputs& inputs);

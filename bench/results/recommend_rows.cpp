@@ -164,8 +164,7 @@ Finding finding_of(const std::vector<const GroupAnswer*>& run, const RecommendIn
             f.ref_p99_abs = std::max(f.ref_p99_abs, r.c->reference->p99_abs), f.ref_max_abs = std::max(f.ref_max_abs, r.c->reference->max_abs);
     }
     add_equivalences(run, f);
-    const auto chosen = in.baselines.find(f.family);
-    add_settling(run, f, context, chosen == in.baselines.end() ? "" : chosen->second);
+    add_settling(run, f, context, in.baseline_for(f.family));
     if (in.stress) {
         StressReport report;
         for (const StressScore& s : *in.stress)
